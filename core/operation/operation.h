@@ -1,0 +1,47 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+
+#include "core/mesh/tri_mesh.h"
+#include "core/operation/step_event.h"
+
+namespace fm {
+
+// The one face of every algorithm that changes a mesh, so that the GUI, the CLI and the tests
+// drive them all the same way: one unit of work per step().
+class Operation {
+ public:
+  virtual ~Operation() = default;
+  virtual StepEvent step() = 0;  // one unit of work; call only while !done()
+  virtual bool done() const = 0;
+  virtual double progress() const = 0;  // 0..1
+  virtual const TriMesh& mesh() const = 0;
+};
+
+class CancelToken {
+ public:
+  void cancel() { cancelled_.store(true, std::memory_order_relaxed); }
+  bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<bool> cancelled_{false};
+};
+
+// Receives progress (0..1) now and then during runToEnd.
+using ProgressSink = std::function<void(double)>;
+
+struct RunOutcome {
+  enum class Status { Finished, Cancelled, Failed };
+  Status status = Status::Finished;
+  std::int64_t steps = 0;
+  std::optional<OperationError> error;  // set when Failed
+  bool ok() const { return status == Status::Finished; }
+};
+
+// Steps the operation until it is done, cancelled or fails. The batch path is the step path.
+RunOutcome runToEnd(Operation& operation, const CancelToken& cancel = {},
+                    const ProgressSink& progress = {});
+
+}  // namespace fm

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "core/geometry/bbox.h"
+#include "core/geometry/vec2.h"
+
+// The typed records an Operation's step() returns. They carry what a viewer draws and a trace
+// stores, with vertex ids into the operation's mesh.
+namespace fm {
+
+using DirectedEdge = std::pair<int, int>;  // (from, to) vertex ids
+
+// Why the advancing front kept or rejected a candidate apex for its base edge.
+enum class Verdict {
+  Accepted,         // the chosen apex
+  CrossesFront,     // AC or BC properly crosses a front edge (or passes through a front node)
+  Inverted,         // ABC is not strictly counter-clockwise
+  ContainsNode,     // a front node lies inside ABC
+  TooCloseToFront,  // a new point too close to a front edge for the local size
+  TooCloseToNode,   // a new point too close to a front node for the local size
+  LowerScore,       // valid, but another candidate scored higher
+  IsBaseVertex,     // the candidate is A or B itself
+};
+const char* verdictName(Verdict v);
+
+struct Candidate {
+  int vertex = -1;  // mesh vertex id; -1 for the new point Opt
+  Vec2 position{0, 0};
+  Verdict verdict = Verdict::LowerScore;
+  double score = 0.0;
+};
+
+// One advancing-front step: one triangle. The vectors are filled only when the operation was
+// asked to record steps; the base edge, the triangle and the counters are always set.
+struct FrontStep {
+  std::int64_t step = 0;  // 0-based index of this step
+  DirectedEdge base{-1, -1};
+  Vec2 opt{0, 0};
+  std::vector<double> radii;  // every candidate-ball radius tried, in order
+  std::vector<Candidate> candidates;
+  int chosen = -1;  // mesh vertex id of the apex (after creation, if new)
+  bool newVertex = false;
+  bool fallback = false;  // the constrained-Delaunay fallback chose the apex
+  std::array<int, 3> triangle{-1, -1, -1};
+  int triangleId = -1;
+  std::vector<DirectedEdge> removed;  // front edges removed by this step
+  std::vector<DirectedEdge> added;    // front edges added by this step
+  std::int64_t frontSize = 0;         // front edges after the step
+};
+
+// One event of the divide-and-conquer mesher.
+struct PartitionEvent {
+  enum class Kind { Cut, LeafStart, LeafEnd, MergeStart, MergeEnd };
+  Kind kind = Kind::Cut;
+  int node = -1;  // partition-tree node id; also the tag of the triangles it makes
+  int parent = -1;
+  BBox box;
+  int axis = -1;          // Cut: 0 = x, 1 = y
+  double position = 0.0;  // Cut: the cut line's coordinate
+  int trianglesMade = 0;  // LeafEnd / MergeEnd
+  std::vector<int> triangleIds;  // LeafEnd / MergeEnd: the triangles this node made
+};
+
+// One smoothing move of a vertex.
+struct VertexMove {
+  int vertex = -1;
+  Vec2 from{0, 0};
+  Vec2 to{0, 0};
+  bool accepted = false;  // false: the move was tried and refused (the vertex stayed at from)
+};
+
+// One edge flip: edge (a, b) shared by triangles t0 and t1 became (c, d).
+struct EdgeFlip {
+  int t0 = -1, t1 = -1;
+  int a = -1, b = -1;
+  int c = -1, d = -1;
+};
+
+// One point insertion (Delaunay refinement, edge splits, collapses...).
+struct InsertionStep {
+  int vertex = -1;
+  Vec2 position{0, 0};
+  std::vector<int> trianglesRemoved;
+  std::vector<int> trianglesAdded;
+};
+
+// The operation cannot go on; step() will not be called again. Carries where it happened.
+struct OperationError {
+  std::string message;
+  Vec2 where{0, 0};
+  std::vector<int> vertices;
+};
+
+using StepEvent = std::variant<std::monostate, FrontStep, PartitionEvent, VertexMove, EdgeFlip,
+                               InsertionStep, OperationError>;
+
+}  // namespace fm
