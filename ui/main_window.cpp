@@ -1,9 +1,10 @@
 #include "ui/main_window.h"
 
-#include <QLabel>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkVersion.h>
+
+#include <QLabel>
 
 namespace fm::ui {
 

@@ -37,7 +37,8 @@ Arguments::Arguments(const CommandSpec& spec, const std::vector<std::string>& ar
       help_ = true;
       return;
     }
-    if (word.size() > 1 && word[0] == '-' && !(word.size() > 1 && (isdigit(word[1]) || word[1] == '.'))) {
+    if (word.size() > 1 && word[0] == '-' &&
+        !(word.size() > 1 && (isdigit(word[1]) || word[1] == '.'))) {
       std::string inlineValue;
       bool hasInline = false;
       if (auto eq = word.find('='); eq != std::string::npos && word.rfind("--", 0) == 0) {
@@ -65,8 +66,9 @@ Arguments::Arguments(const CommandSpec& spec, const std::vector<std::string>& ar
   if (count < spec.minPositionals)
     throw UsageError("'" + spec.name + "' needs " + spec.positionals);
   if (count > spec.maxPositionals)
-    throw UsageError("unexpected argument '" + positionals_[static_cast<size_t>(spec.maxPositionals)] +
-                     "' for '" + spec.name + "'");
+    throw UsageError("unexpected argument '" +
+                     positionals_[static_cast<size_t>(spec.maxPositionals)] + "' for '" +
+                     spec.name + "'");
 }
 
 std::string Arguments::value(const std::string& option, const std::string& fallback) const {

@@ -3,7 +3,9 @@
 
 namespace fm {
 
-double orient2d(const Vec2& a, const Vec2& b, const Vec2& c) { return cross(a, b, c); }
+double orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return cross(a, b, c);
+}
 
 double incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double adx = a.x() - d.x(), ady = a.y() - d.y();

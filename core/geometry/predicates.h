@@ -15,7 +15,9 @@ double orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 // 0 if cocircular. The sign flips when a, b, c are clockwise.
 double incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
-inline int sign(double v) { return (v > 0) - (v < 0); }
+inline int sign(double v) {
+  return (v > 0) - (v < 0);
+}
 
 // How two closed segments ab and cd meet.
 enum class SegmentRelation {

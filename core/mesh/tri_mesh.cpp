@@ -38,8 +38,7 @@ void TriMesh::buildAdjacency() {
     }
   }
   std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.undirected < y.undirected ||
-           (x.undirected == y.undirected && x.triangle < y.triangle);
+    return x.undirected < y.undirected || (x.undirected == y.undirected && x.triangle < y.triangle);
   });
   for (size_t i = 0; i + 1 < halfEdges.size(); ++i) {
     const HalfEdge& x = halfEdges[i];
@@ -60,8 +59,7 @@ void TriMesh::buildAdjacency() {
   std::sort(segmentKeys.begin(), segmentKeys.end());
   for (const HalfEdge& h : halfEdges) {
     if (std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.undirected))
-      constrainedEdges[static_cast<size_t>(h.triangle)] |=
-          static_cast<std::uint8_t>(1u << h.edge);
+      constrainedEdges[static_cast<size_t>(h.triangle)] |= static_cast<std::uint8_t>(1u << h.edge);
   }
 }
 

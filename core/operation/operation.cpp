@@ -4,14 +4,22 @@ namespace fm {
 
 const char* verdictName(Verdict v) {
   switch (v) {
-    case Verdict::Accepted: return "accepted";
-    case Verdict::CrossesFront: return "crosses_front";
-    case Verdict::Inverted: return "inverted";
-    case Verdict::ContainsNode: return "contains_node";
-    case Verdict::TooCloseToFront: return "too_close_to_front";
-    case Verdict::TooCloseToNode: return "too_close_to_node";
-    case Verdict::LowerScore: return "lower_score";
-    case Verdict::IsBaseVertex: return "is_base_vertex";
+    case Verdict::Accepted:
+      return "accepted";
+    case Verdict::CrossesFront:
+      return "crosses_front";
+    case Verdict::Inverted:
+      return "inverted";
+    case Verdict::ContainsNode:
+      return "contains_node";
+    case Verdict::TooCloseToFront:
+      return "too_close_to_front";
+    case Verdict::TooCloseToNode:
+      return "too_close_to_node";
+    case Verdict::LowerScore:
+      return "lower_score";
+    case Verdict::IsBaseVertex:
+      return "is_base_vertex";
   }
   return "unknown";
 }

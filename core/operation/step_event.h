@@ -61,9 +61,9 @@ struct PartitionEvent {
   int node = -1;  // partition-tree node id; also the tag of the triangles it makes
   int parent = -1;
   BBox box;
-  int axis = -1;          // Cut: 0 = x, 1 = y
-  double position = 0.0;  // Cut: the cut line's coordinate
-  int trianglesMade = 0;  // LeafEnd / MergeEnd
+  int axis = -1;                 // Cut: 0 = x, 1 = y
+  double position = 0.0;         // Cut: the cut line's coordinate
+  int trianglesMade = 0;         // LeafEnd / MergeEnd
   std::vector<int> triangleIds;  // LeafEnd / MergeEnd: the triangles this node made
 };
 

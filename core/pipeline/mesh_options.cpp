@@ -1,0 +1,21 @@
+#include "core/pipeline/mesh_options.h"
+
+namespace fm {
+
+std::string_view algorithmName(Algorithm a) {
+  switch (a) {
+    case Algorithm::AdvancingFront:
+      return "af";
+    case Algorithm::DivideAndConquer:
+      return "dc";
+  }
+  return "unknown";
+}
+
+std::optional<Algorithm> parseAlgorithm(std::string_view name) {
+  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+    if (algorithmName(a) == name) return a;
+  return std::nullopt;
+}
+
+}  // namespace fm

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "core/geometry/vec2.h"
+
+// Per-triangle shape and size measures. Inputs are the corners in counter-clockwise order.
+namespace fm {
+
+// Signed area: positive for counter-clockwise corners.
+double signedArea(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// Radius ratio rho = 2 r_in / R_circ = 16 A^2 / (l0 l1 l2 (l0 + l1 + l2)): 1 for an equilateral
+// triangle, 0 for a degenerate one; negative (same magnitude) for a clockwise triangle.
+double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// Smallest and largest interior angle, in degrees.
+double minAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c);
+double maxAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// Longest edge over shortest altitude, as Triangle reports it: 2/sqrt(3) for an equilateral
+// triangle, +infinity for a degenerate one.
+double aspectRatio(const Vec2& a, const Vec2& b, const Vec2& c);
+
+// Mean edge length over the target size (1 = on target).
+double sizeRatio(const Vec2& a, const Vec2& b, const Vec2& c, double targetSize);
+
+enum class Metric { RadiusRatio, MinAngle, MaxAngle, AspectRatio, SizeRatio };
+
+// "radius-ratio", "min-angle", "max-angle", "aspect", "size-ratio".
+std::string_view metricName(Metric m);
+std::optional<Metric> parseMetric(std::string_view name);
+// True when larger values are better (radius ratio, min angle).
+bool higherIsBetter(Metric m);
+
+double evaluate(Metric m, const Vec2& a, const Vec2& b, const Vec2& c, double targetSize = 1.0);
+
+}  // namespace fm
