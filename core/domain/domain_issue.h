@@ -1,0 +1,43 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/geometry/vec2.h"
+
+namespace fm {
+
+// One problem validate() found in a domain, with where it is.
+struct DomainIssue {
+  enum class Kind {
+    InvalidCoordinate,    // NaN or infinite vertex coordinate
+    InvalidIndex,         // a segment names a vertex that does not exist
+    ZeroLengthSegment,    // a segment whose two ends coincide
+    DuplicateVertex,      // two vertices at the same point
+    CrossingSegments,     // two segments cross at a point interior to both
+    OverlappingSegments,  // two collinear segments share more than a point (or are duplicates)
+    VertexOnSegment,      // a vertex lies inside a segment it is not an end of
+    OpenLoop,             // a chain of segments that does not close and is not inside the region
+    HoleOutsideDomain,    // a hole point that lies in no meshed face
+    HoleOnSegment,        // a hole or region point exactly on a segment
+    InvalidTargetSize,    // a negative, NaN or infinite per-vertex target size
+    EmptyDomain,          // nothing to mesh
+    IsolatedVertex,       // a vertex on no segment (a warning: it is ignored or embedded)
+  };
+  enum class Severity { Error, Warning };
+
+  Kind kind = Kind::EmptyDomain;
+  Severity severity = Severity::Error;
+  std::vector<int> segments;  // segment ids involved
+  std::vector<int> vertices;  // vertex ids involved
+  Vec2 point{0, 0};           // where (an intersection point, a vertex position, ...)
+  std::string detail;         // extra words, may be empty
+
+  // One line naming the problem, its ids and its point, e.g.
+  // "segments 3 and 7 cross at (0.5, 0.25)".
+  std::string message() const;
+};
+
+const char* issueKindName(DomainIssue::Kind kind);
+
+}  // namespace fm

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/domain/domain.h"
+#include "core/domain/domain_issue.h"
+#include "core/mesh/tri_mesh.h"
+#include "core/operation/operation.h"
+#include "core/pipeline/mesh_options.h"
+
+namespace fm {
+
+// Seconds spent in each phase of meshDomain.
+struct PhaseTimes {
+  double validate = 0.0;
+  double sizing = 0.0;
+  double mesh = 0.0;
+  double cleanup = 0.0;
+};
+
+struct MeshResult {
+  enum class Status { Ok, InvalidDomain, Failed, Cancelled };
+  Status status = Status::Ok;
+  TriMesh mesh;
+  std::vector<DomainIssue> issues;      // validation findings (errors make InvalidDomain)
+  std::optional<OperationError> error;  // set when Failed
+  PhaseTimes seconds;
+  bool ok() const { return status == Status::Ok; }
+};
+
+// The end-to-end path the CLI and the editor share: validate, build the size field, mesh with the
+// chosen algorithm, run the light cleanup if asked. Never throws for a bad domain.
+MeshResult meshDomain(const Domain& domain, const MeshOptions& options,
+                      const CancelToken& cancel = {}, const ProgressSink& progress = {});
+
+}  // namespace fm
