@@ -1,0 +1,57 @@
+#include "core/io/file_io.h"
+
+#include "core/io/mesh_assembly.h"
+#include "core/io/text_io.h"
+#include "core/io/triangle_format.h"
+
+namespace fm {
+
+namespace {
+
+std::string locate(const std::string& file, int line) {
+  return line > 0 ? file + ":" + std::to_string(line) : file;
+}
+
+}  // namespace
+
+FormatError::FormatError(const std::string& file, int line, const std::string& problem)
+    : std::runtime_error(locate(file, line) + ": " + problem),
+      file_(file),
+      line_(line),
+      problem_(problem) {}
+
+Project readFile(const std::string& path) {
+  const std::string ext = extensionOf(path);
+  Project project;
+  if (ext == ".poly") {
+    project.domain = readPoly(path);
+  } else if (ext == ".node") {
+    project.domain.vertices = readNode(path).vertices;
+  } else if (ext == ".ele") {
+    TriangleMesh read = readTriangleMesh(path);
+    project.domain = boundaryDomain(read.mesh);
+    if (!read.holes.empty()) project.domain.holes = std::move(read.holes);
+    project.domain.regions = std::move(read.regions);
+    project.mesh = std::move(read.mesh);
+  } else {
+    throw FormatError(path, 0, "unknown file type '" + ext + "' (readable: .poly, .node, .ele)");
+  }
+  return project;
+}
+
+void writeFile(const std::string& path, const Project& project) {
+  const std::string ext = extensionOf(path);
+  if (ext == ".poly") {
+    writePoly(path, project.domain.empty() && project.mesh ? boundaryDomain(*project.mesh)
+                                                           : project.domain);
+  } else if (ext == ".node" && !project.mesh) {
+    writeNode(path, project.domain);
+  } else if (ext == ".node" || ext == ".ele") {
+    if (!project.mesh) throw FormatError(path, 0, "there is no mesh to write");
+    writeTriangleMesh(path, *project.mesh, project.domain.holes, project.domain.regions);
+  } else {
+    throw FormatError(path, 0, "unknown file type '" + ext + "' (writable: .poly, .node, .ele)");
+  }
+}
+
+}  // namespace fm

@@ -1,0 +1,201 @@
+#include "core/io/text_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/io/file_io.h"
+
+namespace fm {
+
+namespace {
+
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+}  // namespace
+
+TextReader::TextReader(const std::string& path, Comments comments)
+    : path_(path), comments_(comments) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw FormatError(path, 0, "is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FormatError(path, 0, std::string("cannot open: ") + std::strerror(errno));
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) throw FormatError(path, 0, "cannot read");
+  text_ = std::move(contents).str();
+}
+
+bool TextReader::next() {
+  while (position_ < text_.size()) {
+    const size_t end = std::min(text_.find('\n', position_), text_.size());
+    std::string_view line(text_.data() + position_, end - position_);
+    position_ = end + 1;
+    ++lineNumber_;
+    if (comments_ == Comments::Hash) line = line.substr(0, line.find('#'));
+    tokens_.clear();
+    size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && isSpace(line[i])) ++i;
+      const size_t start = i;
+      while (i < line.size() && !isSpace(line[i])) ++i;
+      if (i > start) tokens_.push_back(line.substr(start, i - start));
+    }
+    if (!tokens_.empty()) {
+      line_ = line;
+      return true;
+    }
+  }
+  // At the end: errors from here on cite the file's last line.
+  position_ = text_.size();
+  const auto lines = std::count(text_.begin(), text_.end(), '\n') +
+                     (!text_.empty() && text_.back() != '\n' ? 1 : 0);
+  lineNumber_ = std::max(1, static_cast<int>(lines));
+  tokens_.clear();
+  line_ = {};
+  return false;
+}
+
+void TextReader::require(std::string_view what) {
+  if (!next()) fail("unexpected end of file, expected " + std::string(what));
+}
+
+void TextReader::expectTokens(size_t min, size_t max, std::string_view what) const {
+  if (tokens_.size() >= min && tokens_.size() <= max) return;
+  std::string expected =
+      min == max ? std::to_string(min) : std::to_string(min) + " to " + std::to_string(max);
+  fail(std::string(what) + ": expected " + expected + " fields, found " +
+       std::to_string(tokens_.size()));
+}
+
+double TextReader::real(size_t i, std::string_view what) const {
+  if (i >= tokens_.size()) fail(std::string(what) + " is missing");
+  std::string_view t = tokens_[i];
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+  double value = 0;
+  const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (error == std::errc::result_out_of_range)
+    fail(std::string(what) + " " + quoted(tokens_[i]) + " is out of the range of a double");
+  if (error != std::errc() || end != t.data() + t.size())
+    fail(std::string(what) + " " + quoted(tokens_[i]) + " is not a number");
+  if (!std::isfinite(value)) fail(std::string(what) + " " + quoted(tokens_[i]) + " is not finite");
+  return value;
+}
+
+long long TextReader::integer(size_t i, std::string_view what, long long lo, long long hi) const {
+  if (i >= tokens_.size()) fail(std::string(what) + " is missing");
+  std::string_view t = tokens_[i];
+  if (t.size() > 1 && t[0] == '+' && t[1] != '-') t.remove_prefix(1);
+  long long value = 0;
+  const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (error != std::errc() || end != t.data() + t.size())
+    fail(std::string(what) + " " + quoted(tokens_[i]) + " is not an integer");
+  if (value < lo || value > hi)
+    fail(std::string(what) + " " + std::to_string(value) + " is out of range [" +
+         std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return value;
+}
+
+int TextReader::count(size_t i, std::string_view what) const {
+  return static_cast<int>(integer(i, what, 0, std::numeric_limits<int>::max()));
+}
+
+void TextReader::fail(const std::string& problem) const {
+  throw FormatError(path_, lineNumber_, problem);
+}
+
+std::string quoted(std::string_view token) {
+  constexpr size_t kLongest = 40;
+  std::string out = "'";
+  for (size_t i = 0; i < token.size() && i < kLongest; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  if (token.size() > kLongest) out += "...";
+  return out + "'";
+}
+
+TextWriter& TextWriter::operator<<(std::string_view text) {
+  text_.append(text);
+  return *this;
+}
+
+TextWriter& TextWriter::operator<<(char c) {
+  text_.push_back(c);
+  return *this;
+}
+
+TextWriter& TextWriter::operator<<(int value) {
+  return *this << static_cast<long long>(value);
+}
+
+TextWriter& TextWriter::operator<<(long long value) {
+  char buffer[24];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  text_.append(buffer, result.ptr);
+  return *this;
+}
+
+TextWriter& TextWriter::operator<<(size_t value) {
+  char buffer[24];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  text_.append(buffer, result.ptr);
+  return *this;
+}
+
+TextWriter& TextWriter::operator<<(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  text_.append(buffer, result.ptr);
+  return *this;
+}
+
+void TextWriter::save(const std::string& path) const {
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw FormatError(path, 0, std::string("cannot write: ") + std::strerror(errno));
+    out.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw FormatError(path, 0, "cannot write (disk full?)");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::remove(temporary.c_str());
+    throw FormatError(path, 0, "cannot replace: " + error.message());
+  }
+}
+
+std::string extensionOf(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+std::string withoutExtension(const std::string& path) {
+  const std::filesystem::path p(path);
+  return p.has_extension() ? std::filesystem::path(p).replace_extension().string() : path;
+}
+
+}  // namespace fm
