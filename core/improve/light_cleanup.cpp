@@ -1,0 +1,24 @@
+#include "core/improve/light_cleanup.h"
+
+namespace fm {
+
+ImproveOptions lightCleanupPlan(const LightCleanupOptions& options) {
+  ImproveOptions plan;
+  plan.reportThreshold = options.reportThreshold;
+  FlipOptions flips;
+  flips.criterion = options.flipCriterion;
+  SmoothingOptions smoothing;
+  smoothing.method = SmoothingMethod::Smart;
+  smoothing.iterations = options.sweeps;
+  smoothing.boundary = options.boundary;
+  if (options.flips) plan.stages.push_back(flips);
+  if (options.sweeps > 0) plan.stages.push_back(smoothing);
+  if (options.flips) plan.stages.push_back(flips);
+  return plan;
+}
+
+ImproveReport lightCleanup(TriMesh& mesh, const LightCleanupOptions& options) {
+  return improveMesh(mesh, lightCleanupPlan(options));
+}
+
+}  // namespace fm

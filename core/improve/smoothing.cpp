@@ -1,0 +1,355 @@
+#include "core/improve/smoothing.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "core/geometry/predicates.h"
+#include "core/quality/triangle_quality.h"
+
+namespace fm {
+
+namespace {
+
+// Calls f(neighbour) once for every neighbour of v: the `next` corners cover a closed fan; an
+// open fan (a boundary vertex) adds the one `prev` corner that is nobody's `next`.
+template <class F>
+void forEachNeighbour(std::span<const VertexStars::Corner> star, bool openFan, F&& f) {
+  for (const VertexStars::Corner& c : star) f(c.next);
+  if (!openFan) return;
+  for (const VertexStars::Corner& c : star) {
+    const bool isNext = std::any_of(star.begin(), star.end(),
+                                    [&](const VertexStars::Corner& o) { return o.next == c.prev; });
+    if (!isNext) f(c.prev);
+  }
+}
+
+// Gradient of the signed radius ratio of (p, q, r) with respect to p.
+Vec2 radiusRatioGradient(const Vec2& p, const Vec2& q, const Vec2& r, double rho) {
+  const Vec2 areaGradient = 0.5 * Vec2(q.y() - r.y(), r.x() - q.x());
+  const double area = signedArea(p, q, r);
+  if (area == 0.0) return areaGradient;  // degenerate: any direction that opens it up
+  const Vec2 pq = p - q, pr = p - r;
+  const double lq = pq.norm(), lr = pr.norm(), lqr = (q - r).norm();
+  if (lq == 0.0 || lr == 0.0) return Vec2::Zero();
+  const double perimeter = lq + lr + lqr;
+  const Vec2 logGradient =
+      2.0 * areaGradient / area - pq / (lq * lq) - pr / (lr * lr) - (pq / lq + pr / lr) / perimeter;
+  return rho * logGradient;
+}
+
+// The element of least norm in the convex hull of the gradients: the steepest ascent direction
+// of their minimum (zero when the point is stationary for it). Two dimensions need only the
+// points, the segments and the triangles of the hull.
+Vec2 leastNormInHull(const std::vector<Vec2>& g) {
+  Vec2 best = g[0];
+  for (const Vec2& v : g)
+    if (v.squaredNorm() < best.squaredNorm()) best = v;
+  const size_t m = g.size();
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j) {
+      const Vec2 e = g[j] - g[i];
+      const double ee = e.squaredNorm();
+      if (ee <= 0) continue;
+      const double t = -g[i].dot(e) / ee;
+      if (t <= 0 || t >= 1) continue;
+      const Vec2 c = g[i] + t * e;
+      if (c.squaredNorm() < best.squaredNorm()) best = c;
+    }
+  const Vec2 origin = Vec2::Zero();
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j)
+      for (size_t k = j + 1; k < m; ++k) {
+        const double s0 = cross(g[i], g[j], origin), s1 = cross(g[j], g[k], origin),
+                     s2 = cross(g[k], g[i], origin);
+        if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0)) return Vec2::Zero();
+      }
+  return best;
+}
+
+}  // namespace
+
+std::string_view smoothingMethodName(SmoothingMethod m) {
+  switch (m) {
+    case SmoothingMethod::Laplace:
+      return "laplace";
+    case SmoothingMethod::Smart:
+      return "smart";
+    case SmoothingMethod::Weighted:
+      return "weighted";
+    case SmoothingMethod::Optimize:
+      return "optimize";
+    case SmoothingMethod::Spring:
+      return "spring";
+  }
+  return "unknown";
+}
+
+std::optional<SmoothingMethod> parseSmoothingMethod(std::string_view name) {
+  for (SmoothingMethod m :
+       {SmoothingMethod::Laplace, SmoothingMethod::Smart, SmoothingMethod::Weighted,
+        SmoothingMethod::Optimize, SmoothingMethod::Spring})
+    if (smoothingMethodName(m) == name) return m;
+  return std::nullopt;
+}
+
+namespace {
+
+TriMesh& withAdjacency(TriMesh& mesh) {
+  if (!mesh.hasAdjacency()) mesh.buildAdjacency();
+  return mesh;
+}
+
+}  // namespace
+
+Smoothing::Smoothing(TriMesh& mesh, const SmoothingOptions& options)
+    : mesh_(withAdjacency(mesh)),
+      options_(options),
+      stars_(mesh_),
+      mobility_(mesh_, options.boundary) {
+  for (int v = 0; v < mesh_.numPoints(); ++v)
+    if (mobility_.movable(v)) order_.push_back(v);
+  done_ = order_.empty() || options_.iterations <= 0;
+
+  if (options_.method == SmoothingMethod::Weighted) {
+    vertexArea_.assign(static_cast<size_t>(mesh_.numPoints()), 0.0);
+    for (const Triangle& t : mesh_.triangles) {
+      const double a =
+          std::abs(signedArea(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2])));
+      for (int v : t) vertexArea_[static_cast<size_t>(v)] += a;
+    }
+  }
+  if (options_.method == SmoothingMethod::Spring) {
+    velocity_.assign(static_cast<size_t>(mesh_.numPoints()), Vec2::Zero());
+    targetSize_.assign(static_cast<size_t>(mesh_.numPoints()), options_.spring.restLength);
+    for (int v = 0; v < mesh_.numPoints(); ++v) {
+      double& h = targetSize_[static_cast<size_t>(v)];
+      if (options_.spring.targetSize) {
+        h = options_.spring.targetSize(mesh_.point(v));
+      } else if (h <= 0) {
+        double sum = 0;
+        int count = 0;
+        forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free,
+                         [&](int w) {
+                           sum += (mesh_.point(w) - mesh_.point(v)).norm();
+                           ++count;
+                         });
+        h = count > 0 ? sum / count : 0.0;
+      }
+    }
+  }
+}
+
+double Smoothing::progress() const {
+  if (done_) return 1.0;
+  const double withinSweep = static_cast<double>(cursor_) / static_cast<double>(order_.size());
+  return (sweep_ + withinSweep) / options_.iterations;
+}
+
+double Smoothing::worstQuality(int v, const Vec2& at) const {
+  double worst = std::numeric_limits<double>::infinity();
+  for (const VertexStars::Corner& c : stars_.star(v))
+    worst = std::min(worst, radiusRatio(at, mesh_.point(c.next), mesh_.point(c.prev)));
+  return worst;
+}
+
+bool Smoothing::keepsOrientation(int v, const Vec2& at) const {
+  const Vec2& from = mesh_.point(v);
+  for (const VertexStars::Corner& c : stars_.star(v)) {
+    const Vec2& q = mesh_.point(c.next);
+    const Vec2& r = mesh_.point(c.prev);
+    if (orient2d(at, q, r) <= 0 && orient2d(from, q, r) > 0) return false;
+  }
+  return true;
+}
+
+Vec2 Smoothing::laplaceTarget(int v) const {
+  Vec2 sum = Vec2::Zero();
+  int count = 0;
+  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
+    sum += mesh_.point(w);
+    ++count;
+  });
+  return sum / count;
+}
+
+Vec2 Smoothing::weightedTarget(int v) const {
+  Vec2 sum = Vec2::Zero();
+  double weights = 0.0;
+  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
+    const double weight = vertexArea_[static_cast<size_t>(w)];
+    sum += weight * mesh_.point(w);
+    weights += weight;
+  });
+  return weights > 0 ? Vec2(sum / weights) : laplaceTarget(v);
+}
+
+Vec2 Smoothing::springTarget(int v) {
+  const Vec2& x = mesh_.point(v);
+  const double hv = targetSize_[static_cast<size_t>(v)];
+  Vec2 force = Vec2::Zero();
+  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
+    const Vec2 d = mesh_.point(w) - x;
+    const double length = d.norm();
+    if (length <= 0) return;
+    const double rest = 0.5 * (hv + targetSize_[static_cast<size_t>(w)]);
+    force += (length - rest) / length * d;  // unit stiffness: tension pulls, compression pushes
+  });
+  Vec2& velocity = velocity_[static_cast<size_t>(v)];
+  if (mobility_.kind(v) == VertexMobility::Kind::Sliding) force = mobility_.alongLine(v, force);
+  velocity = (1.0 - options_.spring.damping) * velocity + options_.spring.timeStep * force;
+  return x + options_.spring.timeStep * velocity;
+}
+
+Vec2 Smoothing::optimizedPosition(int v) const {
+  const auto star = stars_.star(v);
+  const bool sliding = mobility_.kind(v) == VertexMobility::Kind::Sliding;
+  auto place = [&](const Vec2& p) {
+    return sliding ? mobility_.projectOntoLine(v, p, mesh_.points) : p;
+  };
+  Vec2 x = mesh_.point(v);
+  double f = worstQuality(v, x);
+  // The Laplace point is a cheap first guess that often lands near the optimum.
+  const Vec2 guess = place(laplaceTarget(v));
+  if (const double fg = worstQuality(v, guess); fg > f) {
+    x = guess;
+    f = fg;
+  }
+  double shortestEdge = std::numeric_limits<double>::infinity();
+  for (const VertexStars::Corner& c : star)
+    shortestEdge = std::min(shortestEdge, (mesh_.point(c.next) - x).norm());
+
+  std::vector<double>& rho = scratchRho_;
+  std::vector<Vec2>& gradient = scratchGradient_;
+  std::vector<Vec2>& active = scratchActive_;
+  for (int step = 0; step < options_.ascentSteps; ++step) {
+    rho.clear();
+    gradient.clear();
+    active.clear();
+    for (const VertexStars::Corner& c : star) {
+      const Vec2& q = mesh_.point(c.next);
+      const Vec2& r = mesh_.point(c.prev);
+      const double value = radiusRatio(x, q, r);
+      Vec2 g = radiusRatioGradient(x, q, r, value);
+      if (sliding) g = mobility_.alongLine(v, g);
+      rho.push_back(value);
+      gradient.push_back(g);
+    }
+    const double activeBand = 1e-3 * std::abs(f) + 1e-9;
+    for (size_t i = 0; i < rho.size(); ++i)
+      if (rho[i] <= f + activeBand) active.push_back(gradient[i]);
+    const Vec2 d = leastNormInHull(active);
+    const double dd = d.squaredNorm();
+    if (!(dd > 0)) break;
+    // First guess of the step: where the linear model of another triangle meets the active ones.
+    double alpha = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < rho.size(); ++i) {
+      if (rho[i] <= f + activeBand) continue;
+      const double closing = dd - gradient[i].dot(d);
+      if (closing > 0) alpha = std::min(alpha, (rho[i] - f) / closing);
+    }
+    alpha = std::min(alpha, 0.25 * shortestEdge / std::sqrt(dd));
+    bool improved = false;
+    for (int halving = 0; halving < 16 && !improved; ++halving, alpha *= 0.5) {
+      const Vec2 trial = place(x + alpha * d);
+      const double ft = worstQuality(v, trial);
+      if (ft > f) {
+        x = trial;
+        f = ft;
+        improved = true;
+      }
+    }
+    if (!improved) break;
+  }
+  return x;
+}
+
+void Smoothing::moveVertex(int v, const Vec2& to) {
+  Vec2& x = mesh_.points[static_cast<size_t>(v)];
+  if (!vertexArea_.empty()) {
+    for (const VertexStars::Corner& c : stars_.star(v)) {
+      const Vec2& q = mesh_.point(c.next);
+      const Vec2& r = mesh_.point(c.prev);
+      const double change = std::abs(signedArea(to, q, r)) - std::abs(signedArea(x, q, r));
+      vertexArea_[static_cast<size_t>(v)] += change;
+      vertexArea_[static_cast<size_t>(c.next)] += change;
+      vertexArea_[static_cast<size_t>(c.prev)] += change;
+    }
+  }
+  x = to;
+}
+
+StepEvent Smoothing::step() {
+  const int v = order_[cursor_];
+  const Vec2 from = mesh_.point(v);
+  const bool sliding = mobility_.kind(v) == VertexMobility::Kind::Sliding;
+  auto place = [&](const Vec2& p) {
+    return sliding ? mobility_.projectOntoLine(v, p, mesh_.points) : p;
+  };
+
+  Vec2 to = from;
+  bool accepted = false;
+  switch (options_.method) {
+    case SmoothingMethod::Laplace:
+      to = place(laplaceTarget(v));
+      accepted = true;
+      break;
+    case SmoothingMethod::Smart: {
+      const Vec2 target = place(laplaceTarget(v));
+      const double before = worstQuality(v, from);
+      for (double fraction : {1.0, 0.5, 0.25}) {
+        const Vec2 trial = from + fraction * (target - from);
+        if (worstQuality(v, trial) >= before && keepsOrientation(v, trial)) {
+          to = trial;
+          accepted = true;
+          break;
+        }
+      }
+      break;
+    }
+    case SmoothingMethod::Weighted:
+      to = place(weightedTarget(v));
+      accepted = keepsOrientation(v, to);
+      break;
+    case SmoothingMethod::Optimize:
+      to = optimizedPosition(v);
+      accepted = keepsOrientation(v, to);
+      break;
+    case SmoothingMethod::Spring:
+      to = place(springTarget(v));
+      accepted = keepsOrientation(v, to);
+      if (!accepted) velocity_[static_cast<size_t>(v)] = Vec2::Zero();
+      break;
+  }
+
+  VertexMove move{v, from, from, false};
+  if (accepted && to != from) {
+    double meanSquaredEdge = 0;
+    const auto star = stars_.star(v);
+    for (const VertexStars::Corner& c : star)
+      meanSquaredEdge += (mesh_.point(c.next) - from).squaredNorm();
+    meanSquaredEdge /= static_cast<double>(star.size());
+    if (meanSquaredEdge > 0)
+      sweepMaxMove_ = std::max(sweepMaxMove_, (to - from).squaredNorm() / meanSquaredEdge);
+    moveVertex(v, to);
+    move.to = to;
+    move.accepted = true;
+    ++counts_.moves;
+  } else if (!accepted) {
+    ++counts_.rejectedMoves;
+  }
+
+  if (++cursor_ == order_.size()) finishSweep();
+  return move;
+}
+
+void Smoothing::finishSweep() {
+  cursor_ = 0;
+  ++sweep_;
+  ++counts_.sweeps;
+  if (sweep_ >= options_.iterations || std::sqrt(sweepMaxMove_) <= options_.tolerance) done_ = true;
+  sweepMaxMove_ = 0.0;
+}
+
+}  // namespace fm

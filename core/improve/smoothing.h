@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/improve/improve_operation.h"
+#include "core/improve/improve_report.h"
+#include "core/improve/vertex_mobility.h"
+#include "core/improve/vertex_stars.h"
+
+namespace fm {
+
+enum class SmoothingMethod {
+  Laplace,   // to the mean of the neighbours, unconditionally: it can invert triangles
+  Smart,     // Laplace, kept only if the worst incident radius ratio does not drop and nothing
+             // inverts (halved twice before giving up)
+  Weighted,  // to the mean of the neighbours weighted by the area of the triangles around each
+             // (seed 001, 4.5); a move that would invert a triangle is refused
+  Optimize,  // maximise the worst incident radius ratio by a local non-smooth ascent
+  Spring,    // massive nodes on springy edges whose rest length is the target size, damped;
+             // a move that would invert a triangle is refused
+};
+std::string_view smoothingMethodName(SmoothingMethod m);  // "laplace", "smart", ...
+std::optional<SmoothingMethod> parseSmoothingMethod(std::string_view name);
+
+struct SpringOptions {
+  // Rest length of the springs: a per-position target size when set, otherwise restLength when
+  // > 0, otherwise each vertex's mean edge length at the start (an edge's rest length is the
+  // mean of its two ends').
+  std::function<double(const Vec2&)> targetSize;
+  double restLength = 0.0;
+  double timeStep = 0.5;  // in units where mass and stiffness are 1
+  double damping = 0.3;   // fraction of the velocity lost per step
+};
+
+struct SmoothingOptions {
+  SmoothingMethod method = SmoothingMethod::Smart;
+  int iterations = 3;  // sweeps over the movable vertices
+  BoundaryMode boundary = BoundaryMode::Fixed;
+  // Stop after a sweep in which no vertex moved more than this fraction of its mean edge length.
+  double tolerance = 1e-4;
+  int ascentSteps = 12;  // Optimize: ascent steps per vertex and sweep
+  SpringOptions spring;
+};
+
+// Moves one vertex per step, sweeping the movable vertices in index order. The connectivity does
+// not change, so the vertex stars are built once at construction.
+class Smoothing : public ImproveOperation {
+ public:
+  Smoothing(TriMesh& mesh, const SmoothingOptions& options = {});
+
+  StepEvent step() override;  // a VertexMove
+  bool done() const override { return done_; }
+  double progress() const override;
+  const TriMesh& mesh() const override { return mesh_; }
+
+  const ImproveCounts& counts() const override { return counts_; }
+  const SmoothingOptions& options() const { return options_; }
+
+ private:
+  Vec2 laplaceTarget(int v) const;
+  Vec2 weightedTarget(int v) const;
+  Vec2 springTarget(int v);
+  Vec2 optimizedPosition(int v) const;
+  double worstQuality(int v, const Vec2& at) const;
+  bool keepsOrientation(int v, const Vec2& at) const;
+  void moveVertex(int v, const Vec2& to);
+  void finishSweep();
+
+  TriMesh& mesh_;
+  SmoothingOptions options_;
+  VertexStars stars_;
+  VertexMobility mobility_;
+  std::vector<int> order_;  // the movable vertices
+  size_t cursor_ = 0;
+  int sweep_ = 0;
+  double sweepMaxMove_ = 0.0;  // largest move of this sweep relative to the local edge length
+  bool done_ = false;
+  ImproveCounts counts_;
+  std::vector<double> vertexArea_;  // Weighted: area of the triangles around each vertex
+  std::vector<Vec2> velocity_;      // Spring
+  std::vector<double> targetSize_;  // Spring: per vertex
+  // Optimize: reused by every step, so a batch run does not allocate per vertex.
+  mutable std::vector<double> scratchRho_;
+  mutable std::vector<Vec2> scratchGradient_, scratchActive_;
+};
+
+}  // namespace fm

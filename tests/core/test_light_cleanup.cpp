@@ -1,0 +1,70 @@
+#include <QtTest>
+
+#include "core/improve/light_cleanup.h"
+#include "support/test_meshes.h"
+
+using namespace fm;
+
+class TestLightCleanup : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void improvesAPerturbedMesh() {
+    TriMesh mesh = test::squareWithHole(24);
+    test::jitterInterior(mesh, 0.45, 17);
+    const std::vector<bool> interior = test::interiorVertices(mesh);
+    const TriMesh original = mesh;
+
+    const ImproveReport report = lightCleanup(mesh);
+    QCOMPARE(report.before.triangles, original.numTriangles());
+    QCOMPARE(report.after.triangles, original.numTriangles());
+    QVERIFY(report.after.minRadiusRatio > report.before.minRadiusRatio);
+    QVERIFY(report.after.meanRadiusRatio > report.before.meanRadiusRatio + 0.02);
+    QVERIFY(report.after.belowThreshold < report.before.belowThreshold);
+    QVERIFY(report.counts.flips > 0);
+    QVERIFY(report.counts.moves > 0);
+    QCOMPARE(report.counts.sweeps, std::int64_t(LightCleanupOptions{}.sweeps));
+    QCOMPARE(report.after.inverted, 0);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    for (int v = 0; v < mesh.numPoints(); ++v)
+      if (!interior[static_cast<size_t>(v)]) QCOMPARE(mesh.point(v), original.point(v));
+  }
+
+  void planFollowsTheOptions() {
+    LightCleanupOptions options;
+    QCOMPARE(lightCleanupPlan(options).stages.size(), size_t(3));
+    options.flips = false;
+    QCOMPARE(lightCleanupPlan(options).stages.size(), size_t(1));
+    options.sweeps = 0;
+    QVERIFY(lightCleanupPlan(options).stages.empty());
+
+    TriMesh mesh = test::structuredRectangle(6, 6);
+    test::jitterInterior(mesh, 0.4, 3);
+    const auto points = mesh.points;
+    const ImproveReport report = lightCleanup(mesh, options);
+    QVERIFY(mesh.points == points);
+    QCOMPARE(report.steps, std::int64_t(0));
+  }
+
+  void stepsThroughTheStagesInOrder() {
+    TriMesh mesh = test::structuredRectangle(10, 10);
+    test::jitterInterior(mesh, 0.45, 5);
+    Improvement improvement(mesh, lightCleanupPlan());
+    bool sawMoveAfterFlip = false, sawFlip = false;
+    int lastStage = 0;
+    while (!improvement.done()) {
+      QVERIFY(improvement.stageIndex() >= lastStage);
+      lastStage = improvement.stageIndex();
+      const StepEvent event = improvement.step();
+      if (std::holds_alternative<EdgeFlip>(event)) sawFlip = true;
+      if (std::holds_alternative<VertexMove>(event) && sawFlip) sawMoveAfterFlip = true;
+    }
+    QVERIFY(sawMoveAfterFlip);
+    QCOMPARE(improvement.progress(), 1.0);
+    QCOMPARE(improvement.stageIndex(), 3);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestLightCleanup)
+#include "test_light_cleanup.moc"

@@ -1,0 +1,297 @@
+#include <QtTest>
+
+#include "core/geometry/predicates.h"
+#include "core/improve/improve_report.h"
+#include "core/improve/smoothing.h"
+#include "support/test_meshes.h"
+
+using namespace fm;
+
+Q_DECLARE_METATYPE(fm::TriMesh)
+Q_DECLARE_METATYPE(fm::SmoothingMethod)
+
+namespace {
+
+TriMesh jittered(TriMesh mesh, std::uint32_t seed) {
+  test::jitterInterior(mesh, 0.45, seed);
+  return mesh;
+}
+
+TriMesh constrainedRectangle() {
+  TriMesh mesh = test::structuredRectangle(12, 12);
+  test::constrainMiddleRow(mesh, 12, 12);
+  return mesh;
+}
+
+// The positions of the vertices that are not interior (they must not move with fixed boundary).
+std::vector<Vec2> boundaryPositions(const TriMesh& mesh) {
+  const std::vector<bool> interior = test::interiorVertices(mesh);
+  std::vector<Vec2> out;
+  for (int v = 0; v < mesh.numPoints(); ++v)
+    if (!interior[static_cast<size_t>(v)]) out.push_back(mesh.point(v));
+  return out;
+}
+
+}  // namespace
+
+class TestSmoothing : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void guardedMethodsNeverLowerTheMinimum_data() {
+    QTest::addColumn<TriMesh>("mesh");
+    QTest::addColumn<SmoothingMethod>("method");
+    for (SmoothingMethod method : {SmoothingMethod::Smart, SmoothingMethod::Optimize}) {
+      const std::string name(smoothingMethodName(method));
+      auto row = [&](const char* what, TriMesh mesh) {
+        QTest::newRow((name + " " + what).c_str()) << std::move(mesh) << method;
+      };
+      row("structured", jittered(test::structuredRectangle(16, 16), 1));
+      row("thin structured", jittered(test::structuredRectangle(30, 7, 3.0, 0.5), 2));
+      row("equilateral", jittered(test::equilateralStrip(20, 12, 0.1), 3));
+      row("square with hole", jittered(test::squareWithHole(20), 4));
+      row("interior constraint", jittered(constrainedRectangle(), 5));
+    }
+  }
+  void guardedMethodsNeverLowerTheMinimum() {
+    QFETCH(TriMesh, mesh);
+    QFETCH(SmoothingMethod, method);
+    const QualitySnapshot before = measureQuality(mesh);
+    const std::vector<Vec2> fixedBefore = boundaryPositions(mesh);
+    QCOMPARE(before.inverted, 0);
+
+    SmoothingOptions options;
+    options.method = method;
+    options.iterations = 5;
+    Smoothing smoothing(mesh, options);
+    double worst = before.minRadiusRatio;
+    while (!smoothing.done()) {
+      smoothing.step();
+      // The guard holds after every single move, not only at the end.
+      const double now = measureQuality(mesh).minRadiusRatio;
+      QVERIFY2(now >= worst, qPrintable(QString("min rho fell from %1 to %2").arg(worst).arg(now)));
+      worst = now;
+    }
+    const QualitySnapshot after = measureQuality(mesh);
+    QVERIFY(after.minRadiusRatio >= before.minRadiusRatio);
+    QVERIFY2(after.meanRadiusRatio > before.meanRadiusRatio + 0.01,
+             qPrintable(
+                 QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
+    QCOMPARE(after.inverted, 0);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    QVERIFY(boundaryPositions(mesh) == fixedBefore);
+    QVERIFY(smoothing.counts().moves > 0);
+    QCOMPARE(smoothing.progress(), 1.0);
+  }
+
+  void optimizeRaisesTheMinimum() {
+    // The ascent works on the worst triangle itself, so it lifts the minimum where Laplace moves
+    // would be refused.
+    TriMesh mesh = jittered(test::structuredRectangle(16, 16), 7);
+    const QualitySnapshot before = measureQuality(mesh);
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Optimize;
+    options.iterations = 5;
+    Smoothing smoothing(mesh, options);
+    runToEnd(smoothing);
+    QVERIFY2(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio + 0.05,
+             qPrintable(QString::number(measureQuality(mesh).minRadiusRatio)));
+  }
+
+  void plainLaplaceInvertsWhereSmartRefuses() {
+    TriMesh laplaceMesh = test::invertingStar();
+    QCOMPARE(measureQuality(laplaceMesh).inverted, 0);
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Laplace;
+    options.iterations = 1;
+    Smoothing laplace(laplaceMesh, options);
+    const StepEvent event = laplace.step();
+    QVERIFY(laplace.done());
+    const VertexMove& move = std::get<VertexMove>(event);
+    QCOMPARE(move.vertex, 0);
+    QVERIFY(move.accepted);
+    QCOMPARE(move.to, Vec2(0.0, (0 + 1 + 0 - 3 - 0.1 - 3) / 6.0));
+    QCOMPARE(measureQuality(laplaceMesh).inverted, 2);
+
+    TriMesh smartMesh = test::invertingStar();
+    options.method = SmoothingMethod::Smart;
+    Smoothing smart(smartMesh, options);
+    const VertexMove refused = std::get<VertexMove>(smart.step());
+    QVERIFY(!refused.accepted);
+    QCOMPARE(refused.to, refused.from);
+    QCOMPARE(smartMesh.point(0), Vec2(0, 0));
+    QCOMPARE(smart.counts().rejectedMoves, std::int64_t(1));
+    QCOMPARE(measureQuality(smartMesh).inverted, 0);
+  }
+
+  void unguardedAndSpringMethodsKeepValidity_data() {
+    QTest::addColumn<TriMesh>("mesh");
+    QTest::addColumn<SmoothingMethod>("method");
+    for (SmoothingMethod method :
+         {SmoothingMethod::Laplace, SmoothingMethod::Weighted, SmoothingMethod::Spring}) {
+      const std::string name(smoothingMethodName(method));
+      QTest::newRow((name + " structured").c_str())
+          << jittered(test::structuredRectangle(16, 16), 11) << method;
+      QTest::newRow((name + " hole").c_str()) << jittered(test::squareWithHole(20), 12) << method;
+    }
+  }
+  void unguardedAndSpringMethodsKeepValidity() {
+    // On these convex-starred meshes even plain Laplace stays valid; all three must raise the
+    // mean quality and keep the boundary where it was.
+    QFETCH(TriMesh, mesh);
+    QFETCH(SmoothingMethod, method);
+    const QualitySnapshot before = measureQuality(mesh);
+    const std::vector<Vec2> fixedBefore = boundaryPositions(mesh);
+    SmoothingOptions options;
+    options.method = method;
+    options.iterations = 10;
+    Smoothing smoothing(mesh, options);
+    const RunOutcome outcome = runToEnd(smoothing);
+    QVERIFY(outcome.ok());
+    const QualitySnapshot after = measureQuality(mesh);
+    QCOMPARE(after.inverted, 0);
+    QVERIFY2(after.meanRadiusRatio > before.meanRadiusRatio,
+             qPrintable(
+                 QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    QVERIFY(boundaryPositions(mesh) == fixedBefore);
+  }
+
+  void weightedAndSpringRefuseInversions() {
+    for (SmoothingMethod method : {SmoothingMethod::Weighted, SmoothingMethod::Spring}) {
+      TriMesh mesh = test::invertingStar();
+      SmoothingOptions options;
+      options.method = method;
+      options.iterations = 20;
+      Smoothing smoothing(mesh, options);
+      runToEnd(smoothing);
+      QCOMPARE(measureQuality(mesh).inverted, 0);
+    }
+  }
+
+  void springEvensOutEdgeLengths() {
+    // A uniform rest length pulls the jittered grid's edge lengths together.
+    TriMesh mesh = jittered(test::structuredRectangle(16, 16), 21);
+    auto lengthSpread = [](const TriMesh& m) {
+      double sum = 0, sumSquares = 0;
+      int count = 0;
+      for (const Triangle& t : m.triangles)
+        for (int i = 0; i < 3; ++i) {
+          const double l = (m.point(t[i]) - m.point(t[(i + 1) % 3])).norm();
+          sum += l;
+          sumSquares += l * l;
+          ++count;
+        }
+      const double mean = sum / count;
+      return std::sqrt(sumSquares / count - mean * mean) / mean;
+    };
+    const double before = lengthSpread(mesh);
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Spring;
+    options.iterations = 30;
+    options.spring.restLength = 1.0 / 16;
+    Smoothing smoothing(mesh, options);
+    runToEnd(smoothing);
+    QVERIFY2(lengthSpread(mesh) < 0.9 * before,
+             qPrintable(QString("%1 -> %2").arg(before).arg(lengthSpread(mesh))));
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+  }
+
+  void slidingVerticesStayOnTheirSegments() {
+    // Bunch the bottom and middle-row vertices to the left; sliding spreads them along their
+    // lines, which are axis-parallel, so the coordinates across them stay exactly the same.
+    const int n = 12;
+    TriMesh mesh = test::structuredRectangle(n, n);
+    test::constrainMiddleRow(mesh, n, n);
+    for (int row : {0, n / 2})
+      for (int i = 1; i < n; ++i)
+        mesh.points[static_cast<size_t>(row * (n + 1) + i)].x() =
+            std::pow(static_cast<double>(i) / n, 2.0);
+    QCOMPARE(measureQuality(mesh).inverted, 0);
+    const Vec2 corner = mesh.point(n);  // (1, 0), where two markers... two directions meet
+
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Smart;
+    options.boundary = BoundaryMode::Slide;
+    options.iterations = 30;
+    Smoothing smoothing(mesh, options);
+    const QualitySnapshot before = measureQuality(mesh);
+    runToEnd(smoothing);
+    QCOMPARE(mesh.point(n), corner);
+    QCOMPARE(mesh.point(0), Vec2(0, 0));
+    for (int row : {0, n / 2}) {
+      double previous = -1;
+      for (int i = 0; i <= n; ++i) {
+        const Vec2& p = mesh.point(row * (n + 1) + i);
+        QCOMPARE(p.y(), static_cast<double>(row) / n);
+        QVERIFY(p.x() > previous);
+        previous = p.x();
+      }
+    }
+    // The first bottom edge was 1/144 long; sliding must have lengthened it a lot.
+    QVERIFY(mesh.point(1).x() > 3.0 / 144);
+    QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+  }
+
+  void slidingKeepsCornersAndMarkerChangesFixed() {
+    // Two markers along the bottom: the vertex where they meet stays, though it is straight.
+    const int n = 8;
+    TriMesh mesh = test::structuredRectangle(n, n);
+    for (Segment& s : mesh.segments)
+      if (mesh.point(s.a).y() == 0 && mesh.point(s.b).y() == 0 &&
+          std::max(mesh.point(s.a).x(), mesh.point(s.b).x()) <= 0.5)
+        s.marker = 7;
+    mesh.buildAdjacency();
+    VertexMobility mobility(mesh, BoundaryMode::Slide);
+    QCOMPARE(mobility.kind(n / 2), VertexMobility::Kind::Fixed);  // (0.5, 0): markers 7 and 1
+    QCOMPARE(mobility.kind(1), VertexMobility::Kind::Sliding);
+    QCOMPARE(mobility.kind(0), VertexMobility::Kind::Fixed);  // a corner
+    QCOMPARE(mobility.kind(n + 2), VertexMobility::Kind::Free);
+    VertexMobility fixedMobility(mesh, BoundaryMode::Fixed);
+    QCOMPARE(fixedMobility.kind(1), VertexMobility::Kind::Fixed);
+  }
+
+  void stepsReportTheirMoves() {
+    TriMesh mesh = jittered(test::structuredRectangle(8, 8), 31);
+    SmoothingOptions options;
+    options.iterations = 2;
+    options.tolerance = 0;
+    Smoothing smoothing(mesh, options);
+    const int interior = 7 * 7;
+    int steps = 0;
+    double lastProgress = 0;
+    while (!smoothing.done()) {
+      const VertexMove move = std::get<VertexMove>(smoothing.step());
+      QCOMPARE(mesh.point(move.vertex), move.accepted ? move.to : move.from);
+      QVERIFY(smoothing.progress() >= lastProgress);
+      lastProgress = smoothing.progress();
+      ++steps;
+    }
+    QCOMPARE(steps, 2 * interior);
+    QCOMPARE(smoothing.counts().sweeps, std::int64_t(2));
+    QCOMPARE(smoothing.counts().moves + smoothing.counts().rejectedMoves, std::int64_t(steps));
+  }
+
+  void stopsWhenConverged() {
+    // An exactly regular grid interior is already at its neighbours' centroids.
+    TriMesh mesh = test::equilateralStrip(10, 10);
+    SmoothingOptions options;
+    options.iterations = 50;
+    Smoothing smoothing(mesh, options);
+    runToEnd(smoothing);
+    QVERIFY(smoothing.counts().sweeps < 50);
+  }
+
+  void methodNamesRoundTrip() {
+    for (SmoothingMethod m :
+         {SmoothingMethod::Laplace, SmoothingMethod::Smart, SmoothingMethod::Weighted,
+          SmoothingMethod::Optimize, SmoothingMethod::Spring})
+      QCOMPARE(parseSmoothingMethod(smoothingMethodName(m)), std::optional(m));
+    QCOMPARE(parseSmoothingMethod("jacobi"), std::optional<SmoothingMethod>());
+    QCOMPARE(parseBoundaryMode("slide"), std::optional(BoundaryMode::Slide));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestSmoothing)
+#include "test_smoothing.moc"
