@@ -35,6 +35,9 @@ struct Domain {
   std::vector<Segment> segments;
   std::vector<Vec2> holes;
   std::vector<Region> regions;
+  // The numbering of the file the domain came from (Triangle files count from 0 or 1): ids shown
+  // to a user are id + idBase, so messages match the file.
+  int idBase = 0;
 
   int addVertex(const Vec2& p, double targetSize = 0.0, int marker = 0) {
     vertices.push_back({p, targetSize, marker});

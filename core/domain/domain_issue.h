@@ -23,6 +23,7 @@ struct DomainIssue {
     InvalidTargetSize,    // a negative, NaN or infinite per-vertex target size
     EmptyDomain,          // nothing to mesh
     IsolatedVertex,       // a vertex on no segment (a warning: it is ignored or embedded)
+    RegionOutsideDomain,  // a region point in no meshed face (a warning: it has no effect)
   };
   enum class Severity { Error, Warning };
 
@@ -30,14 +31,24 @@ struct DomainIssue {
   Severity severity = Severity::Error;
   std::vector<int> segments;  // segment ids involved
   std::vector<int> vertices;  // vertex ids involved
+  std::vector<int> holes;     // hole point ids involved
+  std::vector<int> regions;   // region point ids involved
   Vec2 point{0, 0};           // where (an intersection point, a vertex position, ...)
   std::string detail;         // extra words, may be empty
 
   // One line naming the problem, its ids and its point, e.g.
-  // "segments 3 and 7 cross at (0.5, 0.25)".
-  std::string message() const;
+  // "segments 3 and 7 cross at (0.5, 0.25)"; the detail, if any, follows after "; ". Ids are
+  // shown plus idBase (pass Domain::idBase so they match the file the domain came from).
+  std::string message(int idBase = 0) const;
+  bool isError() const { return severity == Severity::Error; }
 };
 
+// A stable lower-case name for machine-readable output, e.g. "crossing_segments".
 const char* issueKindName(DomainIssue::Kind kind);
+const char* severityName(DomainIssue::Severity severity);  // "error" or "warning"
+
+// Shortest text that reads back as the same double ("0.1", "1e-300", "nan").
+std::string formatNumber(double value);
+std::string formatPoint(const Vec2& p);  // "(0.5, 0.25)"
 
 }  // namespace fm
