@@ -17,8 +17,10 @@ void Improvement::startNextStage() {
     const ImproveStage& stage = options_.stages[started_++];
     if (const auto* smoothing = std::get_if<SmoothingOptions>(&stage))
       current_ = std::make_unique<Smoothing>(mesh_, *smoothing);
+    else if (const auto* flips = std::get_if<FlipOptions>(&stage))
+      current_ = std::make_unique<EdgeFlipping>(mesh_, *flips);
     else
-      current_ = std::make_unique<EdgeFlipping>(mesh_, std::get<FlipOptions>(stage));
+      current_ = std::make_unique<MeshCleanup>(mesh_, std::get<CleanupOptions>(stage));
     if (!current_->done()) return;
     finished_ += current_->counts();
     current_.reset();

@@ -6,12 +6,13 @@
 
 #include "core/improve/edge_flipping.h"
 #include "core/improve/improve_operation.h"
+#include "core/improve/mesh_cleanup.h"
 #include "core/improve/smoothing.h"
 
 namespace fm {
 
-// One stage of an improvement run: a smoothing or a flip pass.
-using ImproveStage = std::variant<SmoothingOptions, FlipOptions>;
+// One stage of an improvement run: a smoothing, a flip pass or the local cleanup.
+using ImproveStage = std::variant<SmoothingOptions, FlipOptions, CleanupOptions>;
 
 struct ImproveOptions {
   std::vector<ImproveStage> stages;  // run in order

@@ -90,6 +90,23 @@ struct InsertionStep {
   std::vector<int> trianglesAdded;
 };
 
+// One local change of the mesh cleanup. Ids stay dense: the last vertex takes the removed
+// vertex's id, and the last triangles take the removed triangles' ids.
+struct LocalEdit {
+  enum class Kind {
+    EdgeCollapse,   // removedVertex merged into keptVertex, which now sits at `position`
+    VertexRemoval,  // a valence-3 vertex removed, its three triangles replaced by one
+  };
+  Kind kind = Kind::EdgeCollapse;
+  int removedVertex = -1;  // its id before the edit
+  int keptVertex = -1;     // EdgeCollapse only (its id after the edit)
+  Vec2 position{0, 0};
+  std::array<int, 2> removedTriangles{-1, -1};  // ids before the edit
+  // Renumbering: (old id, new id) of each triangle moved into a freed slot, -1 when none.
+  std::array<std::pair<int, int>, 2> movedTriangles{{{-1, -1}, {-1, -1}}};
+  int movedVertex = -1;  // old id of the vertex that now has removedVertex's id, -1 when none
+};
+
 // The operation cannot go on; step() will not be called again. Carries where it happened.
 struct OperationError {
   std::string message;
@@ -98,6 +115,6 @@ struct OperationError {
 };
 
 using StepEvent = std::variant<std::monostate, FrontStep, PartitionEvent, VertexMove, EdgeFlip,
-                               InsertionStep, OperationError>;
+                               InsertionStep, OperationError, LocalEdit>;
 
 }  // namespace fm

@@ -159,6 +159,20 @@ inline void jitterInterior(TriMesh& mesh, double amount, std::uint32_t seed) {
   }
 }
 
+// Moves vertex v to `to` unless that would leave one of its triangles not strictly
+// counter-clockwise; returns whether it moved.
+inline bool moveIfValid(TriMesh& mesh, int v, const Vec2& to) {
+  const Vec2 from = mesh.point(v);
+  mesh.points[static_cast<size_t>(v)] = to;
+  for (const Triangle& t : mesh.triangles)
+    if ((t[0] == v || t[1] == v || t[2] == v) &&
+        orient2d(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2])) <= 0) {
+      mesh.points[static_cast<size_t>(v)] = from;
+      return false;
+    }
+  return true;
+}
+
 // One interior vertex whose neighbours' centroid lies outside its star polygon: plain Laplacian
 // smoothing inverts two of its triangles. Vertex 0 is the interior one; the ring is boundary.
 inline TriMesh invertingStar() {

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/improve/edge_flipping.h"
+#include "core/improve/improve_operation.h"
+
+namespace fm {
+
+struct CleanupOptions {
+  bool collapseTinyEdges = true;
+  // An edge is tiny when it is shorter than this fraction of the mean length of the edges
+  // around the vertex it would remove.
+  double tinyEdgeRatio = 0.25;
+  bool removeValence3 = true;
+  bool balanceValence = true;
+};
+
+// Local topological corrections (seed 000, slide 12), one per step, in three phases:
+// 1. collapse tiny edges: a free vertex merges into its neighbour across its shortest edge
+//    (into the midpoint when both are free), only if the link condition holds, nothing inverts
+//    and the worst radius ratio around the edge does not drop;
+// 2. remove free vertices of valence 3, replacing their three triangles by one;
+// 3. balance valences by flips (EdgeFlipping with FlipCriterion::Valence).
+// Phases 1 and 2 repeat their sweep over the vertices until one makes no change. Only free
+// vertices (on no segment, constrained edge or boundary edge) are ever removed, so segments and
+// constrained edges stay as they are. Ids stay dense (see LocalEdit).
+class MeshCleanup : public ImproveOperation {
+ public:
+  MeshCleanup(TriMesh& mesh, const CleanupOptions& options = {});
+
+  StepEvent step() override;  // a LocalEdit or an EdgeFlip; nothing when a phase ends
+  bool done() const override { return phase_ == Phase::Done; }
+  double progress() const override;
+  const TriMesh& mesh() const override { return mesh_; }
+  const ImproveCounts& counts() const override { return counts_; }
+
+ private:
+  enum class Phase { Collapse, Valence3, Balance, Done };
+
+  void nextPhase();
+  bool collapseShortestEdge(int v, LocalEdit& edit);
+  bool removeIfValence3(int v, LocalEdit& edit);
+  void collectStar(int v, std::vector<int>& triangles) const;
+  void collectNeighbours(int v, const std::vector<int>& star, std::vector<int>& neighbours) const;
+  void joinAcross(int t, int u, int p, int q, bool constrained);
+  std::pair<int, int> removeTriangle(int t);
+  int removeVertex(int v);
+
+  TriMesh& mesh_;
+  CleanupOptions options_;
+  Phase phase_ = Phase::Collapse;
+  int cursor_ = 0;
+  bool changedThisSweep_ = false;
+  std::vector<int> vertexTriangle_;               // one triangle around each vertex, -1 if none
+  std::vector<std::uint8_t> free_;                // per vertex
+  std::vector<std::vector<int>> vertexSegments_;  // segment ids at each vertex
+  std::unique_ptr<EdgeFlipping> balancing_;
+  std::int64_t flipsBeforeBalancing_ = 0;
+  ImproveCounts counts_;
+  // Reused by every step, so a batch run does not allocate per step.
+  std::vector<int> starA_, starB_, ringA_, ringB_;
+};
+
+}  // namespace fm

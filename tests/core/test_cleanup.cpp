@@ -1,0 +1,203 @@
+#include <QtTest>
+#include <set>
+
+#include "core/improve/improve_report.h"
+#include "core/improve/mesh_cleanup.h"
+#include "support/test_meshes.h"
+
+using namespace fm;
+
+namespace {
+
+using Corners = std::array<std::pair<double, double>, 3>;
+
+// The triangles as point triples, each rotated to start at its smallest point: a comparison
+// that does not depend on vertex or triangle ids.
+std::multiset<Corners> geometricTriangles(const TriMesh& mesh) {
+  std::multiset<Corners> out;
+  for (const Triangle& t : mesh.triangles) {
+    Corners c;
+    for (int k = 0; k < 3; ++k) c[k] = {mesh.point(t[k]).x(), mesh.point(t[k]).y()};
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    out.insert(c);
+  }
+  return out;
+}
+
+std::multiset<std::pair<std::pair<double, double>, std::pair<double, double>>> geometricSegments(
+    const TriMesh& mesh) {
+  std::multiset<std::pair<std::pair<double, double>, std::pair<double, double>>> out;
+  for (const Segment& s : mesh.segments) {
+    std::pair<double, double> a{mesh.point(s.a).x(), mesh.point(s.a).y()};
+    std::pair<double, double> b{mesh.point(s.b).x(), mesh.point(s.b).y()};
+    out.insert({std::min(a, b), std::max(a, b)});
+  }
+  return out;
+}
+
+// Splits triangle t at its centroid: a new valence-3 vertex.
+void splitAtCentroid(TriMesh& mesh, int t) {
+  const Triangle tri = mesh.triangle(t);
+  const int v = mesh.addPoint((mesh.point(tri[0]) + mesh.point(tri[1]) + mesh.point(tri[2])) / 3.0);
+  mesh.triangles[static_cast<size_t>(t)] = {tri[0], tri[1], v};
+  mesh.addTriangle(tri[1], tri[2], v);
+  mesh.addTriangle(tri[2], tri[0], v);
+  mesh.buildAdjacency();
+}
+
+// The interior vertex of the equilateral strip at row j, column i, and its right neighbour.
+std::pair<int, int> latticeEdge(int nx, int i, int j) {
+  return {j * (nx + 1) + i, j * (nx + 1) + i + 1};
+}
+
+CleanupOptions only(bool collapse, bool valence3, bool balance) {
+  CleanupOptions options;
+  options.collapseTinyEdges = collapse;
+  options.removeValence3 = valence3;
+  options.balanceValence = balance;
+  return options;
+}
+
+}  // namespace
+
+class TestCleanup : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void collapsesOneTinyEdge() {
+    const int nx = 10;
+    TriMesh mesh = test::equilateralStrip(nx, 8);
+    const auto [v, w] = latticeEdge(nx, 4, 4);
+    mesh.points[static_cast<size_t>(v)] += 0.9 * (mesh.point(w) - mesh.point(v));
+    const Vec2 expected = 0.5 * (mesh.point(v) + mesh.point(w));
+    const QualitySnapshot before = measureQuality(mesh);
+    QCOMPARE(before.inverted, 0);
+    const int points = mesh.numPoints(), triangles = mesh.numTriangles();
+
+    MeshCleanup cleanup(mesh, only(true, false, false));
+    const StepEvent event = cleanup.step();
+    const LocalEdit& edit = std::get<LocalEdit>(event);
+    QCOMPARE(edit.kind, LocalEdit::Kind::EdgeCollapse);
+    QCOMPARE(edit.removedVertex, v);
+    QCOMPARE(edit.position, expected);
+    QCOMPARE(mesh.point(edit.keptVertex), expected);
+    QCOMPARE(mesh.numPoints(), points - 1);
+    QCOMPARE(mesh.numTriangles(), triangles - 2);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    runToEnd(cleanup);
+    QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
+    QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
+    QVERIFY(std::abs(mesh.area() - TriMesh(test::equilateralStrip(nx, 8)).area()) < 1e-9);
+  }
+
+  void collapsesIntoAFixedVertexButNeverAConstrainedEdge() {
+    // A free vertex next to the boundary merges into the boundary vertex, which stays put; two
+    // boundary vertices close together are left alone.
+    const int n = 8;
+    TriMesh mesh = test::structuredRectangle(n, n);
+    const int nearBottom = (n + 1) + 3;  // (3/8, 1/8), above bottom vertex 3
+    mesh.points[static_cast<size_t>(nearBottom)].y() = 0.01;
+    mesh.points[7].x() = 6.0 / 8 + 0.005;  // bottom vertex 7 crowds bottom vertex 6
+    QCOMPARE(measureQuality(mesh).inverted, 0);
+    const auto segments = geometricSegments(mesh);
+    const Vec2 bottom3 = mesh.point(3);
+
+    MeshCleanup cleanup(mesh, only(true, false, false));
+    runToEnd(cleanup);
+    QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
+    QVERIFY(geometricSegments(mesh) == segments);
+    QCOMPARE(mesh.point(3), bottom3);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+  }
+
+  void refusesACollapseThatWouldInvert() {
+    // Vertex 0's shortest edge goes to (0, 0.1), but from there the ring edge (1.85, -0.75) to
+    // (0.47, -0.18) faces away: merging into it would fold that triangle over.
+    TriMesh mesh;
+    mesh.addPoint(Vec2(0, 0));
+    for (Vec2 p : {Vec2(0, 0.1), Vec2(-1.87, -0.7), Vec2(-2.43, -1.76), Vec2(-0.15, -0.48),
+                   Vec2(1.85, -0.75), Vec2(0.47, -0.18)})
+      mesh.addPoint(p);
+    for (int i = 1; i <= 6; ++i) mesh.addTriangle(0, i, i % 6 + 1);
+    test::addBoundarySegments(mesh);
+    QCOMPARE(measureQuality(mesh).inverted, 0);
+    MeshCleanup cleanup(mesh, only(true, false, false));
+    runToEnd(cleanup);
+    QCOMPARE(cleanup.counts().collapses, std::int64_t(0));
+    QCOMPARE(mesh.numTriangles(), 6);
+    QCOMPARE(mesh.point(0), Vec2(0, 0));
+  }
+
+  void removesValence3VerticesAndRenumbers() {
+    const TriMesh lattice = test::equilateralStrip(8, 6);
+    TriMesh mesh = lattice;
+    splitAtCentroid(mesh, 20);
+    splitAtCentroid(mesh, 41);
+    const int points = mesh.numPoints(), triangles = mesh.numTriangles();
+    MeshCleanup cleanup(mesh, only(false, true, false));
+    const LocalEdit first = std::get<LocalEdit>(cleanup.step());
+    QCOMPARE(first.kind, LocalEdit::Kind::VertexRemoval);
+    QCOMPARE(first.removedVertex, points - 2);
+    QCOMPARE(first.movedVertex, points - 1);  // the other new vertex takes the freed id
+    QCOMPARE(mesh.numPoints(), points - 1);
+    QCOMPARE(mesh.numTriangles(), triangles - 2);
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    runToEnd(cleanup);
+    QCOMPARE(cleanup.counts().vertexRemovals, std::int64_t(2));
+    QCOMPARE(mesh.numPoints(), lattice.numPoints());
+    QVERIFY(geometricTriangles(mesh) == geometricTriangles(lattice));
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+  }
+
+  void everyStepKeepsTheMeshValid_data() {
+    QTest::addColumn<int>("seed");
+    for (int seed = 1; seed <= 6; ++seed) QTest::newRow(std::to_string(seed).c_str()) << seed;
+  }
+  void everyStepKeepsTheMeshValid() {
+    // A jittered mesh with an interior constraint, a hole, crowded vertices and valence-3
+    // vertices: every step of the full cleanup leaves a valid mesh with the same segments.
+    QFETCH(int, seed);
+    TriMesh mesh = test::keepTriangles(test::structuredRectangle(14, 14), [](const Vec2& c) {
+      return std::abs(c.x() - 0.7) > 0.1 || std::abs(c.y() - 0.3) > 0.1;
+    });
+    for (int j = 0; j < 14; ++j) {
+      const Vec2 a(j / 14.0, 0.5), b((j + 1) / 14.0, 0.5);
+      int ia = -1, ib = -1;
+      for (int v = 0; v < mesh.numPoints(); ++v) {
+        if (mesh.point(v) == a) ia = v;
+        if (mesh.point(v) == b) ib = v;
+      }
+      mesh.segments.push_back({ia, ib, 2});
+    }
+    mesh.buildAdjacency();
+    test::jitterInterior(mesh, 0.45, static_cast<std::uint32_t>(seed));
+    for (int t = 5; t < mesh.numTriangles(); t += 37) splitAtCentroid(mesh, t);
+    const std::vector<bool> interior = test::interiorVertices(mesh);
+    for (int v = 0; v + 1 < mesh.numPoints(); v += 11)
+      if (interior[static_cast<size_t>(v)])
+        test::moveIfValid(mesh, v, 0.15 * mesh.point(v) + 0.85 * mesh.point(v + 1));
+    const auto segments = geometricSegments(mesh);
+    const double area = mesh.area();
+    const QualitySnapshot before = measureQuality(mesh);
+    QCOMPARE(before.inverted, 0);
+
+    MeshCleanup cleanup(mesh);
+    int edits = 0;
+    while (!cleanup.done()) {
+      const StepEvent event = cleanup.step();
+      if (std::holds_alternative<LocalEdit>(event)) ++edits;
+      QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    }
+    QVERIFY(edits > 0);
+    QCOMPARE(edits, int(cleanup.counts().collapses + cleanup.counts().vertexRemovals));
+    QVERIFY(cleanup.counts().vertexRemovals > 0);
+    QVERIFY(cleanup.counts().collapses > 0);
+    QVERIFY(cleanup.counts().flips > 0);
+    QVERIFY(geometricSegments(mesh) == segments);
+    QVERIFY(std::abs(mesh.area() - area) < 1e-12);
+    QCOMPARE(cleanup.progress(), 1.0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCleanup)
+#include "test_cleanup.moc"
