@@ -3,11 +3,11 @@
 namespace fm::cli {
 
 // Defined in the <name>_command.cpp files.
-// (none yet)
+Command improveCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-
+      improveCommand(),
   };
   return all;
 }

@@ -1,0 +1,142 @@
+// frontmesh-cli improve: smoothing, flips and local cleanup of an existing mesh.
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "core/improve/improvement.h"
+#include "core/improve/light_cleanup.h"
+#include "core/io/file_io.h"
+
+namespace fm::cli {
+
+namespace {
+
+nlohmann::ordered_json qualityJson(const QualitySnapshot& q) {
+  return {{"triangles", q.triangles},
+          {"min_radius_ratio", q.minRadiusRatio},
+          {"mean_radius_ratio", q.meanRadiusRatio},
+          {"min_angle", q.minAngle},
+          {"max_angle", q.maxAngle},
+          {"threshold", q.threshold},
+          {"below_threshold", q.belowThreshold},
+          {"inverted", q.inverted}};
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The stages the options ask for, in the order cleanup, flips, smoothing; the light cleanup
+// when none is asked for.
+ImproveOptions planFrom(const Arguments& args) {
+  const bool any = args.has("--smooth") || args.has("--flips") || args.has("--cleanup");
+  const int iterations = args.integer("--iterations", SmoothingOptions{}.iterations);
+  if (iterations < 0) throw UsageError("--iterations must be 0 or more");
+  const std::string boundaryName = args.value("--boundary", "fixed");
+  const auto boundary = parseBoundaryMode(boundaryName);
+  if (!boundary) throw UsageError("--boundary must be fixed or slide, not '" + boundaryName + "'");
+
+  if (!any) {
+    LightCleanupOptions light;
+    light.sweeps = args.has("--iterations") ? iterations : light.sweeps;
+    light.boundary = *boundary;
+    return lightCleanupPlan(light);
+  }
+  ImproveOptions plan;
+  if (args.has("--cleanup")) plan.stages.push_back(CleanupOptions{});
+  if (args.has("--flips")) {
+    const std::string name = args.value("--flips");
+    const auto criterion = parseFlipCriterion(name);
+    if (!criterion || *criterion == FlipCriterion::Valence)
+      throw UsageError("--flips must be delaunay, maxmin or minmax, not '" + name + "'");
+    FlipOptions flips;
+    flips.criterion = *criterion;
+    plan.stages.push_back(flips);
+  }
+  if (args.has("--smooth")) {
+    const std::string name = args.value("--smooth");
+    const auto method = parseSmoothingMethod(name);
+    if (!method)
+      throw UsageError("--smooth must be laplace, smart, weighted, optimize or spring, not '" +
+                       name + "'");
+    SmoothingOptions smoothing;
+    smoothing.method = *method;
+    smoothing.iterations = iterations;
+    smoothing.boundary = *boundary;
+    plan.stages.push_back(smoothing);
+  }
+  return plan;
+}
+
+int runImprove(const Arguments& args) {
+  const std::string input = args.positionals().at(0);
+  const std::string output = args.value("--output");
+  if (output.empty()) throw UsageError("improve needs an output file: -o OUT");
+  const ImproveOptions plan = planFrom(args);
+
+  auto start = std::chrono::steady_clock::now();
+  Project project = readFile(input);
+  const double readSeconds = secondsSince(start);
+  if (!project.mesh || project.mesh->numTriangles() == 0) {
+    std::cerr << "frontmesh-cli improve: " << input
+              << ": holds no triangles to improve (mesh it first with 'frontmesh-cli mesh')\n";
+    return kExitBadInput;
+  }
+  TriMesh& mesh = *project.mesh;
+  const ImproveReport report = improveMesh(mesh, plan);
+
+  start = std::chrono::steady_clock::now();
+  writeFile(output, project);
+  const double writeSeconds = secondsSince(start);
+
+  if (args.has("--stats")) {
+    const ImproveCounts& c = report.counts;
+    const nlohmann::ordered_json stats = {
+        {"input", input},
+        {"output", output},
+        {"vertices", mesh.numPoints()},
+        {"triangles", mesh.numTriangles()},
+        {"before", qualityJson(report.before)},
+        {"after", qualityJson(report.after)},
+        {"moves", c.moves},
+        {"rejected_moves", c.rejectedMoves},
+        {"sweeps", c.sweeps},
+        {"flips", c.flips},
+        {"collapses", c.collapses},
+        {"vertex_removals", c.vertexRemovals},
+        {"steps", report.steps},
+        {"seconds", {{"read", readSeconds}, {"improve", report.seconds}, {"write", writeSeconds}}}};
+    std::cout << stats.dump() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command improveCommand() {
+  CommandSpec spec;
+  spec.name = "improve";
+  spec.positionals = "MESH";
+  spec.summary = "improve a mesh by smoothing, edge flips and local cleanup";
+  spec.minPositionals = 1;
+  spec.maxPositionals = 1;
+  spec.options = {
+      {"--output", "OUT", "the improved mesh (required)", "-o"},
+      {"--smooth", "METHOD", "laplace, smart, weighted, optimize or spring"},
+      {"--iterations", "N",
+       "smoothing sweeps (default " + std::to_string(SmoothingOptions{}.iterations) + ")"},
+      {"--flips", "CRITERION", "delaunay, maxmin or minmax"},
+      {"--cleanup", "", "collapse tiny edges, remove valence-3 nodes, balance valences"},
+      {"--boundary", "fixed|slide", "boundary vertices stay, or slide along straight segments"},
+      {"--stats", "", "print one JSON object: quality before/after, counts, seconds"},
+  };
+  spec.details =
+      "Stages run in the order cleanup, flips, smoothing. With none of --smooth, --flips and\n"
+      "--cleanup, the light cleanup runs: max-min angle flips, smart Laplacian sweeps, flips.\n"
+      "Vertices on the boundary (edges with one triangle, and the file's line elements) and on\n"
+      "interior segments stay fixed unless --boundary slide; segments never flip.";
+  return {spec, runImprove};
+}
+
+}  // namespace fm::cli

@@ -1,0 +1,166 @@
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "core/io/file_io.h"
+#include "support/test_meshes.h"
+
+using namespace fm;
+
+namespace {
+
+struct CliRun {
+  int exitCode = -1;
+  QByteArray out, err;
+};
+
+CliRun runCli(const QStringList& args) {
+  QProcess process;
+  process.start(FRONTMESH_CLI, args);
+  process.waitForFinished(120000);
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+          process.readAllStandardOutput(), process.readAllStandardError()};
+}
+
+std::vector<Vec2> boundaryPoints(const TriMesh& mesh) {
+  TriMesh copy = mesh;
+  copy.buildAdjacency();
+  const std::vector<bool> interior = test::interiorVertices(copy);
+  std::vector<Vec2> out;
+  for (int v = 0; v < copy.numPoints(); ++v)
+    if (!interior[static_cast<size_t>(v)]) out.push_back(copy.point(v));
+  std::sort(out.begin(), out.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  return out;
+}
+
+}  // namespace
+
+class TestImproveCommand : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+  QString input_;
+  TriMesh original_;
+
+  QString path(const QString& name) const { return dir_.filePath(name); }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    original_ = test::squareWithHole(20);
+    test::jitterInterior(original_, 0.45, 42);
+    Project project;
+    project.mesh = original_;
+    input_ = path("jittered.ele");
+    writeFile(input_.toStdString(), project);
+  }
+
+  void improvesAndReportsStats() {
+    const QString out = path("improved.ele");
+    const CliRun run = runCli({"improve", input_, "-o", out, "--cleanup", "--flips", "delaunay",
+                               "--smooth", "smart", "--iterations", "5", "--stats"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY(!stats.isEmpty());
+    const QJsonObject before = stats["before"].toObject(), after = stats["after"].toObject();
+    QCOMPARE(before["triangles"].toInt(), original_.numTriangles());
+    QVERIFY(after["min_radius_ratio"].toDouble() >= before["min_radius_ratio"].toDouble());
+    QVERIFY(after["mean_radius_ratio"].toDouble() > before["mean_radius_ratio"].toDouble());
+    QVERIFY(after["below_threshold"].toInt() < before["below_threshold"].toInt());
+    QCOMPARE(after["inverted"].toInt(), 0);
+    QVERIFY(stats["flips"].toInt() > 0);
+    QVERIFY(stats["moves"].toInt() > 0);
+    QCOMPARE(stats["sweeps"].toInt(), 5);
+    QVERIFY(stats["seconds"].toObject().contains("improve"));
+
+    const Project read = readFile(out.toStdString());
+    QVERIFY(read.mesh.has_value());
+    QCOMPARE(read.mesh->numTriangles(), stats["triangles"].toInt());
+    QCOMPARE(read.mesh->numPoints(), stats["vertices"].toInt());
+    TriMesh mesh = *read.mesh;
+    mesh.buildAdjacency();
+    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    QVERIFY(boundaryPoints(mesh) == boundaryPoints(original_));
+  }
+
+  void everyMethodRuns_data() {
+    QTest::addColumn<QStringList>("options");
+    for (const char* m : {"laplace", "smart", "weighted", "optimize", "spring"})
+      QTest::newRow(m) << QStringList{"--smooth", m};
+    for (const char* f : {"delaunay", "maxmin", "minmax"})
+      QTest::newRow(f) << QStringList{"--flips", f};
+    QTest::newRow("cleanup") << QStringList{"--cleanup"};
+    QTest::newRow("slide") << QStringList{"--smooth", "smart", "--boundary", "slide"};
+  }
+  void everyMethodRuns() {
+    QFETCH(QStringList, options);
+    const QString out = path("method.ele");
+    const CliRun run = runCli(QStringList{"improve", input_, "-o", out, "--stats"} + options);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY(stats["after"].toObject()["mean_radius_ratio"].toDouble() >
+            stats["before"].toObject()["mean_radius_ratio"].toDouble());
+    QCOMPARE(stats["after"].toObject()["inverted"].toInt(), 0);
+  }
+
+  void withoutOperationsRunsTheLightCleanup() {
+    const CliRun run = runCli({"improve", input_, "-o", path("light.ele"), "--stats"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QCOMPARE(stats["sweeps"].toInt(), 3);
+    QVERIFY(stats["flips"].toInt() > 0);
+    QCOMPARE(stats["collapses"].toInt(), 0);
+  }
+
+  void badInputIsExitOneWithTheFile() {
+    const CliRun missing = runCli({"improve", path("nowhere.ele"), "-o", path("x.ele")});
+    QCOMPARE(missing.exitCode, 1);
+    QVERIFY(missing.err.contains("nowhere"));
+
+    QFile garbage(path("garbage.ele"));
+    QVERIFY(garbage.open(QIODevice::WriteOnly));
+    garbage.write("3 3 0\n1 1 2\n");
+    garbage.close();
+    QFile node(path("garbage.node"));
+    QVERIFY(node.open(QIODevice::WriteOnly));
+    node.write("3 2 0 0\n1 0 0\n2 1 0\n");
+    node.close();
+    const CliRun broken = runCli({"improve", path("garbage.ele"), "-o", path("x.ele")});
+    QCOMPARE(broken.exitCode, 1);
+    QVERIFY(broken.err.contains("garbage"));
+
+    QFile poly(path("domain.poly"));
+    QVERIFY(poly.open(QIODevice::WriteOnly));
+    poly.write("3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n3 0\n1 1 2\n2 2 3\n3 3 1\n0\n");
+    poly.close();
+    const CliRun domain = runCli({"improve", path("domain.poly"), "-o", path("x.ele")});
+    QCOMPARE(domain.exitCode, 1);
+    QVERIFY(domain.err.contains("no triangles"));
+  }
+
+  void usageErrorsAreExitTwo_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::newRow("no output") << QStringList{"improve", "in.ele"};
+    QTest::newRow("bad method") << QStringList{"improve", "in.ele", "-o", "o.ele", "--smooth", "x"};
+    QTest::newRow("bad flips") << QStringList{"improve", "in.ele",  "-o",
+                                              "o.ele",   "--flips", "valence"};
+    QTest::newRow("bad iterations")
+        << QStringList{"improve", "in.ele", "-o", "o.ele", "--iterations", "-2"};
+    QTest::newRow("bad boundary") << QStringList{"improve", "in.ele",     "-o",
+                                                 "o.ele",   "--boundary", "free"};
+  }
+  void usageErrorsAreExitTwo() {
+    QFETCH(QStringList, args);
+    const CliRun run = runCli(args);
+    QCOMPARE(run.exitCode, 2);
+    QVERIFY(!run.err.isEmpty());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestImproveCommand)
+#include "test_improve_command.moc"
