@@ -90,20 +90,23 @@ EdgeFlipping::EdgeFlipping(TriMesh& mesh, const FlipOptions& options)
   if (options_.criterion == FlipCriterion::Valence) {
     const size_t np = static_cast<size_t>(mesh_.numPoints());
     std::vector<int> triangles(np, 0), openEdges(np, 0);
-    std::vector<double> angle(np, 0.0);
     for (int t = 0; t < n; ++t) {
       const Triangle& tri = mesh_.triangle(t);
       for (int k = 0; k < 3; ++k) {
-        const size_t v = static_cast<size_t>(tri[k]);
-        ++triangles[v];
-        angle[v] += cornerAngle(mesh_.point(tri[k]), mesh_.point(tri[(k + 1) % 3]),
-                                mesh_.point(tri[(k + 2) % 3]));
+        ++triangles[static_cast<size_t>(tri[k])];
         if (mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(k)] < 0) {
           ++openEdges[static_cast<size_t>(tri[(k + 1) % 3])];
           ++openEdges[static_cast<size_t>(tri[(k + 2) % 3])];
         }
       }
     }
+    // Interior angles, needed at boundary vertices only.
+    std::vector<double> angle(np, 0.0);
+    for (const Triangle& tri : mesh_.triangles)
+      for (int k = 0; k < 3; ++k)
+        if (openEdges[static_cast<size_t>(tri[k])] > 0)
+          angle[static_cast<size_t>(tri[k])] += cornerAngle(
+              mesh_.point(tri[k]), mesh_.point(tri[(k + 1) % 3]), mesh_.point(tri[(k + 2) % 3]));
     valence_.resize(np);
     idealValence_.resize(np);
     for (size_t v = 0; v < np; ++v) {

@@ -26,34 +26,54 @@ QualitySnapshot measureQuality(const TriMesh& mesh, double threshold) {
   s.threshold = threshold;
   s.triangles = mesh.numTriangles();
   if (s.triangles == 0) return s;
+  // Angles are compared through their cotangents, dot / |cross| (|cross| is the same at every
+  // corner of a triangle), so only the two extreme corners need an atan2 at the end.
+  struct Corner {
+    int triangle = -1;
+    int corner = 0;
+    double cotangent = 0.0;
+  };
+  Corner smallest{-1, 0, -std::numeric_limits<double>::infinity()};
+  Corner largest{-1, 0, std::numeric_limits<double>::infinity()};
   double minRho = std::numeric_limits<double>::infinity(), sumRho = 0.0;
-  double minAngle = std::numeric_limits<double>::infinity(), maxAngle = 0.0;
-  for (const Triangle& t : mesh.triangles) {
-    const Vec2& a = mesh.point(t[0]);
-    const Vec2& b = mesh.point(t[1]);
-    const Vec2& c = mesh.point(t[2]);
-    const double rho = radiusRatio(a, b, c);
+  for (int t = 0; t < s.triangles; ++t) {
+    const Triangle& tri = mesh.triangle(t);
+    const Vec2* p[3] = {&mesh.point(tri[0]), &mesh.point(tri[1]), &mesh.point(tri[2])};
+    const double rho = radiusRatio(*p[0], *p[1], *p[2]);
     minRho = std::min(minRho, rho);
     sumRho += rho;
     if (rho < threshold) ++s.belowThreshold;
-    if (orient2d(a, b, c) <= 0) ++s.inverted;
+    if (orient2d(*p[0], *p[1], *p[2]) <= 0) ++s.inverted;
     // The smallest angle faces the shortest edge and the largest the longest one.
-    const double la = (b - c).squaredNorm(), lb = (c - a).squaredNorm(), lc = (a - b).squaredNorm();
-    const Vec2* corners[3] = {&a, &b, &c};
-    const double lengths[3] = {la, lb, lc};
+    const double lengths[3] = {(*p[1] - *p[2]).squaredNorm(), (*p[2] - *p[0]).squaredNorm(),
+                               (*p[0] - *p[1]).squaredNorm()};
     const int shortest = static_cast<int>(std::min_element(lengths, lengths + 3) - lengths);
     const int longest = static_cast<int>(std::max_element(lengths, lengths + 3) - lengths);
-    auto angleAt = [&](int k) {
-      return cornerAngle(*corners[k], *corners[(k + 1) % 3], *corners[(k + 2) % 3]);
+    const double twiceArea = std::abs(cross(*p[0], *p[1], *p[2]));
+    auto cotangentAt = [&](int k) {
+      const double dot = (*p[(k + 1) % 3] - *p[k]).dot(*p[(k + 2) % 3] - *p[k]);
+      // A degenerate corner: 0 degrees (dot > 0), 180 degrees (dot < 0); a repeated point
+      // counts as 0 degrees.
+      if (twiceArea == 0)
+        return dot < 0 ? -std::numeric_limits<double>::infinity()
+                       : std::numeric_limits<double>::infinity();
+      return dot / twiceArea;
     };
-    minAngle = std::min(minAngle, angleAt(shortest));
-    maxAngle = std::max(maxAngle, angleAt(longest));
+    if (const double c = cotangentAt(shortest); c > smallest.cotangent || smallest.triangle < 0)
+      smallest = {t, shortest, c};
+    if (const double c = cotangentAt(longest); c < largest.cotangent || largest.triangle < 0)
+      largest = {t, longest, c};
   }
+  auto angleOf = [&](const Corner& c) {
+    const Triangle& tri = mesh.triangle(c.triangle);
+    return cornerAngle(mesh.point(tri[c.corner]), mesh.point(tri[(c.corner + 1) % 3]),
+                       mesh.point(tri[(c.corner + 2) % 3]));
+  };
   constexpr double kDegrees = 180.0 / std::numbers::pi;
   s.minRadiusRatio = minRho;
   s.meanRadiusRatio = sumRho / s.triangles;
-  s.minAngle = minAngle * kDegrees;
-  s.maxAngle = maxAngle * kDegrees;
+  s.minAngle = angleOf(smallest) * kDegrees;
+  s.maxAngle = angleOf(largest) * kDegrees;
   return s;
 }
 
