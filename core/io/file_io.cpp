@@ -33,13 +33,18 @@ Project readFile(const std::string& path) {
     if (!read.holes.empty()) project.domain.holes = std::move(read.holes);
     project.domain.regions = std::move(read.regions);
     project.mesh = std::move(read.mesh);
+  } else if (ext == ".msh") {
+    MshContents read = readMsh(path);
+    project.domain = std::move(read.domain);
+    project.mesh = std::move(read.mesh);
   } else {
-    throw FormatError(path, 0, "unknown file type '" + ext + "' (readable: .poly, .node, .ele)");
+    throw FormatError(path, 0,
+                      "unknown file type '" + ext + "' (readable: .poly, .node, .ele, .msh)");
   }
   return project;
 }
 
-void writeFile(const std::string& path, const Project& project) {
+void writeFile(const std::string& path, const Project& project, const WriteOptions& options) {
   const std::string ext = extensionOf(path);
   if (ext == ".poly") {
     writePoly(path, project.domain.empty() && project.mesh ? boundaryDomain(*project.mesh)
@@ -49,8 +54,14 @@ void writeFile(const std::string& path, const Project& project) {
   } else if (ext == ".node" || ext == ".ele") {
     if (!project.mesh) throw FormatError(path, 0, "there is no mesh to write");
     writeTriangleMesh(path, *project.mesh, project.domain.holes, project.domain.regions);
+  } else if (ext == ".msh") {
+    if (project.mesh && project.mesh->numTriangles() > 0)
+      writeMsh(path, *project.mesh, options.mshVersion);
+    else
+      writeMsh(path, project.domain, options.mshVersion);
   } else {
-    throw FormatError(path, 0, "unknown file type '" + ext + "' (writable: .poly, .node, .ele)");
+    throw FormatError(path, 0,
+                      "unknown file type '" + ext + "' (writable: .poly, .node, .ele, .msh)");
   }
 }
 

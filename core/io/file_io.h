@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/domain/domain.h"
+#include "core/io/gmsh_format.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/pipeline/mesh_options.h"
 
@@ -36,8 +37,12 @@ struct Project {
 // Throws FormatError on anything it cannot read completely and consistently.
 Project readFile(const std::string& path);
 
+struct WriteOptions {
+  MshVersion mshVersion = MshVersion::V41;
+};
+
 // Writes by extension: .poly (domain), .node/.ele (mesh), .msh (mesh; the domain's segments when
 // there is no mesh), .svg (figure), .fmproj (everything). Throws FormatError when it cannot.
-void writeFile(const std::string& path, const Project& project);
+void writeFile(const std::string& path, const Project& project, const WriteOptions& options = {});
 
 }  // namespace fm

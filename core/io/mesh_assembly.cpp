@@ -33,6 +33,27 @@ double crossZ(const Vec2& u, const Vec2& v) {
 
 }  // namespace
 
+void dropRepeatedSegments(std::vector<Segment>& segments, std::vector<int>* lines) {
+  std::vector<std::pair<std::uint64_t, size_t>> order;
+  order.reserve(segments.size());
+  for (size_t i = 0; i < segments.size(); ++i)
+    order.push_back({undirectedKey(segments[i].a, segments[i].b), i});
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<char> keep(segments.size(), 1);
+  for (size_t i = 1; i < order.size(); ++i)
+    if (order[i].first == order[i - 1].first) keep[order[i].second] = 0;
+  size_t kept = 0;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (!keep[i]) continue;
+    segments[kept] = segments[i];
+    if (lines && !lines->empty()) (*lines)[kept] = (*lines)[i];
+    ++kept;
+  }
+  segments.resize(kept);
+  if (lines && !lines->empty()) lines->resize(kept);
+}
+
 TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
   const int numPoints = static_cast<int>(lists.points.size());
   auto fail = [&](int line, const std::string& problem) -> void {
@@ -131,20 +152,7 @@ TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
   }
   std::sort(segmentKeys.begin(), segmentKeys.end());
   // A line listed twice (say, in two physical groups) is one segment: the first marker wins.
-  {
-    std::vector<std::pair<std::uint64_t, size_t>> order;
-    for (size_t i = 0; i < mesh.segments.size(); ++i)
-      order.push_back({undirectedKey(mesh.segments[i].a, mesh.segments[i].b), i});
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::vector<char> keep(mesh.segments.size(), 1);
-    for (size_t i = 1; i < order.size(); ++i)
-      if (order[i].first == order[i - 1].first) keep[order[i].second] = 0;
-    std::vector<Segment> unique;
-    for (size_t i = 0; i < mesh.segments.size(); ++i)
-      if (keep[i]) unique.push_back(mesh.segments[i]);
-    mesh.segments = std::move(unique);
-  }
+  dropRepeatedSegments(mesh.segments);
   for (const HalfEdge& h : boundary)
     if (!std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.key))
       mesh.segments.push_back({h.from, h.to, 0});

@@ -32,6 +32,10 @@ struct ElementLists {
 // mesh vertex ids.
 TriMesh assembleMesh(ElementLists& lists, const std::string& path);
 
+// Keeps the first of segments that join the same two vertices (in either direction), in order;
+// `lines`, when not empty, is filtered alongside.
+void dropRepeatedSegments(std::vector<Segment>& segments, std::vector<int>* lines = nullptr);
+
 // The domain a mesh covers: the mesh's segments (its boundary and interior constraints) with the
 // vertices they use, the marked points of `lists` (by mesh vertex), and one hole point inside
 // each clockwise boundary loop. Requires a mesh from assembleMesh.
