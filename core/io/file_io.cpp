@@ -26,7 +26,9 @@ Project readFile(const std::string& path) {
   if (ext == ".poly") {
     project.domain = readPoly(path);
   } else if (ext == ".node") {
-    project.domain.vertices = readNode(path).vertices;
+    NodeList nodes = readNode(path);
+    project.domain.vertices = std::move(nodes.vertices);
+    project.domain.idBase = nodes.firstIndex;
   } else if (ext == ".ele") {
     TriangleMesh read = readTriangleMesh(path);
     project.domain = boundaryDomain(read.mesh);

@@ -81,6 +81,7 @@ PolyContents readPolyContents(const std::string& path) {
     poly.verticesFromNode = true;
   }
   poly.firstIndex = nodes.firstIndex;
+  poly.domain.idBase = nodes.firstIndex;  // so validation messages number items as the file does
 
   in.require("the segment section header");
   in.expectTokens(1, 2, "segment section header");
