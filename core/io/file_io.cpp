@@ -1,6 +1,7 @@
 #include "core/io/file_io.h"
 
 #include "core/io/mesh_assembly.h"
+#include "core/io/project_format.h"
 #include "core/io/text_io.h"
 #include "core/io/triangle_format.h"
 
@@ -39,9 +40,11 @@ Project readFile(const std::string& path) {
     MshContents read = readMsh(path);
     project.domain = std::move(read.domain);
     project.mesh = std::move(read.mesh);
+  } else if (ext == ".fmproj") {
+    project = readProject(path);
   } else {
-    throw FormatError(path, 0,
-                      "unknown file type '" + ext + "' (readable: .poly, .node, .ele, .msh)");
+    throw FormatError(
+        path, 0, "unknown file type '" + ext + "' (readable: .poly, .node, .ele, .msh, .fmproj)");
   }
   return project;
 }
@@ -61,9 +64,14 @@ void writeFile(const std::string& path, const Project& project, const WriteOptio
       writeMsh(path, *project.mesh, options.mshVersion);
     else
       writeMsh(path, project.domain, options.mshVersion);
+  } else if (ext == ".svg") {
+    writeSvg(path, &project.domain, project.mesh ? &*project.mesh : nullptr, options.svg);
+  } else if (ext == ".fmproj") {
+    writeProject(path, project);
   } else {
-    throw FormatError(path, 0,
-                      "unknown file type '" + ext + "' (writable: .poly, .node, .ele, .msh)");
+    throw FormatError(
+        path, 0,
+        "unknown file type '" + ext + "' (writable: .poly, .node, .ele, .msh, .svg, .fmproj)");
   }
 }
 

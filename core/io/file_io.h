@@ -6,6 +6,7 @@
 
 #include "core/domain/domain.h"
 #include "core/io/gmsh_format.h"
+#include "core/io/svg_export.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/pipeline/mesh_options.h"
 
@@ -39,6 +40,7 @@ Project readFile(const std::string& path);
 
 struct WriteOptions {
   MshVersion mshVersion = MshVersion::V41;
+  SvgOptions svg;
 };
 
 // Writes by extension: .poly (domain), .node/.ele (mesh), .msh (mesh; the domain's segments when

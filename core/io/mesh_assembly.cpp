@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -55,18 +56,40 @@ void dropRepeatedSegments(std::vector<Segment>& segments, std::vector<int>* line
 }
 
 TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
+  return assembleMesh(lists, [&](const ElementError& e) {
+    const std::vector<int>& lines = e.kind == ElementError::Kind::TriangleElement
+                                        ? lists.triangleLines
+                                    : e.kind == ElementError::Kind::LineElement ? lists.segmentLines
+                                                                                : lists.pointLines;
+    auto lineOf = [&](int i) {
+      return i >= 0 && i < static_cast<int>(lines.size()) ? lines[static_cast<size_t>(i)] : 0;
+    };
+    const std::string file =
+        e.kind == ElementError::Kind::LineElement && !lists.segmentsPath.empty()
+            ? lists.segmentsPath
+            : path;
+    return FormatError(file, lineOf(e.index),
+                       e.other < 0 ? e.problem
+                                   : e.problem + " (the other is at line " +
+                                         std::to_string(lineOf(e.other)) + ")");
+  });
+}
+
+TriMesh assembleMesh(ElementLists& lists,
+                     const std::function<FormatError(const ElementError&)>& locate) {
   const int numPoints = static_cast<int>(lists.points.size());
-  auto fail = [&](int line, const std::string& problem) -> void {
-    throw FormatError(path, line, problem);
+  using Kind = ElementError::Kind;
+  auto fail = [&](Kind kind, size_t index, const std::string& problem, int other = -1) -> void {
+    throw locate({kind, static_cast<int>(index), other, problem});
   };
 
   std::vector<int> newId(lists.points.size(), -1);
   for (size_t t = 0; t < lists.triangles.size(); ++t) {
     const Triangle& tri = lists.triangles[t];
     for (int v : tri)
-      if (v < 0 || v >= numPoints) fail(lists.triangleLines[t], "triangle corner out of range");
+      if (v < 0 || v >= numPoints) fail(Kind::TriangleElement, t, "triangle corner out of range");
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-      fail(lists.triangleLines[t], "triangle uses the same node twice");
+      fail(Kind::TriangleElement, t, "triangle uses the same node twice");
     for (int v : tri) newId[static_cast<size_t>(v)] = 0;
   }
 
@@ -88,7 +111,7 @@ TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
 
   for (size_t i = 0; i < lists.markedPoints.size(); ++i) {
     const int v = mapped(lists.markedPoints[i]);
-    if (v < 0) fail(lists.pointLines[i], "point element on a node that no triangle uses");
+    if (v < 0) fail(Kind::PointElement, i, "point element on a node that no triangle uses");
     lists.markedPoints[i] = v;
   }
 
@@ -119,16 +142,14 @@ TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
     size_t j = i + 1;
     while (j < halfEdges.size() && halfEdges[j].key == halfEdges[i].key) ++j;
     const HalfEdge& first = halfEdges[i];
-    const int firstLine = lists.triangleLines[static_cast<size_t>(first.triangle)];
     if (j - i > 2) {
-      fail(lists.triangleLines[static_cast<size_t>(halfEdges[i + 2].triangle)],
-           "edge " + edgeText(first) + " is shared by more than two triangles (also line " +
-               std::to_string(firstLine) + ")");
+      fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 2].triangle),
+           "edge " + edgeText(first) + " is shared by more than two triangles", first.triangle);
     }
     if (j - i == 2 && halfEdges[i + 1].from == first.from) {
-      fail(lists.triangleLines[static_cast<size_t>(halfEdges[i + 1].triangle)],
-           "triangle overlaps the one at line " + std::to_string(firstLine) +
-               ": both lie on the same side of edge " + edgeText(first));
+      fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 1].triangle),
+           "triangle overlaps another: both lie on the same side of edge " + edgeText(first),
+           first.triangle);
     }
     if (j - i == 1) boundary.push_back(first);
     i = j;
@@ -143,10 +164,7 @@ TriMesh assembleMesh(ElementLists& lists, const std::string& path) {
         a >= 0 && b >= 0 && a != b &&
         std::binary_search(halfEdges.begin(), halfEdges.end(), HalfEdge{key, -1, 0, 0},
                            [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
-    if (!isEdge) {
-      throw FormatError(lists.segmentsPath.empty() ? path : lists.segmentsPath,
-                        lists.segmentLines[s], "segment is not an edge of the triangles");
-    }
+    if (!isEdge) fail(Kind::LineElement, s, "segment is not an edge of the triangles");
     segmentKeys.push_back(key);
     mesh.segments.push_back({a, b, seg.marker});
   }

@@ -1,9 +1,11 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/domain/domain.h"
+#include "core/io/file_io.h"
 #include "core/mesh/tri_mesh.h"
 
 // Turning the element lists a mesh file holds into a TriMesh that keeps the core's conventions,
@@ -31,6 +33,17 @@ struct ElementLists {
 // FormatError(path, line of the offending element, problem). On return lists.markedPoints hold
 // mesh vertex ids.
 TriMesh assembleMesh(ElementLists& lists, const std::string& path);
+
+// What assembleMesh found wrong, for callers that locate elements their own way (lines unused).
+struct ElementError {
+  enum class Kind { TriangleElement, LineElement, PointElement };
+  Kind kind = Kind::TriangleElement;
+  int index = -1;  // in the lists
+  int other = -1;  // a second triangle involved, or -1
+  std::string problem;
+};
+TriMesh assembleMesh(ElementLists& lists,
+                     const std::function<FormatError(const ElementError&)>& locate);
 
 // Keeps the first of segments that join the same two vertices (in either direction), in order;
 // `lines`, when not empty, is filtered alongside.

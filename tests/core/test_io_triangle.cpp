@@ -345,7 +345,10 @@ class TestIoTriangle : public QObject {
     QTest::newRow("six nodes") << "1 6 0\n0 0 1 2 3 3 3\n" << 1 << "only 3-node triangles";
     QTest::newRow("fractional tag") << "1 3 1\n0 0 1 2 0.5\n" << 2 << "not an integer";
     QTest::newRow("missing triangle") << "2 3 0\n0 0 1 2\n" << 2 << "expected triangle 2 of 2";
-    QTest::newRow("overlap") << "2 3 0\n0 0 1 2\n1 0 1 3\n" << 3 << "overlaps the one at line 2";
+    QTest::newRow("overlap") << "2 3 0\n0 0 1 2\n1 0 1 3\n"
+                             << 3
+                             << "overlaps another: both lie on the same side of edge (0, 0)-(2, 0) "
+                                "(the other is at line 2)";
     QTest::newRow("duplicate") << "2 3 0\n0 0 1 2\n1 1 2 0\n" << 3 << "overlaps";
     QTest::newRow("non-manifold") << "3 3 0\n0 0 1 2\n1 0 3 1\n2 1 0 3\n"
                                   << 4 << "more than two triangles";

@@ -1,0 +1,138 @@
+#include "core/quality/quality_stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fm {
+
+std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
+                                  const TargetSizeAt& targetAt) {
+  std::vector<double> values(mesh.triangles.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    const Vec2& a = mesh.point(tri[0]);
+    const Vec2& b = mesh.point(tri[1]);
+    const Vec2& c = mesh.point(tri[2]);
+    double target = std::numeric_limits<double>::quiet_NaN();
+    if (metric == Metric::SizeRatio && targetAt) target = targetAt((a + b + c) / 3.0);
+    values[t] = metric == Metric::SizeRatio && !(target > 0)
+                    ? std::numeric_limits<double>::quiet_NaN()
+                    : evaluate(metric, a, b, c, target);
+  }
+  return values;
+}
+
+std::optional<std::pair<double, double>> naturalRange(Metric metric) {
+  switch (metric) {
+    case Metric::RadiusRatio:
+      return std::make_pair(0.0, 1.0);
+    case Metric::MinAngle:
+      return std::make_pair(0.0, 60.0);
+    case Metric::MaxAngle:
+      return std::make_pair(60.0, 180.0);
+    case Metric::AspectRatio:
+    case Metric::SizeRatio:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+double defaultThreshold(Metric metric) {
+  switch (metric) {
+    case Metric::RadiusRatio:
+      return 0.5;
+    case Metric::MinAngle:
+      return 30.0;
+    case Metric::MaxAngle:
+      return 120.0;
+    case Metric::AspectRatio:
+      return 2.0;
+    case Metric::SizeRatio:
+      return 1.5;
+  }
+  return 0.0;
+}
+
+int QualityHistogram::binOf(double value) const {
+  if (!(value >= lo && value <= hi) || counts.empty()) return -1;
+  if (hi <= lo) return 0;
+  const int bin = static_cast<int>((value - lo) / (hi - lo) * bins());
+  return std::clamp(bin, 0, bins() - 1);
+}
+
+QualityHistogram qualityHistogram(const std::vector<double>& values, Metric metric, int bins,
+                                  std::optional<std::pair<double, double>> range) {
+  QualityHistogram h;
+  bins = std::max(bins, 1);
+  if (!range) range = naturalRange(metric);
+  if (!range) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (double v : values)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    if (lo > hi) lo = 0, hi = 1;  // no finite values at all
+    if (lo == hi) hi = lo + 1;
+    range = std::make_pair(lo, hi);
+  }
+  h.lo = range->first;
+  h.hi = range->second;
+  h.counts.assign(static_cast<size_t>(bins), 0);
+  h.triangles.assign(static_cast<size_t>(bins), {});
+  for (size_t t = 0; t < values.size(); ++t) {
+    const double v = values[t];
+    if (std::isnan(v)) {
+      ++h.undefined;
+    } else if (v < h.lo) {
+      ++h.below;
+    } else if (v > h.hi) {
+      ++h.above;
+    } else {
+      const auto bin = static_cast<size_t>(h.binOf(v));
+      ++h.counts[bin];
+      h.triangles[bin].push_back(static_cast<int>(t));
+    }
+  }
+  return h;
+}
+
+double percentile(const std::vector<double>& sorted, double p) {
+  if (sorted.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double position =
+      std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(sorted.size() - 1);
+  const auto below = static_cast<size_t>(std::floor(position));
+  const size_t above = std::min(below + 1, sorted.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  if (fraction == 0 || sorted[below] == sorted[above]) return sorted[below];
+  return sorted[below] + fraction * (sorted[above] - sorted[below]);
+}
+
+QualitySummary summarizeQuality(const std::vector<double>& values, double threshold) {
+  QualitySummary s;
+  s.threshold = threshold;
+  std::vector<double> sorted;
+  sorted.reserve(values.size());
+  for (double v : values) {
+    if (std::isnan(v)) {
+      ++s.undefined;
+      continue;
+    }
+    sorted.push_back(v);
+    s.belowThreshold += v < threshold;
+    s.aboveThreshold += v > threshold;
+  }
+  s.count = static_cast<int>(sorted.size());
+  if (sorted.empty()) return s;
+  std::sort(sorted.begin(), sorted.end());
+  double sum = 0;
+  for (double v : sorted) sum += v;
+  s.min = sorted.front();
+  s.max = sorted.back();
+  s.mean = sum / static_cast<double>(sorted.size());
+  s.p1 = percentile(sorted, 1);
+  s.p5 = percentile(sorted, 5);
+  s.p50 = percentile(sorted, 50);
+  s.p95 = percentile(sorted, 95);
+  return s;
+}
+
+}  // namespace fm
