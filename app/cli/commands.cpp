@@ -4,12 +4,16 @@ namespace fm::cli {
 
 // Defined in the <name>_command.cpp files.
 Command checkCommand();
+Command convertCommand();
 Command improveCommand();
+Command qualityCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       checkCommand(),
+      convertCommand(),
       improveCommand(),
+      qualityCommand(),
   };
   return all;
 }

@@ -131,30 +131,31 @@ PolyContents readPolyContents(const std::string& path) {
   return poly;
 }
 
-void writeNodeSection(TextWriter& out, const std::vector<DomainVertex>& vertices) {
+void writeNodeSection(TextWriter& out, const std::vector<DomainVertex>& vertices, int base) {
   bool withSize = false;
   for (const DomainVertex& v : vertices) withSize = withSize || v.targetSize > 0;
   out << vertices.size() << " 2 " << (withSize ? 1 : 0) << " 1\n";
   for (size_t i = 0; i < vertices.size(); ++i) {
     const DomainVertex& v = vertices[i];
-    out << i + 1 << ' ' << v.position.x() << ' ' << v.position.y();
+    out << i + base << ' ' << v.position.x() << ' ' << v.position.y();
     if (withSize) out << ' ' << v.targetSize;
     out << ' ' << v.marker << '\n';
   }
 }
 
 void writeSegmentsHolesRegions(TextWriter& out, const std::vector<Segment>& segments,
-                               const std::vector<Vec2>& holes, const std::vector<Region>& regions) {
+                               const std::vector<Vec2>& holes, const std::vector<Region>& regions,
+                               int base) {
   out << "# segments\n" << segments.size() << " 1\n";
   for (size_t i = 0; i < segments.size(); ++i)
-    out << i + 1 << ' ' << segments[i].a + 1 << ' ' << segments[i].b + 1 << ' '
+    out << i + base << ' ' << segments[i].a + base << ' ' << segments[i].b + base << ' '
         << segments[i].marker << '\n';
   out << "# holes\n" << holes.size() << '\n';
   for (size_t i = 0; i < holes.size(); ++i)
-    out << i + 1 << ' ' << holes[i].x() << ' ' << holes[i].y() << '\n';
+    out << i + base << ' ' << holes[i].x() << ' ' << holes[i].y() << '\n';
   out << "# regions: x y attribute maximum-area (-1: none)\n" << regions.size() << '\n';
   for (size_t i = 0; i < regions.size(); ++i)
-    out << i + 1 << ' ' << regions[i].point.x() << ' ' << regions[i].point.y() << ' '
+    out << i + base << ' ' << regions[i].point.x() << ' ' << regions[i].point.y() << ' '
         << regions[i].attribute << ' ' << (regions[i].maxArea > 0 ? regions[i].maxArea : -1.0)
         << '\n';
 }
@@ -238,15 +239,16 @@ TriangleMesh readTriangleMesh(const std::string& path) {
 void writePoly(const std::string& path, const Domain& domain) {
   TextWriter out;
   out << "# FrontMesh domain: vertices (x y [target-size] marker), segments, holes, regions\n";
-  writeNodeSection(out, domain.vertices);
-  writeSegmentsHolesRegions(out, domain.segments, domain.holes, domain.regions);
+  const int base = domain.idBase == 0 ? 0 : 1;
+  writeNodeSection(out, domain.vertices, base);
+  writeSegmentsHolesRegions(out, domain.segments, domain.holes, domain.regions, base);
   out.save(path);
 }
 
 void writeNode(const std::string& path, const Domain& domain) {
   TextWriter out;
   out << "# FrontMesh vertices: x y [target-size] marker\n";
-  writeNodeSection(out, domain.vertices);
+  writeNodeSection(out, domain.vertices, domain.idBase == 0 ? 0 : 1);
   out.save(path);
 }
 
@@ -270,7 +272,7 @@ void writeTriangleMesh(const std::string& path, const TriMesh& mesh, const std::
 
   TextWriter node;
   node << "# FrontMesh mesh vertices: x y marker\n";
-  writeNodeSection(node, vertices);
+  writeNodeSection(node, vertices, 1);
 
   bool withTags = false;
   auto tagOf = [&](size_t t) { return t < mesh.tags.size() ? mesh.tags[t] : 0; };
@@ -291,7 +293,7 @@ void writeTriangleMesh(const std::string& path, const TriMesh& mesh, const std::
     TextWriter poly;
     poly << "# FrontMesh mesh segments; the vertices are in "
          << std::filesystem::path(base + ".node").filename().string() << "\n0 2 0 1\n";
-    writeSegmentsHolesRegions(poly, mesh.segments, holes, regions);
+    writeSegmentsHolesRegions(poly, mesh.segments, holes, regions, 1);
     poly.save(polyPath);
   }
 }

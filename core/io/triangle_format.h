@@ -42,8 +42,9 @@ struct TriangleMesh {
 };
 TriangleMesh readTriangleMesh(const std::string& path);
 
-// Writes 1-based files, as Triangle does by default. Point markers and a target-size attribute
-// are written when the domain has any.
+// A domain is written numbered from its idBase (0, or 1 for anything else), so ids in messages
+// keep matching the file; a mesh is written 1-based, as Triangle does by default. Point markers
+// are always written, a target-size attribute when any vertex has a size.
 void writePoly(const std::string& path, const Domain& domain);
 void writeNode(const std::string& path, const Domain& domain);
 // Writes X.node and X.ele (path may name either) and, when the mesh has segments, X.poly with an

@@ -31,18 +31,20 @@ double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double denominator = l0 * l1 * l2 * (l0 + l1 + l2);
   if (denominator <= 0) return 0.0;
   const double area = signedArea(a, b, c);
-  const double rho = 16.0 * area * area / denominator;
+  // Rounding can push a near-equilateral triangle a few ulps past the bound of 1.
+  const double rho = std::min(16.0 * area * area / denominator, 1.0);
   return area < 0 ? -rho : rho;
 }
 
 double minAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c) {
   const auto t = angles(a, b, c);
-  return std::min({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi;
+  // The smallest of three angles summing to 180 is at most 60, whatever the rounding.
+  return std::min(std::min({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi, 60.0);
 }
 
 double maxAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c) {
   const auto t = angles(a, b, c);
-  return std::max({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi;
+  return std::clamp(std::max({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi, 60.0, 180.0);
 }
 
 double aspectRatio(const Vec2& a, const Vec2& b, const Vec2& c) {

@@ -76,6 +76,8 @@ class TestIoTriangle : public QObject {
 
   void readsZeroBasedPolyWithShortHeaders() {
     const Domain d = readPoly(dataPath("triangle/zero_based.poly"));
+    QCOMPARE(d.idBase, 0);
+    QCOMPARE(readPoly(dataPath("triangle/square_hole.poly")).idBase, 1);
     QCOMPARE(d.vertices.size(), size_t(3));
     QCOMPARE(d.vertices[1].position, Vec2(2, 0));
     QCOMPARE(d.vertices[1].marker, 0);
@@ -107,7 +109,9 @@ class TestIoTriangle : public QObject {
       const Domain original = readFile(dataPath(std::string("triangle/") + name)).domain;
       const std::string path = dir.filePath("copy.poly").toStdString();
       writeFile(path, {original, std::nullopt, {}});
-      QVERIFY2(sameDomain(readFile(path).domain, original), name);
+      const Domain read = readFile(path).domain;
+      QVERIFY2(sameDomain(read, original), name);
+      QCOMPARE(read.idBase, original.idBase);  // numbered as the original file was
     }
   }
 

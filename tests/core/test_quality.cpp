@@ -106,6 +106,18 @@ class TestQuality : public QObject {
     QVERIFY(near(minAngleDegrees(c, a, b), minAngleDegrees(a, b, c), 1e-12));
   }
 
+  void boundsHoldUnderRounding() {
+    // Rounded equilateral triangles land on the bounds, not a few ulps past them.
+    for (int i = 1; i <= 1000; ++i) {
+      const double s = i * 0.001 + 1e-7 * i;
+      const Vec2 a(s, 2 * s), b(a + Vec2(s, 0)), c(a + Vec2(s / 2, s * kSqrt3 / 2));
+      QVERIFY(radiusRatio(a, b, c) <= 1.0);
+      QVERIFY(minAngleDegrees(a, b, c) <= 60.0);
+      QVERIFY(maxAngleDegrees(a, b, c) >= 60.0);
+    }
+    QCOMPARE(radiusRatio(Vec2(0, 0), Vec2(1, 0), Vec2(0.5, 0.86602540378443865)), 1.0);
+  }
+
   void tinyAngleIsAccurate() {
     // Apex 1e-9 above the middle of a unit base: base angles atan(2e-9).
     const double expected = std::atan(2e-9) * 180 / std::numbers::pi;

@@ -1,0 +1,86 @@
+// frontmesh-cli convert: reads any file FrontMesh reads and writes it in the format its output
+// extension names.
+#include <iostream>
+#include <set>
+
+#include "app/cli/commands.h"
+#include "core/io/file_io.h"
+#include "core/io/text_io.h"
+
+namespace fm::cli {
+
+namespace {
+
+const std::set<std::string> kReadable = {".poly", ".node", ".ele", ".msh", ".fmproj"};
+const std::set<std::string> kWritable = {".poly", ".node", ".ele", ".msh", ".svg", ".fmproj"};
+
+std::string listed(const std::set<std::string>& extensions) {
+  std::string out;
+  for (const std::string& e : extensions) out += (out.empty() ? "" : " ") + e;
+  return out;
+}
+
+int runConvert(const Arguments& args) {
+  const std::string input = args.positionals().at(0);
+  const std::string output = args.positionals().at(1);
+  if (!kReadable.count(extensionOf(input)))
+    throw UsageError("cannot read '" + input + "': the input must be one of " + listed(kReadable));
+  if (!kWritable.count(extensionOf(output)))
+    throw UsageError("cannot write '" + output + "': the output must be one of " +
+                     listed(kWritable));
+
+  WriteOptions options;
+  const std::string version = args.value("--msh-version", "4.1");
+  if (version == "2.2")
+    options.mshVersion = MshVersion::V22;
+  else if (version != "4.1")
+    throw UsageError("--msh-version must be 2.2 or 4.1, not '" + version + "'");
+  if (args.has("--colour-by")) {
+    const std::string name = args.value("--colour-by");
+    const auto metric = parseMetric(name);
+    if (!metric || *metric == Metric::SizeRatio)
+      throw UsageError("--colour-by must be radius-ratio, min-angle, max-angle or aspect, not '" +
+                       name + "'");
+    options.svg.colourBy = metric;
+  }
+
+  const Project project = readFile(input);
+  if (!project.mesh && (extensionOf(output) == ".ele")) {
+    std::cerr << "frontmesh-cli convert: " << input
+              << " holds a domain and no mesh; .ele needs triangles (mesh it first, or write a "
+                 ".poly, .msh or .fmproj)\n";
+    return kExitBadInput;
+  }
+  writeFile(output, project, options);
+  std::cout << input << " -> " << output << ": " << project.domain.vertices.size() << " vertices, "
+            << project.domain.segments.size() << " segments";
+  if (project.mesh)
+    std::cout << ", " << project.mesh->numPoints() << " mesh points, "
+              << project.mesh->numTriangles() << " triangles";
+  std::cout << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command convertCommand() {
+  CommandSpec spec{
+      .name = "convert",
+      .positionals = "IN OUT",
+      .summary = "convert a domain or mesh file to another format, by extension",
+      .minPositionals = 2,
+      .maxPositionals = 2,
+      .options = {{"--msh-version", "2.2|4.1", "Gmsh format version of a .msh output (4.1)"},
+                  {"--colour-by", "METRIC",
+                   "fill an .svg's triangles by radius-ratio, min-angle, max-angle or aspect"}},
+      .details =
+          "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII) and .fmproj;\n"
+          "writes .poly (the domain), .node/.ele (the mesh; with an .poly of its segments),\n"
+          ".msh (the mesh, or the domain's segments), .svg (a figure) and .fmproj (everything).\n"
+          "A mesh read from .ele or .msh brings its boundary as the domain. Exit status 1 when\n"
+          "the input cannot be read or the output cannot hold it, 2 for a usage error.",
+  };
+  return {spec, runConvert};
+}
+
+}  // namespace fm::cli
