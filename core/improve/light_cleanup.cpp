@@ -11,9 +11,10 @@ ImproveOptions lightCleanupPlan(const LightCleanupOptions& options) {
   smoothing.method = SmoothingMethod::Smart;
   smoothing.iterations = options.sweeps;
   smoothing.boundary = options.boundary;
-  if (options.flips) plan.stages.push_back(flips);
-  if (options.sweeps > 0) plan.stages.push_back(smoothing);
-  if (options.flips) plan.stages.push_back(flips);
+  if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
+  if (options.sweeps > 0)
+    plan.stages.emplace_back(std::in_place_type<SmoothingOptions>, smoothing);
+  if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
   return plan;
 }
 

@@ -7,6 +7,12 @@
 
 using namespace fm;
 
+#define VERIFY_IMPROVED(mesh, domain)                                    \
+  do {                                                                   \
+    const std::string problem = test::improvedMeshProblem(mesh, domain); \
+    QVERIFY2(problem.empty(), problem.c_str());                          \
+  } while (false)
+
 namespace {
 
 using Corners = std::array<std::pair<double, double>, 3>;
@@ -70,6 +76,7 @@ class TestCleanup : public QObject {
     const auto [v, w] = latticeEdge(nx, 4, 4);
     mesh.points[static_cast<size_t>(v)] += 0.9 * (mesh.point(w) - mesh.point(v));
     const Vec2 expected = 0.5 * (mesh.point(v) + mesh.point(w));
+    const Domain domain = test::domainOf(mesh);
     const QualitySnapshot before = measureQuality(mesh);
     QCOMPARE(before.inverted, 0);
     const int points = mesh.numPoints(), triangles = mesh.numTriangles();
@@ -83,7 +90,7 @@ class TestCleanup : public QObject {
     QCOMPARE(mesh.point(edit.keptVertex), expected);
     QCOMPARE(mesh.numPoints(), points - 1);
     QCOMPARE(mesh.numTriangles(), triangles - 2);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
     QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
@@ -101,13 +108,14 @@ class TestCleanup : public QObject {
     QCOMPARE(measureQuality(mesh).inverted, 0);
     const auto segments = geometricSegments(mesh);
     const Vec2 bottom3 = mesh.point(3);
+    const Domain domain = test::domainOf(mesh);
 
     MeshCleanup cleanup(mesh, only(true, false, false));
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
     QVERIFY(geometricSegments(mesh) == segments);
     QCOMPARE(mesh.point(3), bottom3);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void refusesACollapseThatWouldInvert() {
@@ -130,6 +138,7 @@ class TestCleanup : public QObject {
 
   void removesValence3VerticesAndRenumbers() {
     const TriMesh lattice = test::equilateralStrip(8, 6);
+    const Domain domain = test::domainOf(lattice);
     TriMesh mesh = lattice;
     splitAtCentroid(mesh, 20);
     splitAtCentroid(mesh, 41);
@@ -141,12 +150,12 @@ class TestCleanup : public QObject {
     QCOMPARE(first.movedVertex, points - 1);  // the other new vertex takes the freed id
     QCOMPARE(mesh.numPoints(), points - 1);
     QCOMPARE(mesh.numTriangles(), triangles - 2);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().vertexRemovals, std::int64_t(2));
     QCOMPARE(mesh.numPoints(), lattice.numPoints());
     QVERIFY(geometricTriangles(mesh) == geometricTriangles(lattice));
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void everyStepKeepsTheMeshValid_data() {
@@ -178,6 +187,7 @@ class TestCleanup : public QObject {
         test::moveIfValid(mesh, v, 0.15 * mesh.point(v) + 0.85 * mesh.point(v + 1));
     const auto segments = geometricSegments(mesh);
     const double area = mesh.area();
+    const Domain domain = test::domainOf(mesh);
     const QualitySnapshot before = measureQuality(mesh);
     QCOMPARE(before.inverted, 0);
 
@@ -186,7 +196,7 @@ class TestCleanup : public QObject {
     while (!cleanup.done()) {
       const StepEvent event = cleanup.step();
       if (std::holds_alternative<LocalEdit>(event)) ++edits;
-      QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+      VERIFY_IMPROVED(mesh, domain);
     }
     QVERIFY(edits > 0);
     QCOMPARE(edits, int(cleanup.counts().collapses + cleanup.counts().vertexRemovals));

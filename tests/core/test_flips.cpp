@@ -7,6 +7,12 @@
 
 using namespace fm;
 
+#define VERIFY_IMPROVED(mesh, domain)                                    \
+  do {                                                                   \
+    const std::string problem = test::improvedMeshProblem(mesh, domain); \
+    QVERIFY2(problem.empty(), problem.c_str());                          \
+  } while (false)
+
 Q_DECLARE_METATYPE(fm::TriMesh)
 
 namespace {
@@ -76,6 +82,7 @@ class TestFlips : public QObject {
   }
   void delaunayFlipsGiveAConstrainedDelaunayMesh() {
     QFETCH(TriMesh, mesh);
+    const Domain domain = test::domainOf(mesh);
     const int badBefore = nonDelaunayEdges(mesh);
     QVERIFY(badBefore > 0);
     const auto segmentsBefore = sortedSegments(mesh);
@@ -96,7 +103,7 @@ class TestFlips : public QObject {
     QCOMPARE(flipping.counts().flips, flips);
     QVERIFY(flips >= badBefore / 2);
     QCOMPARE(nonDelaunayEdges(mesh), 0);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     QVERIFY(sortedSegments(mesh) == segmentsBefore);
     QVERIFY(std::abs(mesh.area() - areaBefore) < 1e-12 * std::abs(areaBefore));
     for (int t = 0; t < mesh.numTriangles(); ++t)
@@ -122,6 +129,7 @@ class TestFlips : public QObject {
 
   void flipsTheWrongDiagonalOnce() {
     TriMesh mesh = skinnyQuad();
+    const Domain domain = test::domainOf(mesh);
     EdgeFlipping flipping(mesh);
     const EdgeFlip flip = std::get<EdgeFlip>(flipping.step());
     QCOMPARE(std::minmax(flip.a, flip.b), std::minmax(0, 2));
@@ -130,7 +138,7 @@ class TestFlips : public QObject {
     QCOMPARE(flipping.counts().flips, std::int64_t(1));
     QCOMPARE(mesh.triangle(0), (Triangle{1, 2, 3}));
     QCOMPARE(mesh.triangle(1), (Triangle{3, 0, 1}));
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void constrainedEdgesNeverFlip_data() {
@@ -153,16 +161,18 @@ class TestFlips : public QObject {
 
     // On a bigger mesh: every segment survives every criterion.
     TriMesh big = jittered(constrainedRectangle(), 8);
+    const Domain bigDomain = test::domainOf(big);
     const auto segmentsBefore = sortedSegments(big);
     EdgeFlipping bigFlipping(big, options);
     runToEnd(bigFlipping);
     QVERIFY(sortedSegments(big) == segmentsBefore);
-    QVERIFY2(test::meshProblem(big).empty(), test::meshProblem(big).c_str());
+    VERIFY_IMPROVED(big, bigDomain);
   }
 
   void qualityFlipsImproveTheirAngle() {
     TriMesh maxmin = jittered(test::structuredRectangle(20, 20), 13);
     TriMesh minmax = maxmin;
+    const Domain domain = test::domainOf(maxmin);
     const QualitySnapshot before = measureQuality(maxmin);
 
     FlipOptions options;
@@ -171,19 +181,20 @@ class TestFlips : public QObject {
     runToEnd(raise);
     QVERIFY(raise.counts().flips > 0);
     QVERIFY(measureQuality(maxmin).minAngle >= before.minAngle);
-    QVERIFY2(test::meshProblem(maxmin).empty(), test::meshProblem(maxmin).c_str());
+    VERIFY_IMPROVED(maxmin, domain);
 
     options.criterion = FlipCriterion::MinMaxAngle;
     EdgeFlipping lower(minmax, options);
     runToEnd(lower);
     QVERIFY(lower.counts().flips > 0);
     QVERIFY(measureQuality(minmax).maxAngle <= before.maxAngle);
-    QVERIFY2(test::meshProblem(minmax).empty(), test::meshProblem(minmax).c_str());
+    VERIFY_IMPROVED(minmax, domain);
   }
 
   void valenceFlipsBalanceTheGrid() {
     // Alternating diagonals give interior valences 4 and 8; balancing brings them to 6.
     TriMesh mesh = test::structuredRectangle(12, 12);
+    const Domain domain = test::domainOf(mesh);
     auto interiorDeviation = [](const TriMesh& m) {
       std::vector<int> valence(static_cast<size_t>(m.numPoints()), 0);
       for (const Triangle& t : m.triangles)
@@ -204,7 +215,7 @@ class TestFlips : public QObject {
     QVERIFY(flipping.counts().flips > 0);
     QVERIFY2(interiorDeviation(mesh) < before / 2,
              qPrintable(QString("%1 -> %2").arg(before).arg(interiorDeviation(mesh))));
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void criterionNamesRoundTrip() {

@@ -84,6 +84,8 @@ class TestImproveCommand : public QObject {
     QCOMPARE(read.mesh->numPoints(), stats["vertices"].toInt());
     TriMesh mesh = *read.mesh;
     mesh.buildAdjacency();
+    const TopologyReport topology = verifyTopology(mesh, test::domainOf(original_));
+    QVERIFY2(topology.ok(), topology.summary().c_str());
     QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
     QVERIFY(boundaryPoints(mesh) == boundaryPoints(original_));
   }

@@ -5,6 +5,12 @@
 
 using namespace fm;
 
+#define VERIFY_IMPROVED(mesh, domain)                                    \
+  do {                                                                   \
+    const std::string problem = test::improvedMeshProblem(mesh, domain); \
+    QVERIFY2(problem.empty(), problem.c_str());                          \
+  } while (false)
+
 class TestLightCleanup : public QObject {
   Q_OBJECT
 
@@ -12,6 +18,7 @@ class TestLightCleanup : public QObject {
   void improvesAPerturbedMesh() {
     TriMesh mesh = test::squareWithHole(24);
     test::jitterInterior(mesh, 0.45, 17);
+    const Domain domain = test::domainOf(mesh);
     const std::vector<bool> interior = test::interiorVertices(mesh);
     const TriMesh original = mesh;
 
@@ -25,7 +32,7 @@ class TestLightCleanup : public QObject {
     QVERIFY(report.counts.moves > 0);
     QCOMPARE(report.counts.sweeps, std::int64_t(LightCleanupOptions{}.sweeps));
     QCOMPARE(report.after.inverted, 0);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     for (int v = 0; v < mesh.numPoints(); ++v)
       if (!interior[static_cast<size_t>(v)]) QCOMPARE(mesh.point(v), original.point(v));
   }
@@ -49,6 +56,7 @@ class TestLightCleanup : public QObject {
   void stepsThroughTheStagesInOrder() {
     TriMesh mesh = test::structuredRectangle(10, 10);
     test::jitterInterior(mesh, 0.45, 5);
+    const Domain domain = test::domainOf(mesh);
     Improvement improvement(mesh, lightCleanupPlan());
     bool sawMoveAfterFlip = false, sawFlip = false;
     int lastStage = 0;
@@ -62,7 +70,7 @@ class TestLightCleanup : public QObject {
     QVERIFY(sawMoveAfterFlip);
     QCOMPARE(improvement.progress(), 1.0);
     QCOMPARE(improvement.stageIndex(), 3);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 };
 

@@ -7,6 +7,12 @@
 
 using namespace fm;
 
+#define VERIFY_IMPROVED(mesh, domain)                                    \
+  do {                                                                   \
+    const std::string problem = test::improvedMeshProblem(mesh, domain); \
+    QVERIFY2(problem.empty(), problem.c_str());                          \
+  } while (false)
+
 Q_DECLARE_METATYPE(fm::TriMesh)
 Q_DECLARE_METATYPE(fm::SmoothingMethod)
 
@@ -56,6 +62,7 @@ class TestSmoothing : public QObject {
   void guardedMethodsNeverLowerTheMinimum() {
     QFETCH(TriMesh, mesh);
     QFETCH(SmoothingMethod, method);
+    const Domain domain = test::domainOf(mesh);
     const QualitySnapshot before = measureQuality(mesh);
     const std::vector<Vec2> fixedBefore = boundaryPositions(mesh);
     QCOMPARE(before.inverted, 0);
@@ -78,7 +85,7 @@ class TestSmoothing : public QObject {
              qPrintable(
                  QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
     QCOMPARE(after.inverted, 0);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     QVERIFY(boundaryPositions(mesh) == fixedBefore);
     QVERIFY(smoothing.counts().moves > 0);
     QCOMPARE(smoothing.progress(), 1.0);
@@ -140,6 +147,7 @@ class TestSmoothing : public QObject {
     // mean quality and keep the boundary where it was.
     QFETCH(TriMesh, mesh);
     QFETCH(SmoothingMethod, method);
+    const Domain domain = test::domainOf(mesh);
     const QualitySnapshot before = measureQuality(mesh);
     const std::vector<Vec2> fixedBefore = boundaryPositions(mesh);
     SmoothingOptions options;
@@ -153,7 +161,7 @@ class TestSmoothing : public QObject {
     QVERIFY2(after.meanRadiusRatio > before.meanRadiusRatio,
              qPrintable(
                  QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
     QVERIFY(boundaryPositions(mesh) == fixedBefore);
   }
 
@@ -172,6 +180,7 @@ class TestSmoothing : public QObject {
   void springEvensOutEdgeLengths() {
     // A uniform rest length pulls the jittered grid's edge lengths together.
     TriMesh mesh = jittered(test::structuredRectangle(16, 16), 21);
+    const Domain domain = test::domainOf(mesh);
     auto lengthSpread = [](const TriMesh& m) {
       double sum = 0, sumSquares = 0;
       int count = 0;
@@ -194,7 +203,7 @@ class TestSmoothing : public QObject {
     runToEnd(smoothing);
     QVERIFY2(lengthSpread(mesh) < 0.9 * before,
              qPrintable(QString("%1 -> %2").arg(before).arg(lengthSpread(mesh))));
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void slidingVerticesStayOnTheirSegments() {
@@ -207,6 +216,12 @@ class TestSmoothing : public QObject {
       for (int i = 1; i < n; ++i)
         mesh.points[static_cast<size_t>(row * (n + 1) + i)].x() =
             std::pow(static_cast<double>(i) / n, 2.0);
+    Domain domain;
+    for (Vec2 p : {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0.5), Vec2(1, 0.5)})
+      domain.addVertex(p);
+    for (auto [a, b] : {std::pair{0, 1}, {1, 5}, {5, 2}, {2, 3}, {3, 4}, {4, 0}})
+      domain.addSegment(a, b, 1);
+    domain.addSegment(4, 5, 2);
     QCOMPARE(measureQuality(mesh).inverted, 0);
     const Vec2 corner = mesh.point(n);  // (1, 0), where two markers... two directions meet
 
@@ -231,7 +246,7 @@ class TestSmoothing : public QObject {
     // The first bottom edge was 1/144 long; sliding must have lengthened it a lot.
     QVERIFY(mesh.point(1).x() > 3.0 / 144);
     QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
-    QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
+    VERIFY_IMPROVED(mesh, domain);
   }
 
   void slidingKeepsCornersAndMarkerChangesFixed() {

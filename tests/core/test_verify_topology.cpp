@@ -215,7 +215,7 @@ class TestVerifyTopology : public QObject {
     QCOMPARE(report.totalIssues, std::int64_t(5));
     QCOMPARE(report.issues[0].vertices, std::vector<int>{B});
     QCOMPARE(report.issues[1].vertices, std::vector<int>{E});
-    QVERIFY(!report.has(Kind::AreaMismatch));       // the area alone would not tell
+    QVERIFY(!report.has(Kind::AreaMismatch));  // the area alone would not tell
   }
 
   void overlappingFans() {

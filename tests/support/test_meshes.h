@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "core/geometry/predicates.h"
+#include "core/io/mesh_assembly.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/mesh/verify_topology.h"
 
 namespace fm::test {
 
@@ -226,6 +228,19 @@ inline std::string meshProblem(const TriMesh& mesh) {
     return std::to_string(mesh.segments.size()) + " segments but " + std::to_string(edges) +
            " constrained edges";
   return {};
+}
+
+// The domain a test mesh covers: its segments, with a hole point in each clockwise loop.
+inline Domain domainOf(const TriMesh& mesh) {
+  return boundaryDomain(mesh);
+}
+
+// Everything an improved mesh must satisfy: verifyTopology against the domain, plus the
+// incrementally kept tables equal to a rebuild (meshProblem). Empty when all hold.
+inline std::string improvedMeshProblem(const TriMesh& mesh, const Domain& domain) {
+  const TopologyReport report = verifyTopology(mesh, domain);
+  if (!report.ok()) return report.summary();
+  return meshProblem(mesh);
 }
 
 }  // namespace fm::test
