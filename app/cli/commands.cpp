@@ -7,11 +7,13 @@ Command checkCommand();
 Command convertCommand();
 Command improveCommand();
 Command qualityCommand();
+Command meshCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
       checkCommand(),
       convertCommand(),
+      meshCommand(),
       improveCommand(),
       qualityCommand(),
   };

@@ -474,6 +474,7 @@ StepEvent AdvancingFront::step() {
   if (apex->fallback) ++fallbackSteps_;
 
   record.chosen = c;
+  record.apex = mesh_.point(c);
   record.newVertex = isNew;
   record.fallback = apex->fallback;
   record.triangle = {a, b, c};

@@ -24,7 +24,8 @@ const char* verdictName(Verdict v) {
   return "unknown";
 }
 
-RunOutcome runToEnd(Operation& operation, const CancelToken& cancel, const ProgressSink& progress) {
+RunOutcome runToEnd(Operation& operation, const CancelToken& cancel, const ProgressSink& progress,
+                    const StepObserver& observer) {
   RunOutcome outcome;
   constexpr std::int64_t kCheckEvery = 1024;
   while (!operation.done()) {
@@ -37,6 +38,7 @@ RunOutcome runToEnd(Operation& operation, const CancelToken& cancel, const Progr
     }
     StepEvent event = operation.step();
     ++outcome.steps;
+    if (observer) observer(event);
     if (auto* error = std::get_if<OperationError>(&event)) {
       outcome.status = RunOutcome::Status::Failed;
       outcome.error = std::move(*error);

@@ -31,6 +31,8 @@ class CancelToken {
 
 // Receives progress (0..1) now and then during runToEnd.
 using ProgressSink = std::function<void(double)>;
+// Receives every event of a run (a trace writer, a viewer).
+using StepObserver = std::function<void(const StepEvent&)>;
 
 struct RunOutcome {
   enum class Status { Finished, Cancelled, Failed };
@@ -42,6 +44,6 @@ struct RunOutcome {
 
 // Steps the operation until it is done, cancelled or fails. The batch path is the step path.
 RunOutcome runToEnd(Operation& operation, const CancelToken& cancel = {},
-                    const ProgressSink& progress = {});
+                    const ProgressSink& progress = {}, const StepObserver& observer = {});
 
 }  // namespace fm

@@ -45,6 +45,7 @@ struct FrontStep {
   std::vector<double> radii;  // every candidate-ball radius tried, in order
   std::vector<Candidate> candidates;
   int chosen = -1;  // mesh vertex id of the apex (after creation, if new)
+  Vec2 apex{0, 0};  // the apex's position
   bool newVertex = false;
   bool fallback = false;  // the constrained-Delaunay fallback chose the apex
   std::array<int, 3> triangle{-1, -1, -1};

@@ -26,12 +26,17 @@ struct MeshResult {
   std::vector<DomainIssue> issues;      // validation findings (errors make InvalidDomain)
   std::optional<OperationError> error;  // set when Failed
   PhaseTimes seconds;
+  std::int64_t steps = 0;  // mesher steps (triangles, for the advancing front)
+  int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
   bool ok() const { return status == Status::Ok; }
 };
 
 // The end-to-end path the CLI and the editor share: validate, build the size field, mesh with the
-// chosen algorithm, run the light cleanup if asked. Never throws for a bad domain.
+// chosen algorithm, run the light cleanup if asked. Never throws for a bad domain. An observer
+// receives every mesher step with its full record (the trace writer); without one, batch runs
+// do not build records. A failed run keeps the partial mesh.
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options,
-                      const CancelToken& cancel = {}, const ProgressSink& progress = {});
+                      const CancelToken& cancel = {}, const ProgressSink& progress = {},
+                      const StepObserver& observer = {});
 
 }  // namespace fm

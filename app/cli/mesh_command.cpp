@@ -1,0 +1,165 @@
+// frontmesh-cli mesh: validate a domain, mesh it, optionally clean up, write the mesh.
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/cli/commands.h"
+#include "core/domain/domain_topology.h"
+#include "core/io/file_io.h"
+#include "core/io/step_trace.h"
+#include "core/pipeline/mesh_pipeline.h"
+#include "core/quality/triangle_quality.h"
+
+namespace fm::cli {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+nlohmann::json qualitySummary(const TriMesh& mesh) {
+  double rhoMin = 1.0, rhoSum = 0.0, angleMin = 180.0, angleSum = 0.0, angleMax = 0.0;
+  int below05 = 0;
+  for (const Triangle& t : mesh.triangles) {
+    const Vec2 &a = mesh.point(t[0]), &b = mesh.point(t[1]), &c = mesh.point(t[2]);
+    const double rho = radiusRatio(a, b, c), angle = minAngleDegrees(a, b, c);
+    rhoMin = std::min(rhoMin, rho);
+    rhoSum += rho;
+    angleMin = std::min(angleMin, angle);
+    angleSum += angle;
+    angleMax = std::max(angleMax, maxAngleDegrees(a, b, c));
+    below05 += rho < 0.5;
+  }
+  const double n = std::max(1, mesh.numTriangles());
+  return {{"radius_ratio", {{"min", rhoMin}, {"mean", rhoSum / n}, {"below_0_5", below05}}},
+          {"min_angle", {{"min", angleMin}, {"mean", angleSum / n}}},
+          {"max_angle", {{"max", angleMax}}}};
+}
+
+int runMesh(const Arguments& args) {
+  const std::string input = args.positionals().at(0);
+  const std::string output = args.value("--output");
+  if (output.empty()) throw UsageError("'mesh' needs an output file: -o OUT");
+
+  const auto readStart = std::chrono::steady_clock::now();
+  Project project = readFile(input);
+  const double readSeconds = secondsSince(readStart);
+
+  MeshOptions options = project.options;
+  if (args.has("--algorithm")) {
+    const auto algorithm = parseAlgorithm(args.value("--algorithm"));
+    if (!algorithm) throw UsageError("unknown algorithm '" + args.value("--algorithm") + "'");
+    options.algorithm = *algorithm;
+  }
+  if (args.has("--size")) {
+    if (args.value("--size") == "auto") {
+      options.size.automatic = true;
+    } else {
+      const double h = args.number("--size", 0.0);
+      if (!(h > 0)) throw UsageError("option --size expects a positive size or 'auto'");
+      options.size.automatic = false;
+      options.size.h = h;
+    }
+  }
+  if (args.has("--no-cleanup")) options.cleanup = false;
+
+  std::ofstream traceFile;
+  std::unique_ptr<StepTraceWriter> trace;
+  StepObserver observer;
+  if (args.has("--trace")) {
+    traceFile.open(args.value("--trace"));
+    if (!traceFile) {
+      std::cerr << "frontmesh-cli mesh: cannot write the trace " << args.value("--trace") << "\n";
+      return kExitBadInput;
+    }
+    trace = std::make_unique<StepTraceWriter>(traceFile);
+    observer = [&, headerWritten = false](const StepEvent& event) mutable {
+      if (!headerWritten) {
+        // Meshing has started, so the domain is valid: its front is the topology's.
+        std::vector<Vec2> points;
+        for (const DomainVertex& v : project.domain.vertices) points.push_back(v.position);
+        std::vector<DirectedEdge> front;
+        for (const auto& be : analyseTopology(project.domain).boundaryEdges)
+          front.push_back(be.edge);
+        trace->writeHeader(points, front);
+        headerWritten = true;
+      }
+      trace->write(event);
+    };
+  }
+
+  MeshResult result = meshDomain(project.domain, options, {}, {}, observer);
+  for (const DomainIssue& issue : result.issues)
+    std::cerr << input << ": "
+              << (issue.severity == DomainIssue::Severity::Error ? "error: " : "warning: ")
+              << issue.message() << "\n";
+  if (result.status == MeshResult::Status::InvalidDomain) return kExitBadInput;
+  if (result.status != MeshResult::Status::Ok) {
+    std::cerr << input << ": meshing failed: "
+              << (result.error ? result.error->message : std::string("cancelled"));
+    if (result.error && !result.error->vertices.empty())
+      std::cerr << " (at (" << result.error->where.x() << ", " << result.error->where.y() << "))";
+    std::cerr << "\n";
+    return kExitBadInput;
+  }
+
+  const auto writeStart = std::chrono::steady_clock::now();
+  Project out;
+  out.domain = project.domain;
+  out.options = options;
+  out.mesh = std::move(result.mesh);
+  writeFile(output, out);
+  const double writeSeconds = secondsSince(writeStart);
+
+  if (args.has("--stats")) {
+    const TriMesh& mesh = *out.mesh;
+    const PhaseTimes& s = result.seconds;
+    const nlohmann::json stats = {
+        {"input", input},
+        {"output", output},
+        {"algorithm", algorithmName(options.algorithm)},
+        {"size", options.size.automatic ? nlohmann::json("auto") : nlohmann::json(options.size.h)},
+        {"cleanup", options.cleanup},
+        {"triangles", mesh.numTriangles()},
+        {"vertices", mesh.numPoints()},
+        {"steps", result.steps},
+        {"fallback_steps", result.fallbackSteps},
+        {"seconds",
+         {{"read", readSeconds},
+          {"validate", s.validate},
+          {"sizing", s.sizing},
+          {"mesh", s.mesh},
+          {"cleanup", s.cleanup},
+          {"write", writeSeconds},
+          {"total", readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + writeSeconds}}},
+        {"quality", qualitySummary(mesh)}};
+    std::cout << stats.dump() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command meshCommand() {
+  return {{"mesh",
+           "IN",
+           "mesh a domain (.poly, .msh boundary, .fmproj) and write the mesh",
+           1,
+           1,
+           {{"--output", "OUT", "the mesh to write, by extension (.msh, .ele, .fmproj, ...)", "-o"},
+            {"--algorithm", "af", "the mesher: af (advancing front)"},
+            {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
+            {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
+            {"--trace", "FILE", "write one JSON line per advancing-front step"},
+            {"--stats", "", "print one JSON object: counts, seconds per phase, quality"}},
+           "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
+           "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain."},
+          runMesh};
+}
+
+}  // namespace fm::cli
