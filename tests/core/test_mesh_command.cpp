@@ -1,0 +1,92 @@
+#include <QtTest>
+#include <fstream>
+
+#include "core/io/file_io.h"
+#include "core/pipeline/mesh_pipeline.h"
+
+using namespace fm;
+
+namespace {
+
+struct Result {
+  int exitCode;
+  QByteArray out, err;
+};
+
+Result runCli(const QStringList& args) {
+  QProcess process;
+  process.start(FRONTMESH_CLI, args);
+  process.waitForFinished(60000);
+  return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
+}
+
+QString writePoly(const QString& name, const std::string& text) {
+  const QString path = QDir::tempPath() + "/" + name;
+  std::ofstream(path.toStdString()) << text;
+  return path;
+}
+
+const char* kSquareWithHole =
+    "8 2 0 1\n1 0 0 1\n2 1 0 1\n3 1 1 1\n4 0 1 1\n5 0.4 0.4 2\n6 0.6 0.4 2\n7 0.6 0.6 2\n"
+    "8 0.4 0.6 2\n8 1\n1 1 2 1\n2 2 3 1\n3 3 4 1\n4 4 1 1\n5 5 6 2\n6 6 7 2\n7 7 8 2\n8 8 5 2\n"
+    "1\n1 0.5 0.5\n";
+
+}  // namespace
+
+class TestMeshCommand : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void meshesWithStatsAndTrace() {
+    const QString in = writePoly("fm_cli_square.poly", kSquareWithHole);
+    const QString out = QDir::tempPath() + "/fm_cli_square_mesh.ele";
+    const QString trace = QDir::tempPath() + "/fm_cli_square.jsonl";
+    const Result r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--stats", "--trace", trace});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QJsonDocument stats = QJsonDocument::fromJson(r.out);
+    QVERIFY2(stats.isObject(), r.out.constData());
+    const QJsonObject o = stats.object();
+    for (const char* key : {"triangles", "vertices", "seconds", "quality", "steps"})
+      QVERIFY2(o.contains(key), key);
+    for (const char* phase : {"read", "validate", "sizing", "mesh", "cleanup", "write"})
+      QVERIFY2(o["seconds"].toObject().contains(phase), phase);
+    QVERIFY(o["triangles"].toInt() > 300);
+    QVERIFY(o["quality"].toObject()["radius_ratio"].toObject()["min"].toDouble() > 0);
+    const Project mesh = readFile(out.toStdString());
+    QVERIFY(mesh.mesh);
+    QCOMPARE(mesh.mesh->numTriangles(), o["triangles"].toInt());
+    QFile traceFile(trace);
+    QVERIFY(traceFile.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = traceFile.readAll().trimmed().split('\n');
+    QCOMPARE(lines.size(), o["triangles"].toInt() + 1);  // the header, then one line per step
+  }
+
+  void invalidDomainExitsOneWithTheIssues() {
+    // Two crossing segments inside a square.
+    const QString in = writePoly("fm_cli_bad.poly",
+                                 "6 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0 0.5\n6 1 0.2\n6 0\n"
+                                 "1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n6 2 4\n0\n");
+    const Result r = runCli({"mesh", in, "-o", QDir::tempPath() + "/fm_cli_bad_mesh.ele"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("error"), r.err.constData());
+    QVERIFY2(r.err.contains("cross"), r.err.constData());
+  }
+
+  void usageErrorsExitTwo() {
+    const QString in = writePoly("fm_cli_square2.poly", kSquareWithHole);
+    QCOMPARE(runCli({"mesh", in}).exitCode, 2);
+    QCOMPARE(runCli({"mesh", in, "-o", "x.ele", "--size", "-1"}).exitCode, 2);
+    QCOMPARE(runCli({"mesh", in, "-o", "x.ele", "--algorithm", "magic"}).exitCode, 2);
+  }
+
+  void pipelineRefusesAnInvalidDomain() {
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(1, 1)});  // a bow tie
+    const MeshResult result = meshDomain(d, MeshOptions{});
+    QCOMPARE(result.status, MeshResult::Status::InvalidDomain);
+    QVERIFY(!result.issues.empty());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestMeshCommand)
+#include "test_mesh_command.moc"
