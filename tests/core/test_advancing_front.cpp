@@ -9,6 +9,7 @@
 #include "core/front/advancing_front.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
+#include "core/mesh/verify_topology.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/triangle_quality.h"
 #include "support/mesh_checks.h"
@@ -88,6 +89,8 @@ class TestAdvancingFront : public QObject {
     const std::string problem =
         testing::checkBoundaryConformingMesh(run.mesh, domain, analyseTopology(domain));
     QVERIFY2(problem.empty(), problem.c_str());
+    QVERIFY2(verifyTopology(run.mesh, domain).ok(),
+             verifyTopology(run.mesh, domain).summary().c_str());
     // Close to the equilateral count: area / (sqrt(3)/4 h^2).
     const double expected = (1 - std::numbers::pi * 0.0625) / (0.4330127 * 0.02 * 0.02);
     QVERIFY2(std::abs(run.mesh.numTriangles() - expected) < 0.1 * expected,
@@ -151,6 +154,7 @@ class TestAdvancingFront : public QObject {
     const TriMesh mesh = af.takeMesh();
     const std::string problem = testing::checkBoundaryConformingMesh(mesh, domain, topology);
     QVERIFY2(problem.empty(), problem.c_str());
+    QVERIFY2(verifyTopology(mesh, domain).ok(), verifyTopology(mesh, domain).summary().c_str());
     bool constraintKept = false;
     for (const Segment& s : mesh.segments) constraintKept = constraintKept || s.marker == 5;
     QVERIFY(constraintKept);
@@ -294,6 +298,8 @@ class TestAdvancingFront : public QObject {
     const std::string problem = testing::checkBoundaryConformingMesh(
         result.mesh, project.domain, analyseTopology(project.domain));
     QVERIFY2(problem.empty(), problem.c_str());
+    const TopologyReport report = verifyTopology(result.mesh, project.domain);
+    QVERIFY2(report.ok(), report.summary().c_str());
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/domain/domain_topology.h"
 #include "core/domain/validate.h"
+#include "core/mesh/verify_topology.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "support/mesh_checks.h"
 #include "support/random_domains.h"
