@@ -94,6 +94,13 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   for (const Vec2& p : mesh_.points) bounds.extend(p);
   const Vec2 reference = bounds.empty() ? Vec2(0, 0) : bounds.center();
 
+  std::vector<std::uint64_t> segmentKeys;
+  segmentKeys.reserve(mesh_.segments.size());
+  for (const Segment& s : mesh_.segments)
+    segmentKeys.push_back((static_cast<std::uint64_t>(std::min(s.a, s.b)) << 32) |
+                          static_cast<std::uint32_t>(std::max(s.a, s.b)));
+  std::sort(segmentKeys.begin(), segmentKeys.end());
+
   // The front must be closed loops: every node as many edges out as in, no edge twice.
   std::vector<int> balance(static_cast<size_t>(n), 0);
   std::vector<std::uint64_t> keys;
@@ -112,7 +119,11 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
     keys.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
     totalArea_ += 0.5 * cross(reference, mesh_.point(a), mesh_.point(b));
     shortest = std::min(shortest, (mesh_.point(b) - mesh_.point(a)).norm());
-    addFrontEdge(a, b, seed.tag);
+    const int e = addFrontEdge(a, b, seed.tag);
+    const bool onSegment = std::binary_search(segmentKeys.begin(), segmentKeys.end(),
+                                              (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+                                                  static_cast<std::uint32_t>(std::max(a, b)));
+    front_.setSides(e, -1, -1, onSegment);
   }
   std::sort(keys.begin(), keys.end());
   for (size_t i = 1; i < keys.size() && !pendingError_; ++i)
@@ -179,9 +190,25 @@ BBox AdvancingFront::edgeBox(int a, int b) const {
   return BBox{p.cwiseMin(q), p.cwiseMax(q)};
 }
 
-void AdvancingFront::addFrontEdge(int a, int b, int tag) {
+int AdvancingFront::addFrontEdge(int a, int b, int tag) {
   const int e = front_.add(a, b, tag, (mesh_.point(b) - mesh_.point(a)).squaredNorm());
   index_->insert(edgeItem(e), edgeBox(a, b));
+  return e;
+}
+
+void AdvancingFront::attach(int t, int k, int e) {
+  const Front::Edge& edge = front_.edge(e);
+  if (edge.triangle >= 0) {
+    mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(k)] = edge.triangle;
+    mesh_.neighbours[static_cast<size_t>(edge.triangle)][static_cast<size_t>(edge.triangleEdge)] =
+        t;
+  }
+  if (edge.constrained) {
+    mesh_.constrainedEdges[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << k);
+    // An interior constraint: its other side, still on the front, now has t across it.
+    if (const int twin = front_.find(edge.b, edge.a); twin >= 0 && front_.edge(twin).triangle < 0)
+      front_.setSides(twin, t, k, true);
+  }
 }
 
 void AdvancingFront::removeFrontEdge(int e) {
@@ -457,17 +484,23 @@ StepEvent AdvancingFront::step() {
     --freeLeft_;
   }
   const int triangle = mesh_.addTriangle(a, b, c, baseEdge.tag);
+  mesh_.neighbours.push_back({-1, -1, -1});
+  mesh_.constrainedEdges.push_back(0);
   meshedArea_ += 0.5 * cross(mesh_.point(a), mesh_.point(b), mesh_.point(c));
 
+  // Triangle (a, b, c): edge 2 is the base, edge 1 joins c and a, edge 0 joins b and c.
+  attach(triangle, 2, base);
   removeFrontEdge(base);
   if (recording_) record.removed.push_back({a, b});
-  for (const auto& [x, y] : {DirectedEdge{a, c}, DirectedEdge{c, b}}) {
-    if (const int twin = front_.find(y, x); twin >= 0) {
+  const struct { int from, to, k; } sides[2] = {{a, c, 1}, {c, b, 0}};
+  for (const auto& side : sides) {
+    if (const int twin = front_.find(side.to, side.from); twin >= 0) {
+      attach(triangle, side.k, twin);
       removeFrontEdge(twin);
-      if (recording_) record.removed.push_back({y, x});
+      if (recording_) record.removed.push_back({side.to, side.from});
     } else {
-      addFrontEdge(x, y, baseEdge.tag);
-      if (recording_) record.added.push_back({x, y});
+      front_.setSides(addFrontEdge(side.from, side.to, baseEdge.tag), triangle, side.k, false);
+      if (recording_) record.added.push_back({side.from, side.to});
     }
   }
   ++steps_;
@@ -490,7 +523,6 @@ StepEvent AdvancingFront::step() {
       return OperationError{
           "isolated vertex " + std::to_string(v) + " lies outside the region", mesh_.point(v), {v}};
     }
-    mesh_.buildAdjacency();
   }
   return record;
 }

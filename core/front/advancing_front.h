@@ -40,7 +40,8 @@ class AdvancingFront final : public Operation {
 
   // Starts from any front: the points (copied into the mesh), the oriented edges with the region
   // to mesh on their left, the free vertices to embed, and the segments to keep as constrained
-  // mesh edges. index: the spatial index to use (empty: the default BucketGrid).
+  // mesh edges. index: the spatial index to use (empty: the default BucketGrid). The mesh's
+  // neighbour table is kept up to date step by step (it covers the triangles made here).
   AdvancingFront(std::vector<Vec2> points, const std::vector<SeedEdge>& edges,
                  const std::vector<int>& freeVertices, std::vector<Segment> segments,
                  std::shared_ptr<const SizeField> size, const FrontOptions& options = {},
@@ -78,7 +79,8 @@ class AdvancingFront final : public Operation {
   };
 
   void initialise(const std::vector<SeedEdge>& edges, const std::vector<int>& freeVertices);
-  void addFrontEdge(int a, int b, int tag);
+  int addFrontEdge(int a, int b, int tag);
+  void attach(int t, int k, int e);
   void removeFrontEdge(int e);
   BBox edgeBox(int a, int b) const;
   void gather(const BBox& box);

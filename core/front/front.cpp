@@ -4,6 +4,8 @@
 
 namespace fm {
 
+constexpr int kLengthClassBits = 5;  // mantissa bits of length^2 that order the queue
+
 void Front::reserveVertices(int n) {
   if (n > static_cast<int>(outHead_.size())) outHead_.resize(static_cast<size_t>(n), -1);
 }
@@ -27,12 +29,22 @@ int Front::add(int a, int b, int tag, double length2) {
   edge.a = a;
   edge.b = b;
   edge.tag = tag;
+  edge.triangle = -1;
+  edge.triangleEdge = -1;
+  edge.constrained = false;
   edge.alive = true;
   edge.nextOut = outHead_[static_cast<size_t>(a)];
   outHead_[static_cast<size_t>(a)] = e;
   ++alive_;
   push(e, length2);
   return e;
+}
+
+void Front::setSides(int e, int t, int k, bool constrained) {
+  Edge& edge = edges_[static_cast<size_t>(e)];
+  edge.triangle = t;
+  edge.triangleEdge = k;
+  edge.constrained = constrained;
 }
 
 void Front::remove(int e) {
@@ -54,7 +66,11 @@ int Front::find(int a, int b) const {
 }
 
 void Front::push(int e, double length2) {
-  queue_.push_back({length2, e, edges_[static_cast<size_t>(e)].stamp});
+  std::uint64_t bits;
+  std::memcpy(&bits, &length2, sizeof bits);
+  constexpr int kDroppedMantissaBits = 52 - kLengthClassBits;
+  queue_.push_back(
+      {bits >> kDroppedMantissaBits, sequence_++, e, edges_[static_cast<size_t>(e)].stamp});
   std::push_heap(queue_.begin(), queue_.end(), later);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "core/operation/step_event.h"
@@ -14,11 +15,14 @@ namespace fm {
 class Front {
  public:
   struct Edge {
-    int a = -1;               // from
-    int b = -1;               // to
-    int tag = 0;              // the tag of the triangles built on it (the region on its left)
-    int nextOut = -1;         // the next front edge leaving a
-    std::uint32_t stamp = 0;  // bumped when the id is freed: tells stale heap entries apart
+    int a = -1;                // from
+    int b = -1;                // to
+    int tag = 0;               // the tag of the triangles built on it (the region on its left)
+    int triangle = -1;         // the mesh triangle on its right, if any (for the neighbour table)
+    int triangleEdge = -1;     // which edge of that triangle it is
+    bool constrained = false;  // it lies on a domain segment
+    int nextOut = -1;          // the next front edge leaving a
+    std::uint32_t stamp = 0;   // bumped when the id is freed: tells stale heap entries apart
     bool alive = false;
   };
 
@@ -28,6 +32,9 @@ class Front {
 
   // Adds a -> b and queues it by its squared length; returns its id.
   int add(int a, int b, int tag, double length2);
+  // Records the triangle on the right of edge e (edge k of triangle t) and whether e is on a
+  // segment.
+  void setSides(int e, int t, int k, bool constrained);
   void remove(int e);
   // The edge a -> b, or -1.
   int find(int a, int b) const;
@@ -48,13 +55,18 @@ class Front {
   std::vector<DirectedEdge> edges() const;
 
  private:
+  // Edges within about 1% of each other's length come out first in, first out: the front then
+  // advances in layers, which keeps the equilateral pattern regular (strict shortest-first lets
+  // rounding noise in the lengths scramble the order).
   struct QueueEntry {
-    double length2;
+    std::uint64_t lengthClass;  // the top bits of length^2 (monotone for positive doubles)
+    std::uint64_t sequence;     // insertion order
     int edge;
     std::uint32_t stamp;
   };
   static bool later(const QueueEntry& x, const QueueEntry& y) {
-    return x.length2 > y.length2 || (x.length2 == y.length2 && x.edge > y.edge);
+    return x.lengthClass > y.lengthClass ||
+           (x.lengthClass == y.lengthClass && x.sequence > y.sequence);
   }
   void push(int e, double length2);
 
@@ -62,6 +74,7 @@ class Front {
   std::vector<int> freeIds_;
   std::vector<int> outHead_;
   std::vector<QueueEntry> queue_;
+  std::uint64_t sequence_ = 0;
   int alive_ = 0;
 };
 

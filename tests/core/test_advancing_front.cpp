@@ -98,6 +98,11 @@ class TestAdvancingFront : public QObject {
     QVERIFY(meanRadiusRatio(run.mesh) > 0.97);
     QCOMPARE(run.mesh.segments.size(), domain.segments.size());
     QCOMPARE(run.outcome.steps, static_cast<std::int64_t>(run.mesh.numTriangles()));
+    // The neighbour table built step by step is the one buildAdjacency derives.
+    TriMesh rebuilt = run.mesh;
+    rebuilt.buildAdjacency();
+    QCOMPARE(run.mesh.neighbours, rebuilt.neighbours);
+    QCOMPARE(run.mesh.constrainedEdges, rebuilt.constrainedEdges);
   }
 
   void recordingDoesNotChangeTheMesh() {
@@ -152,6 +157,10 @@ class TestAdvancingFront : public QObject {
     QVERIFY(runToEnd(af).ok());
     QVERIFY(af.freeVertices().empty());
     const TriMesh mesh = af.takeMesh();
+    TriMesh rebuilt = mesh;
+    rebuilt.buildAdjacency();
+    QCOMPARE(mesh.neighbours, rebuilt.neighbours);
+    QCOMPARE(mesh.constrainedEdges, rebuilt.constrainedEdges);
     const std::string problem = testing::checkBoundaryConformingMesh(mesh, domain, topology);
     QVERIFY2(problem.empty(), problem.c_str());
     QVERIFY2(verifyTopology(mesh, domain).ok(), verifyTopology(mesh, domain).summary().c_str());
