@@ -2,6 +2,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QTextStream>
 #include <QtTest>
 
 #include "core/io/file_io.h"
@@ -88,6 +89,38 @@ class TestImproveCommand : public QObject {
     QVERIFY2(topology.ok(), topology.summary().c_str());
     QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
     QVERIFY(boundaryPoints(mesh) == boundaryPoints(original_));
+  }
+
+  void keepsTheBoundaryOfATrianglesOnlyGmshFile() {
+    // No line elements: the boundary is the edges with one triangle, and it stays where it is.
+    const QString msh = path("triangles_only.msh");
+    QFile file(msh);
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+    QTextStream out(&file);
+    out.setRealNumberPrecision(17);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << original_.numPoints() << "\n";
+    for (int v = 0; v < original_.numPoints(); ++v)
+      out << v + 1 << " " << original_.point(v).x() << " " << original_.point(v).y() << " 0\n";
+    out << "$EndNodes\n$Elements\n" << original_.numTriangles() << "\n";
+    for (int t = 0; t < original_.numTriangles(); ++t) {
+      const Triangle& tri = original_.triangle(t);
+      out << t + 1 << " 2 2 0 1 " << tri[0] + 1 << " " << tri[1] + 1 << " " << tri[2] + 1 << "\n";
+    }
+    out << "$EndElements\n";
+    file.close();
+
+    const QString improved = path("from_msh.ele");
+    const CliRun run = runCli({"improve", msh, "-o", improved, "--smooth", "smart", "--flips",
+                               "delaunay", "--iterations", "5", "--stats"});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY(stats["after"].toObject()["mean_radius_ratio"].toDouble() >
+            stats["before"].toObject()["mean_radius_ratio"].toDouble() + 0.05);
+    TriMesh mesh = *readFile(improved.toStdString()).mesh;
+    mesh.buildAdjacency();
+    QVERIFY(boundaryPoints(mesh) == boundaryPoints(original_));
+    const TopologyReport topology = verifyTopology(mesh, test::domainOf(original_));
+    QVERIFY2(topology.ok(), topology.summary().c_str());
   }
 
   void everyMethodRuns_data() {
