@@ -120,8 +120,13 @@ EdgeFlipping::EdgeFlipping(TriMesh& mesh, const FlipOptions& options)
 }
 
 double EdgeFlipping::progress() const {
+  return done() ? 1.0 : progress_;
+}
+
+void EdgeFlipping::updateProgress() {
+  // Flips push edges back, so the tested share can shrink; progress bars only move forward.
   const double total = static_cast<double>(tested_) + static_cast<double>(pending_.size());
-  return total > 0 ? static_cast<double>(tested_) / total : 1.0;
+  if (total > 0) progress_ = std::max(progress_, static_cast<double>(tested_) / total);
 }
 
 void EdgeFlipping::push(int t, int edge) {
@@ -193,6 +198,7 @@ StepEvent EdgeFlipping::step() {
     push(quad->t0, 2);
     push(quad->t1, 0);
     push(quad->t1, 2);
+    updateProgress();
     return flip;
   }
   return std::monostate{};

@@ -46,11 +46,13 @@ class EdgeFlipping : public ImproveOperation {
  private:
   bool wantsFlip(const EdgeQuad& quad) const;
   void push(int t, int edge);
+  void updateProgress();
 
   TriMesh& mesh_;
   FlipOptions options_;
   std::vector<int> pending_;  // 3 * triangle + edge, tested from the back
   std::int64_t tested_ = 0;
+  double progress_ = 0.0;
   ImproveCounts counts_;
   std::vector<int> valence_, idealValence_;  // Valence only
 };

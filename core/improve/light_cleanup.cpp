@@ -12,14 +12,14 @@ ImproveOptions lightCleanupPlan(const LightCleanupOptions& options) {
   smoothing.iterations = options.sweeps;
   smoothing.boundary = options.boundary;
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
-  if (options.sweeps > 0)
-    plan.stages.emplace_back(std::in_place_type<SmoothingOptions>, smoothing);
+  if (options.sweeps > 0) plan.stages.emplace_back(std::in_place_type<SmoothingOptions>, smoothing);
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
   return plan;
 }
 
-ImproveReport lightCleanup(TriMesh& mesh, const LightCleanupOptions& options) {
-  return improveMesh(mesh, lightCleanupPlan(options));
+ImproveReport lightCleanup(TriMesh& mesh, const LightCleanupOptions& options,
+                           const CancelToken& cancel, const ProgressSink& progress) {
+  return improveMesh(mesh, lightCleanupPlan(options), cancel, progress);
 }
 
 }  // namespace fm

@@ -17,6 +17,7 @@ struct LightCleanupOptions {
 // The stages of the light cleanup, for an Improvement the editor can step through.
 ImproveOptions lightCleanupPlan(const LightCleanupOptions& options = {});
 
-ImproveReport lightCleanup(TriMesh& mesh, const LightCleanupOptions& options = {});
+ImproveReport lightCleanup(TriMesh& mesh, const LightCleanupOptions& options = {},
+                           const CancelToken& cancel = {}, const ProgressSink& progress = {});
 
 }  // namespace fm

@@ -75,6 +75,10 @@ void MeshCleanup::nextPhase() {
 }
 
 double MeshCleanup::progress() const {
+  return done() ? 1.0 : progress_;
+}
+
+double MeshCleanup::phaseProgress() const {
   switch (phase_) {
     case Phase::Collapse:
     case Phase::Valence3: {
@@ -90,6 +94,13 @@ double MeshCleanup::progress() const {
 }
 
 StepEvent MeshCleanup::step() {
+  StepEvent event = stepPhase();
+  // A repeated sweep starts its phase again; progress bars only move forward.
+  progress_ = std::max(progress_, phaseProgress());
+  return event;
+}
+
+StepEvent MeshCleanup::stepPhase() {
   if (phase_ == Phase::Balance) {
     StepEvent event = balancing_->step();
     counts_.flips = flipsBeforeBalancing_ + balancing_->counts().flips;

@@ -39,6 +39,8 @@ class MeshCleanup : public ImproveOperation {
  private:
   enum class Phase { Collapse, Valence3, Balance, Done };
 
+  StepEvent stepPhase();
+  double phaseProgress() const;
   void nextPhase();
   bool collapseShortestEdge(int v, LocalEdit& edit);
   bool removeIfValence3(int v, LocalEdit& edit);
@@ -53,6 +55,7 @@ class MeshCleanup : public ImproveOperation {
   Phase phase_ = Phase::Collapse;
   int cursor_ = 0;
   bool changedThisSweep_ = false;
+  double progress_ = 0.0;
   std::vector<int> vertexTriangle_;               // one triangle around each vertex, -1 if none
   std::vector<std::uint8_t> free_;                // per vertex
   std::vector<std::vector<int>> vertexSegments_;  // segment ids at each vertex

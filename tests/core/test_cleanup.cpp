@@ -193,8 +193,11 @@ class TestCleanup : public QObject {
 
     MeshCleanup cleanup(mesh);
     int edits = 0;
+    double progress = cleanup.progress();
     while (!cleanup.done()) {
       const StepEvent event = cleanup.step();
+      QVERIFY(cleanup.progress() >= progress);
+      progress = cleanup.progress();
       if (std::holds_alternative<LocalEdit>(event)) ++edits;
       VERIFY_IMPROVED(mesh, domain);
     }

@@ -90,8 +90,11 @@ class TestFlips : public QObject {
 
     EdgeFlipping flipping(mesh);
     std::int64_t flips = 0;
+    double progress = flipping.progress();
     while (!flipping.done()) {
       const StepEvent event = flipping.step();
+      QVERIFY(flipping.progress() >= progress);
+      progress = flipping.progress();
       if (const auto* flip = std::get_if<EdgeFlip>(&event)) {
         ++flips;
         // The record names the new diagonal, now an edge of both triangles.

@@ -53,6 +53,23 @@ class TestLightCleanup : public QObject {
     QCOMPARE(report.steps, std::int64_t(0));
   }
 
+  void cancelsAndReportsProgress() {
+    TriMesh mesh = test::structuredRectangle(10, 10);
+    test::jitterInterior(mesh, 0.45, 6);
+    const auto points = mesh.points;
+    CancelToken cancel;
+    cancel.cancel();
+    const ImproveReport cancelled = lightCleanup(mesh, {}, cancel);
+    QCOMPARE(cancelled.steps, std::int64_t(0));
+    QVERIFY(mesh.points == points);
+
+    std::vector<double> seen;
+    lightCleanup(mesh, {}, {}, [&](double p) { seen.push_back(p); });
+    QVERIFY(!seen.empty());
+    QVERIFY(std::is_sorted(seen.begin(), seen.end()));
+    QCOMPARE(seen.back(), 1.0);
+  }
+
   void stepsThroughTheStagesInOrder() {
     TriMesh mesh = test::structuredRectangle(10, 10);
     test::jitterInterior(mesh, 0.45, 5);
