@@ -112,14 +112,6 @@ Smoothing::Smoothing(TriMesh& mesh, const SmoothingOptions& options)
     if (mobility_.movable(v)) order_.push_back(v);
   done_ = order_.empty() || options_.iterations <= 0;
 
-  if (options_.method == SmoothingMethod::Weighted) {
-    vertexArea_.assign(static_cast<size_t>(mesh_.numPoints()), 0.0);
-    for (const Triangle& t : mesh_.triangles) {
-      const double a =
-          std::abs(signedArea(mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2])));
-      for (int v : t) vertexArea_[static_cast<size_t>(v)] += a;
-    }
-  }
   if (options_.method == SmoothingMethod::Spring) {
     velocity_.assign(static_cast<size_t>(mesh_.numPoints()), Vec2::Zero());
     targetSize_.assign(static_cast<size_t>(mesh_.numPoints()), options_.spring.restLength);
@@ -175,13 +167,18 @@ Vec2 Smoothing::laplaceTarget(int v) const {
 }
 
 Vec2 Smoothing::weightedTarget(int v) const {
+  // The centroid of the incidence polygon: its triangles' centroids weighted by their areas.
+  // It does not depend on where v is while the triangles are counter-clockwise.
   Vec2 sum = Vec2::Zero();
   double weights = 0.0;
-  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
-    const double weight = vertexArea_[static_cast<size_t>(w)];
-    sum += weight * mesh_.point(w);
-    weights += weight;
-  });
+  const Vec2& x = mesh_.point(v);
+  for (const VertexStars::Corner& c : stars_.star(v)) {
+    const Vec2& q = mesh_.point(c.next);
+    const Vec2& r = mesh_.point(c.prev);
+    const double a = signedArea(x, q, r);
+    sum += a * (x + q + r) / 3.0;
+    weights += a;
+  }
   return weights > 0 ? Vec2(sum / weights) : laplaceTarget(v);
 }
 
@@ -265,21 +262,6 @@ Vec2 Smoothing::optimizedPosition(int v) const {
   return x;
 }
 
-void Smoothing::moveVertex(int v, const Vec2& to) {
-  Vec2& x = mesh_.points[static_cast<size_t>(v)];
-  if (!vertexArea_.empty()) {
-    for (const VertexStars::Corner& c : stars_.star(v)) {
-      const Vec2& q = mesh_.point(c.next);
-      const Vec2& r = mesh_.point(c.prev);
-      const double change = std::abs(signedArea(to, q, r)) - std::abs(signedArea(x, q, r));
-      vertexArea_[static_cast<size_t>(v)] += change;
-      vertexArea_[static_cast<size_t>(c.next)] += change;
-      vertexArea_[static_cast<size_t>(c.prev)] += change;
-    }
-  }
-  x = to;
-}
-
 StepEvent Smoothing::step() {
   const int v = order_[cursor_];
   const Vec2 from = mesh_.point(v);
@@ -316,11 +298,14 @@ StepEvent Smoothing::step() {
       to = optimizedPosition(v);
       accepted = keepsOrientation(v, to);
       break;
-    case SmoothingMethod::Spring:
+    case SmoothingMethod::Spring: {
       to = place(springTarget(v));
-      accepted = keepsOrientation(v, to);
+      const double before = worstQuality(v, from);
+      accepted = keepsOrientation(v, to) &&
+                 worstQuality(v, to) >= std::min(before, options_.spring.qualityFloor);
       if (!accepted) velocity_[static_cast<size_t>(v)] = Vec2::Zero();
       break;
+    }
   }
 
   VertexMove move{v, from, from, false};
@@ -332,7 +317,7 @@ StepEvent Smoothing::step() {
     meanSquaredEdge /= static_cast<double>(star.size());
     if (meanSquaredEdge > 0)
       sweepMaxMove_ = std::max(sweepMaxMove_, (to - from).squaredNorm() / meanSquaredEdge);
-    moveVertex(v, to);
+    mesh_.points[static_cast<size_t>(v)] = to;
     move.to = to;
     move.accepted = true;
     ++counts_.moves;

@@ -17,11 +17,11 @@ enum class SmoothingMethod {
   Laplace,   // to the mean of the neighbours, unconditionally: it can invert triangles
   Smart,     // Laplace, kept only if the worst incident radius ratio does not drop and nothing
              // inverts (halved twice before giving up)
-  Weighted,  // to the mean of the neighbours weighted by the area of the triangles around each
-             // (seed 001, 4.5); a move that would invert a triangle is refused
+  Weighted,  // to the centroid of the incidence polygon (seed 000, slide 13), i.e. the area-
+             // weighted mean of its triangles' centroids; a move that would invert is refused
   Optimize,  // maximise the worst incident radius ratio by a local non-smooth ascent
   Spring,    // massive nodes on springy edges whose rest length is the target size, damped;
-             // a move that would invert a triangle is refused
+             // a move that would invert a triangle or make a sliver is refused
 };
 std::string_view smoothingMethodName(SmoothingMethod m);  // "laplace", "smart", ...
 std::optional<SmoothingMethod> parseSmoothingMethod(std::string_view name);
@@ -34,6 +34,9 @@ struct SpringOptions {
   double restLength = 0.0;
   double timeStep = 0.5;  // in units where mass and stiffness are 1
   double damping = 0.3;   // fraction of the velocity lost per step
+  // Springs know nothing of angles: a move may not take the worst radius ratio around the
+  // vertex below this floor (or below its old value, when that was lower already).
+  double qualityFloor = 0.2;
 };
 
 struct SmoothingOptions {
@@ -67,7 +70,6 @@ class Smoothing : public ImproveOperation {
   Vec2 optimizedPosition(int v) const;
   double worstQuality(int v, const Vec2& at) const;
   bool keepsOrientation(int v, const Vec2& at) const;
-  void moveVertex(int v, const Vec2& to);
   void finishSweep();
 
   TriMesh& mesh_;
@@ -80,7 +82,6 @@ class Smoothing : public ImproveOperation {
   double sweepMaxMove_ = 0.0;  // largest move of this sweep relative to the local edge length
   bool done_ = false;
   ImproveCounts counts_;
-  std::vector<double> vertexArea_;  // Weighted: area of the triangles around each vertex
   std::vector<Vec2> velocity_;      // Spring
   std::vector<double> targetSize_;  // Spring: per vertex
   // Optimize: reused by every step, so a batch run does not allocate per vertex.

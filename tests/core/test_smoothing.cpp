@@ -177,6 +177,52 @@ class TestSmoothing : public QObject {
     }
   }
 
+  void weightedMovesToTheCentroidOfTheIncidencePolygon() {
+    // An irregular pentagon around one free vertex; its centroid by the shoelace formula.
+    TriMesh mesh;
+    mesh.addPoint(Vec2(0.3, 0.1));
+    const std::vector<Vec2> ring = {Vec2(-1, -1), Vec2(1.5, -1), Vec2(2, 0.5), Vec2(0, 1.2),
+                                    Vec2(-1.2, 0.4)};
+    for (const Vec2& p : ring) mesh.addPoint(p);
+    for (int i = 1; i <= 5; ++i) mesh.addTriangle(0, i, i % 5 + 1);
+    test::addBoundarySegments(mesh);
+    double area = 0;
+    Vec2 moment = Vec2::Zero();
+    for (size_t i = 0; i < ring.size(); ++i) {
+      const Vec2& p = ring[i];
+      const Vec2& q = ring[(i + 1) % ring.size()];
+      const double c = p.x() * q.y() - q.x() * p.y();
+      area += c / 2;
+      moment += c * (p + q) / 6;
+    }
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Weighted;
+    options.iterations = 1;
+    Smoothing smoothing(mesh, options);
+    const VertexMove move = std::get<VertexMove>(smoothing.step());
+    QVERIFY(move.accepted);
+    QVERIFY((move.to - moment / area).norm() < 1e-14);
+  }
+
+  void springNeverMakesSlivers() {
+    // Each accepted move keeps the worst radius ratio around its vertex above the floor (or
+    // above its old value), so the mesh's minimum never falls below min(old minimum, floor).
+    TriMesh mesh = jittered(test::equilateralStrip(16, 12), 23);
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Spring;
+    options.iterations = 15;
+    options.spring.restLength = 1.3;  // everything wants to grow: a hard test for the floor
+    Smoothing smoothing(mesh, options);
+    double worst = measureQuality(mesh).minRadiusRatio;
+    while (!smoothing.done()) {
+      smoothing.step();
+      const double now = measureQuality(mesh).minRadiusRatio;
+      QVERIFY(now >= std::min(worst, options.spring.qualityFloor));
+      worst = now;
+    }
+    QVERIFY(smoothing.counts().moves > 0);
+  }
+
   void springEvensOutEdgeLengths() {
     // A uniform rest length pulls the jittered grid's edge lengths together.
     TriMesh mesh = jittered(test::structuredRectangle(16, 16), 21);
