@@ -23,12 +23,21 @@ inline constexpr double kEpsilon = 0x1p-53;  // half an ulp of 1
 // terms).
 inline constexpr double kOrientBoundA = (3.0 + 16.0 * kEpsilon) * kEpsilon;
 inline constexpr double kIncircleBoundA = (10.0 + 96.0 * kEpsilon) * kEpsilon;
-// Shewchuk's bounds assume that no product underflows. A product that lands below 2^-1022 carries
-// an absolute error of up to 2^-1075 instead of a relative one, and incircle multiplies those
-// errors by the lifts. These absolute terms (2^-1070 and 2^-1069 per unit of lift) cover them with
-// margin, so a call whose determinant is lost in underflow falls through to the exact stage.
-inline constexpr double kOrientUnderflowGuard = 0x1p-1070;
-inline constexpr double kIncircleUnderflowGuard = 0x1p-1069;
+
+// Shewchuk's bounds assume no product underflows. A product below 2^-1022 has an absolute error of
+// up to 2^-1075 rather than a relative one, and incircle multiplies those errors by the lifts: at
+// most 2^-1073 in all for orient2d, 2^-1072 (1 + sum of lifts) for incircle. The filters cover it
+// with 2^-20 of relative slack on the bound and a floor on |det|: 2^-1022 for orient2d, and
+// 2^-1048 (1 + sum of lifts) for incircle, tested as |det| 2^1000 > 2^-48 (1 + sum of lifts).
+// Past both, the slack or the floor exceeds the underflow error; short of them, the call falls
+// through to the exact stage. The floors are normal numbers: arithmetic on subnormals costs a
+// microcode assist, which here would be paid on every call.
+inline constexpr double kFilterSlack = 1.0 + 0x1p-20;
+inline constexpr double kOrientFilterBound = kOrientBoundA * kFilterSlack;
+inline constexpr double kIncircleFilterBound = kIncircleBoundA * kFilterSlack;
+inline constexpr double kOrientFloor = 0x1p-1022;
+inline constexpr double kIncircleFloorScale = 0x1p1000;
+inline constexpr double kIncircleFloorPerLift = 0x1p-48;
 
 // The exact stages, for what the filters cannot decide.
 double orient2dExact(const Vec2& a, const Vec2& b, const Vec2& c);
@@ -41,10 +50,13 @@ inline double orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double detLeft = (a.x() - c.x()) * (b.y() - c.y());
   const double detRight = (a.y() - c.y()) * (b.x() - c.x());
   const double det = detLeft - detRight;
-  // Overflow makes the bound infinite and NaN fails both comparisons: both fall through.
-  const double errorBound = detail::kOrientBoundA * (std::abs(detLeft) + std::abs(detRight)) +
-                            detail::kOrientUnderflowGuard;
-  if (det > errorBound || -det > errorBound) return det;
+  // Overflow makes the bound infinite and NaN fails the comparison: both fall through. (|det| is
+  // compared, not det and -det, so the branch predicts well on random signs.)
+  const double size = std::abs(det);
+  if (size > detail::kOrientFilterBound * (std::abs(detLeft) + std::abs(detRight)) &&
+      size >= detail::kOrientFloor) {
+    return det;
+  }
   return detail::orient2dExact(a, b, c);
 }
 
@@ -65,9 +77,12 @@ inline double incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& 
   const double permanent = (std::abs(bdxcdy) + std::abs(cdxbdy)) * aLift +
                            (std::abs(cdxady) + std::abs(adxcdy)) * bLift +
                            (std::abs(adxbdy) + std::abs(bdxady)) * cLift;
-  const double errorBound = detail::kIncircleBoundA * permanent +
-                            detail::kIncircleUnderflowGuard * (aLift + bLift + cLift + 1.0);
-  if (det > errorBound || -det > errorBound) return det;
+  const double size = std::abs(det);
+  if (size > detail::kIncircleFilterBound * permanent &&
+      size * detail::kIncircleFloorScale >
+          detail::kIncircleFloorPerLift * (aLift + bLift + cLift + 1.0)) {
+    return det;
+  }
   return detail::incircleExact(a, b, c, d);
 }
 
