@@ -7,3 +7,6 @@ target_link_libraries(frontmesh_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE TBB::tbb Threads::Threads)
 target_compile_options(frontmesh_core PRIVATE ${FRONTMESH_WARNINGS})
+# The predicates' floating-point filter (inline in its header) is only exact without contraction
+# into fused multiply-adds, wherever it is compiled.
+target_compile_options(frontmesh_core PUBLIC -ffp-contract=off)
