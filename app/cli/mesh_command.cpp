@@ -12,7 +12,7 @@
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
 #include "core/pipeline/mesh_pipeline.h"
-#include "core/quality/triangle_quality.h"
+#include "core/quality/quality_stats.h"
 
 namespace fm::cli {
 
@@ -23,22 +23,16 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }
 
 nlohmann::json qualitySummary(const TriMesh& mesh) {
-  double rhoMin = 1.0, rhoSum = 0.0, angleMin = 180.0, angleSum = 0.0, angleMax = 0.0;
-  int below05 = 0;
-  for (const Triangle& t : mesh.triangles) {
-    const Vec2 &a = mesh.point(t[0]), &b = mesh.point(t[1]), &c = mesh.point(t[2]);
-    const double rho = radiusRatio(a, b, c), angle = minAngleDegrees(a, b, c);
-    rhoMin = std::min(rhoMin, rho);
-    rhoSum += rho;
-    angleMin = std::min(angleMin, angle);
-    angleSum += angle;
-    angleMax = std::max(angleMax, maxAngleDegrees(a, b, c));
-    below05 += rho < 0.5;
-  }
-  const double n = std::max(1, mesh.numTriangles());
-  return {{"radius_ratio", {{"min", rhoMin}, {"mean", rhoSum / n}, {"below_0_5", below05}}},
-          {"min_angle", {{"min", angleMin}, {"mean", angleSum / n}}},
-          {"max_angle", {{"max", angleMax}}}};
+  auto summary = [&](Metric metric) {
+    const QualitySummary q =
+        summarizeQuality(qualityValues(mesh, metric), defaultThreshold(metric));
+    return nlohmann::json{
+        {"min", q.min}, {"mean", q.mean},           {"max", q.max},
+        {"p1", q.p1},   {"threshold", q.threshold}, {"worse_than_threshold", q.worse(metric)}};
+  };
+  return {{"radius_ratio", summary(Metric::RadiusRatio)},
+          {"min_angle", summary(Metric::MinAngle)},
+          {"max_angle", summary(Metric::MaxAngle)}};
 }
 
 int runMesh(const Arguments& args) {

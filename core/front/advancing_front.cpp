@@ -140,6 +140,8 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
                                          " more outgoing than incoming edges",
                                      mesh_.point(v),
                                      {v}};
+  if (const std::string problem = frontOptionsProblem(options_); !problem.empty())
+    pendingError_ = OperationError{"invalid front options: " + problem, reference, {}};
   if (!pendingError_ && !edges.empty() && !(totalArea_ > 0))
     pendingError_ = OperationError{
         "the front encloses no area (its loops must run with the region on their left)",

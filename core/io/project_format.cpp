@@ -256,6 +256,14 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
            {{"automatic", options.size.automatic},
             {"h", options.size.h},
             {"sources", std::move(sources)}}},
+          {"front",
+           {{"min_apex_ratio", options.front.minApexRatio},
+            {"max_apex_ratio", options.front.maxApexRatio},
+            {"ball_radius", options.front.ballRadius},
+            {"max_ball_doublings", options.front.maxBallDoublings},
+            {"node_proximity", options.front.nodeProximity},
+            {"edge_proximity", options.front.edgeProximity},
+            {"existing_node_bonus", options.front.existingNodeBonus}}},
           {"cleanup", options.cleanup},
           {"threads", options.threads}};
 }
@@ -287,6 +295,19 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
         options.size.sources.push_back(source);
       }
     }
+  }
+  if (const Json* front = document.member(json, pointer, "front")) {
+    const std::string at = child(pointer, "front");
+    FrontOptions& f = options.front;
+    document.read(*front, at, "min_apex_ratio", f.minApexRatio);
+    document.read(*front, at, "max_apex_ratio", f.maxApexRatio);
+    document.read(*front, at, "ball_radius", f.ballRadius);
+    document.read(*front, at, "max_ball_doublings", f.maxBallDoublings);
+    document.read(*front, at, "node_proximity", f.nodeProximity);
+    document.read(*front, at, "edge_proximity", f.edgeProximity);
+    document.read(*front, at, "existing_node_bonus", f.existingNodeBonus);
+    const std::string problem = frontOptionsProblem(f);
+    if (!problem.empty()) document.fail(at, problem);
   }
   document.read(json, pointer, "cleanup", options.cleanup);
   document.read(json, pointer, "threads", options.threads);

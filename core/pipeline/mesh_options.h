@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct FrontOptions {
   // fronts instead of leaving slivers for later.
   double existingNodeBonus = 1.25;
 };
+
+// Empty when the options make sense; otherwise what is wrong with them, naming the field.
+std::string frontOptionsProblem(const FrontOptions& options);
 
 struct MeshOptions {
   Algorithm algorithm = Algorithm::AdvancingFront;

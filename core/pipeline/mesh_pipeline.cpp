@@ -50,6 +50,11 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
         {}};
     return result;
   }
+  if (const std::string problem = frontOptionsProblem(options.front); !problem.empty()) {
+    result.status = MeshResult::Status::Failed;
+    result.error = OperationError{"invalid front options: " + problem, Vec2(0, 0), {}};
+    return result;
+  }
   if (options.algorithm != Algorithm::AdvancingFront) {
     result.status = MeshResult::Status::Failed;
     result.error = OperationError{

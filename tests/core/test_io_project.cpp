@@ -24,6 +24,8 @@ Project sampleProject() {
   p.options.size.sources.push_back({Vec2(0.25, 2.75), 0.05, 0.5});
   p.options.cleanup = false;
   p.options.threads = 3;
+  p.options.front.maxBallDoublings = 3;
+  p.options.front.existingNodeBonus = 1.5;
   TriMesh mesh;
   for (Vec2 q : {Vec2(0, 0), Vec2(3, 0), Vec2(3, 3), Vec2(0, 3), Vec2(1, 1), Vec2(2, 1), Vec2(2, 2),
                  Vec2(1, 2)})

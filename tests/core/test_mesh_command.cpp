@@ -79,6 +79,16 @@ class TestMeshCommand : public QObject {
     QCOMPARE(runCli({"mesh", in, "-o", "x.ele", "--algorithm", "magic"}).exitCode, 2);
   }
 
+  void badFrontOptionsAreRefused() {
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)});
+    MeshOptions options;
+    options.front.ballRadius = 0.1;  // below the proximity radii
+    const MeshResult result = meshDomain(d, options);
+    QCOMPARE(result.status, MeshResult::Status::Failed);
+    QVERIFY(QString::fromStdString(result.error->message).contains("ball_radius"));
+  }
+
   void pipelineRefusesAnInvalidDomain() {
     Domain d;
     d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(0, 1), Vec2(1, 1)});  // a bow tie
