@@ -6,14 +6,23 @@
 #include <string>
 
 #include "core/front/bucket_grid.h"
-#include "core/front/front_predicates.h"
+#include "core/geometry/predicates.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
 
 namespace {
 
-using front::orientSign;
+// The exact orientation sign; the predicate's filter is inline, so the hot loop rarely leaves it.
+int orientSign(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return sign(orient2d(a, b, c));
+}
+
+// Closed-box overlap, the cheap reject before any predicate.
+bool boxesOverlap(double ax0, double ay0, double ax1, double ay1, double bx0, double by0,
+                  double bx1, double by1) {
+  return !(bx0 > ax1 || bx1 < ax0 || by0 > ay1 || by1 < ay0);
+}
 
 constexpr double kEquilateralAreaFactor = 0.4330127018922193;  // sqrt(3) / 4
 
@@ -291,8 +300,8 @@ Verdict AdvancingFront::checkTriangle(int a, int b, int c, const Vec2& C, int ba
     const int u = edge.a, v = edge.b;
     const Vec2& U = mesh_.point(u);
     const Vec2& V = mesh_.point(v);
-    if (!front::boxesOverlap(x0, y0, x1, y1, std::min(U.x(), V.x()), std::min(U.y(), V.y()),
-                             std::max(U.x(), V.x()), std::max(U.y(), V.y())))
+    if (!boxesOverlap(x0, y0, x1, y1, std::min(U.x(), V.x()), std::min(U.y(), V.y()),
+                      std::max(U.x(), V.x()), std::max(U.y(), V.y())))
       continue;
     const bool touchesC = u == c || v == c;
     if (!touchesC && u != a && v != a && properlyCross(A, C, U, V)) return Verdict::CrossesFront;
