@@ -201,9 +201,10 @@ inline RandomDomain randomDomain(std::uint64_t seed, const RandomDomainFeatures&
     d.addLoop(outer, 1);
     const double inner = std::min(minRadius, 0.5) * 0.8;  // the holes and chains stay in here
 
+    // Holes and chains that find no room after 50 tries are left out (the description counts
+    // what was placed).
     std::vector<std::pair<Vec2, double>> holes;
-    bool ok = true;
-    for (int k = 0; k < features.holes && ok; ++k) {
+    for (int k = 0; k < features.holes; ++k) {
       bool placed = false;
       for (int tries = 0; tries < 50 && !placed; ++tries) {
         const double r = rng.uniform(std::max(1.5 * h, 0.04), 0.2);
@@ -217,9 +218,7 @@ inline RandomDomain randomDomain(std::uint64_t seed, const RandomDomainFeatures&
         holes.push_back({c, r});
         placed = true;
       }
-      ok = placed;
     }
-    if (!ok) continue;
     for (const auto& [c, r] : holes) {
       const int sides = std::max(5, static_cast<int>(std::ceil(2 * pi * r / h)));
       std::vector<Vec2> loop;
@@ -229,7 +228,8 @@ inline RandomDomain randomDomain(std::uint64_t seed, const RandomDomainFeatures&
       d.holes.push_back(c);
     }
 
-    for (int k = 0; k < features.constraints && ok; ++k) {
+    int chains = 0;
+    for (int k = 0; k < features.constraints; ++k) {
       bool placed = false;
       for (int tries = 0; tries < 50 && !placed; ++tries) {
         const double rho = rng.uniform(0.0, 1.0) * inner, phi = rng.uniform(0.0, 2 * pi);
@@ -258,10 +258,9 @@ inline RandomDomain randomDomain(std::uint64_t seed, const RandomDomainFeatures&
           previous = v;
         }
         placed = true;
+        ++chains;
       }
-      ok = placed;
     }
-    if (!ok) continue;
 
     for (int k = 0; k < features.isolated; ++k) {
       for (int tries = 0; tries < 50; ++tries) {
@@ -278,8 +277,8 @@ inline RandomDomain randomDomain(std::uint64_t seed, const RandomDomainFeatures&
       }
     }
     result.description = "seed " + std::to_string(seed) + ": " + std::to_string(spikes) +
-                         " spikes, " + std::to_string(features.holes) + " holes, " +
-                         std::to_string(features.constraints) + " constraints, " +
+                         " spikes, " + std::to_string(holes.size()) + " holes, " +
+                         std::to_string(chains) + " constraints, " +
                          std::to_string(features.slits) + " slits, h = " + std::to_string(h);
     return result;
   }
