@@ -2,6 +2,8 @@
 
 // The front index on Boost.Geometry's R-tree (quadratic split, 16 entries per node): the
 // alternative the bucket grid is measured against in bench_af --index rtree.
+// Debian 12's Boost 1.74 geometry still includes headers it has deprecated.
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <vector>

@@ -284,6 +284,40 @@ class TestAdvancingFront : public QObject {
     }
   }
 
+  void gradedAirfoilGradesSmoothly() {
+    // The NACA sample: airfoil edges ~100x shorter than the far field's. Across every interior
+    // edge the two triangles' areas stay within a small factor of each other.
+    const std::string path = std::string(FRONTMESH_SAMPLES) + "/naca0012.poly";
+    if (!std::filesystem::exists(path)) QSKIP("no NACA sample");
+    const Project project = readFile(path);
+    MeshOptions options;
+    options.cleanup = false;
+    const MeshResult result = meshDomain(project.domain, options);
+    QVERIFY(result.ok());
+    const TriMesh& mesh = result.mesh;
+    auto area = [&](int t) {
+      const Triangle& tri = mesh.triangle(t);
+      return signedArea(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2]));
+    };
+    std::vector<double> ratios;
+    for (int t = 0; t < mesh.numTriangles(); ++t)
+      for (int k = 0; k < 3; ++k)
+        if (const int u = mesh.neighbours[static_cast<size_t>(t)][static_cast<size_t>(k)]; u > t)
+          ratios.push_back(std::max(area(t), area(u)) / std::min(area(t), area(u)));
+    std::sort(ratios.begin(), ratios.end());
+    const double p99 = ratios[ratios.size() * 99 / 100];
+    QVERIFY2(p99 < 3.0, qPrintable(QString("99th percentile area ratio %1").arg(p99)));
+    QVERIFY2(ratios.back() < 20.0, qPrintable(QString("largest area ratio %1").arg(ratios.back())));
+    QVERIFY(meanRadiusRatio(mesh) > 0.9);
+    // The sizes span the airfoil's spacing up to the far field's.
+    double smallest = 1e300, largest = 0;
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      smallest = std::min(smallest, area(t));
+      largest = std::max(largest, area(t));
+    }
+    QVERIFY(largest / smallest > 1e3);
+  }
+
   void everySampleMeshes_data() {
     QTest::addColumn<QString>("path");
     int rows = 0;
