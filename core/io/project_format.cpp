@@ -155,25 +155,30 @@ JsonDocument::JsonDocument(const std::string& path) : path_(path) {
       message = message.substr(colon + 2);
     throw FormatError(path, line, "invalid JSON: " + message);
   } catch (const Json::exception& e) {
-    // A number too large for a double: find the first one to name its line.
+    // A number too large for a double: find the first one outside strings to name its line.
     int line = 1;
+    bool inString = false;
     for (size_t i = 0; i < text_.size(); ++i) {
-      if (text_[i] == '\n') ++line;
-      if (text_[i] != 'e' && text_[i] != 'E') continue;
-      size_t start = i;
-      while (start > 0 &&
-             std::string_view("0123456789.-+").find(text_[start - 1]) != std::string_view::npos)
-        --start;
-      size_t end = i + 1;
+      const char c = text_[i];
+      if (c == '\n') ++line;
+      if (inString) {
+        if (c == '\\') ++i;
+        if (c == '"') inString = false;
+        continue;
+      }
+      if (c == '"') inString = true;
+      if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-')) continue;
+      size_t end = i;
       while (end < text_.size() &&
-             std::string_view("0123456789-+").find(text_[end]) != std::string_view::npos)
+             std::string_view("0123456789.eE+-").find(text_[end]) != std::string_view::npos)
         ++end;
       double value = 0;
-      if (start < i && std::from_chars(text_.data() + start, text_.data() + end, value).ec ==
-                           std::errc::result_out_of_range)
-        throw FormatError(
-            path, line,
-            "number " + text_.substr(start, end - start) + " is out of the range of a double");
+      if (std::from_chars(text_.data() + i, text_.data() + end, value).ec ==
+          std::errc::result_out_of_range)
+        throw FormatError(path, line,
+                          "number " + text_.substr(i, std::min<size_t>(end - i, 40)) +
+                              " is out of the range of a double");
+      i = end - 1;
     }
     throw FormatError(path, 0, std::string("invalid JSON: ") + e.what());
   }

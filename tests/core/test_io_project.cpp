@@ -173,6 +173,10 @@ class TestIoProject : public QObject {
     QTest::newRow("huge number")
         << head + "\"domain\": {\n\"vertices\": [{\"x\": 1e999, \"y\": 2}]}}\n"
         << 3 << "1e999 is out of the range";
+    QTest::newRow("huge integer")
+        << head + "\"domain\": {\n\"vertices\": [{\"x\": \"1e999\", \"y\": " + QString(400, '9') +
+               "}]}}\n"
+        << 3 << "is out of the range";
     QTest::newRow("vertex without y")
         << head + "\"domain\": {\"vertices\": [\n{\"x\": 1},\n{\"x\": 1, \"y\": 2}]}}\n"
         << 3 << "/domain/vertices/0: \"y\" is missing";
