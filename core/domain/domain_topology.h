@@ -42,11 +42,6 @@ struct DomainTopology {
   std::vector<int> regionFaces;
 
   int numFaces() const { return static_cast<int>(faceMeshed.size()); }
-  bool segmentBordersMesh(int segment) const {
-    const std::array<int, 2>& f = segmentFaces[static_cast<size_t>(segment)];
-    return (f[0] >= 0 && faceMeshed[static_cast<size_t>(f[0])]) ||
-           (f[1] >= 0 && faceMeshed[static_cast<size_t>(f[1])]);
-  }
 };
 
 // Requires a domain that validate() accepts (segments meet only at shared vertices); on any other

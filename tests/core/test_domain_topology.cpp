@@ -411,6 +411,27 @@ class TestDomainTopology : public QObject {
     }
   }
 
+  void invalidInputNeverCrashes() {
+    // Segment soups that cross everywhere: the result means little, but it must come back, with
+    // one entry per segment, hole and region.
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> coordinate(0, 1);
+    for (int round = 0; round < 200; ++round) {
+      Domain d;
+      const int n = 3 + round % 20;
+      for (int i = 0; i < n; ++i) d.addVertex({coordinate(rng), coordinate(rng)});
+      for (int i = 0; i < n; ++i)
+        d.addSegment(static_cast<int>(rng() % n), static_cast<int>(rng() % n));
+      d.holes.push_back({coordinate(rng), coordinate(rng)});
+      d.regions.push_back({{coordinate(rng), coordinate(rng)}, 1.0, -1.0});
+      const DomainTopology topo = analyseTopology(d);
+      QCOMPARE(topo.segmentFaces.size(), d.segments.size());
+      QCOMPARE(topo.holeFaces.size(), size_t(1));
+      QCOMPARE(topo.regionFaces.size(), size_t(1));
+      for (const auto& e : topo.boundaryEdges) QVERIFY(e.face > 0 && e.face < topo.numFaces());
+    }
+  }
+
   void largeGridOfHolesIsFast() {
     // 100 x 100 square holes, 40k + 4 segments.
     Domain d;

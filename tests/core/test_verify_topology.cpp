@@ -1,6 +1,7 @@
 #include <QtTest>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "core/mesh/verify_topology.h"
 
@@ -375,6 +376,29 @@ class TestVerifyTopology : public QObject {
     Domain withVertex = rectangleDomain(1, 1);
     withVertex.addVertex({0.5, 0.25});
     EXPECT_KIND(verifyTopology(noCentre, withVertex), Kind::MissingDomainVertex);
+  }
+
+  void corruptedMeshesAreAlwaysCaught() {
+    // Random corner changes and point moves on a small grid (a move of (0.7, -0.4) leaves every
+    // vertex's star): each damaged mesh must be reported, and nothing may crash.
+    std::mt19937 rng(5);
+    for (int round = 0; round < 300; ++round) {
+      TriMesh mesh = gridMesh(4, 3);
+      const TriMesh original = mesh;
+      const int changes = 1 + round % 4;
+      for (int c = 0; c < changes; ++c) {
+        if (rng() % 2) {
+          mesh.triangles[rng() % mesh.triangles.size()][rng() % 3] =
+              static_cast<int>(rng() % (mesh.points.size() + 2)) - 1;
+        } else {
+          mesh.points[rng() % mesh.points.size()] += Vec2(0.7, -0.4);
+        }
+      }
+      const bool damaged = mesh.triangles != original.triangles || mesh.points != original.points;
+      const TopologyReport report = verifyTopology(mesh, rectangleDomain(4, 3));
+      QVERIFY2(report.ok() != damaged, report.summary().c_str());
+      QVERIFY(report.issues.size() <= TopologyReport::kMaxKept);
+    }
   }
 
   void issueListIsCapped() {
