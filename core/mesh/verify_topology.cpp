@@ -168,7 +168,6 @@ class Verifier {
     const size_t numHalfEdges = 3 * static_cast<size_t>(numTriangles());
     twin_.assign(numHalfEdges, -1);
     nonManifold_.assign(numHalfEdges, false);
-    edgeSegment_.assign(numHalfEdges, -1);
     bucketStart_.assign(static_cast<size_t>(numPoints()) + 1, 0);
     for (int t = 0; t < numTriangles(); ++t) {
       if (!valid_[static_cast<size_t>(t)]) continue;
@@ -402,9 +401,14 @@ class Verifier {
       walkSegment(static_cast<int>(s), start, goal, group);
     }
     for (int d : topo.isolatedVertices) lookUp(d);
+    std::sort(onSegment_.begin(), onSegment_.end());
+    auto segmentOf = [&](int h) {
+      auto it = std::lower_bound(onSegment_.begin(), onSegment_.end(), std::pair<int, int>(h, -1));
+      return it != onSegment_.end() && it->first == h ? it->second : -1;
+    };
 
     for (int h : boundary_) {
-      const int s = edgeSegment_[static_cast<size_t>(h)];
+      const int s = segmentOf(h);
       const int u = from(h), v = to(h);
       const Vec2 mid = 0.5 * (point(u) + point(v));
       const std::string name = "mesh boundary edge " + std::to_string(u) + "-" + std::to_string(v) +
@@ -428,17 +432,16 @@ class Verifier {
                 std::to_string(s) + ", at " + formatPoint(mid),
             mid, {h / 3}, {u, v}, s);
     }
-    for (size_t h = 0; h < twin_.size(); ++h) {
-      const int t = twin_[h];
-      const int s = edgeSegment_[h];
-      if (t < static_cast<int>(h) || s < 0 || sides[static_cast<size_t>(s)] == 3) continue;
-      const int u = from(static_cast<int>(h)), v = to(static_cast<int>(h));
+    for (const auto& [h, s] : onSegment_) {
+      const int t = twin_[static_cast<size_t>(h)];
+      if (t < h || sides[static_cast<size_t>(s)] == 3) continue;
+      const int u = from(h), v = to(h);
       const Vec2 mid = 0.5 * (point(u) + point(v));
       add(Kind::MeshAcrossBoundary,
           "triangles " + std::to_string(h / 3) + " and " + std::to_string(t / 3) +
               " lie on both sides of boundary segment " + std::to_string(s) + " at " +
               formatPoint(mid),
-          mid, {static_cast<int>(h / 3), t / 3}, {u, v}, s);
+          mid, {h / 3, t / 3}, {u, v}, s);
     }
 
     if (!allValid_) return;  // the area of a mesh with broken triangles means nothing
@@ -489,7 +492,7 @@ class Verifier {
         return;
       }
       halfEdgesOf(at, best, group);
-      for (int h : group) edgeSegment_[static_cast<size_t>(h)] = s;
+      for (int h : group) onSegment_.emplace_back(h, s);
       at = best;
     }
   }
@@ -504,7 +507,8 @@ class Verifier {
     int vertex;
   };
   std::vector<Placed> byPosition_;  // used mesh vertices sorted by position
-  std::vector<int> twin_, edgeSegment_, boundary_;
+  std::vector<int> twin_, boundary_;
+  std::vector<std::pair<int, int>> onSegment_;  // (half-edge, domain segment it lies on)
   std::vector<int> bucketStart_, bucket_;
   std::vector<int> cornerStart_, corners_;
 };
