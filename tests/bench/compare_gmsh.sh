@@ -17,6 +17,7 @@ build=${BUILD:-$root/build/bench}
 sizes=${SIZES:-"10000 100000 1000000 4000000"}
 repeat=${REPEAT:-3}
 work=${WORK:-$(mktemp -d /tmp/frontmesh-compare.XXXXXX)}
+mkdir -p "$work"
 bench=$build/tests/bench/bench_af
 cli=$build/app/frontmesh-cli
 for tool in "$bench" "$cli" /usr/bin/time gmsh python3; do
