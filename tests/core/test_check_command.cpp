@@ -6,23 +6,12 @@
 #include <QtTest>
 
 #include "core/io/file_io.h"
+#include "support/cli_run.h"
 
 using namespace fm;
+using namespace fm::test;
 
 namespace {
-
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(FRONTMESH_CLI, args);
-  process.waitForFinished(60000);
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
-}
 
 QString writeText(const QTemporaryDir& dir, const QString& name, const QString& text) {
   const QString path = dir.filePath(name);
@@ -52,7 +41,7 @@ class TestCheckCommand : public QObject {
   void bowTieNamesSegmentsAndPoint() {
     QTemporaryDir dir;
     const QString path = writeText(dir, "bowtie.poly", kBowTie);
-    const Run run = runCli({"check", path});
+    const CliRun run = runCli({"check", path});
     QCOMPARE(run.exitCode, 1);
     QCOMPARE(run.out, path + ": error: segments 1 and 3 cross at (0.5, 0.5)\n");
     QVERIFY(run.err.contains("invalid domain: 1 error"));
@@ -61,7 +50,7 @@ class TestCheckCommand : public QObject {
   void validDomainWithWarning() {
     QTemporaryDir dir;
     const QString path = writeText(dir, "square.poly", kSquareWithStray);
-    const Run run = runCli({"check", path});
+    const CliRun run = runCli({"check", path});
     QCOMPARE(run.exitCode, 0);
     QVERIFY2(run.out.contains(path + ": warning: vertex 5 at (1, 1) is on no segment"),
              qPrintable(run.out));
@@ -73,7 +62,7 @@ class TestCheckCommand : public QObject {
   void jsonOutput() {
     QTemporaryDir dir;
     const QString path = writeText(dir, "bowtie.poly", kBowTie);
-    const Run run = runCli({"check", path, "--json"});
+    const CliRun run = runCli({"check", path, "--json"});
     QCOMPARE(run.exitCode, 1);
     const QJsonObject root = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QCOMPARE(root["valid"].toBool(), false);
@@ -86,7 +75,7 @@ class TestCheckCommand : public QObject {
     QCOMPARE(issue["point"].toArray(), (QJsonArray{0.5, 0.5}));
 
     const QString good = writeText(dir, "square.poly", kSquareWithStray);
-    const Run ok = runCli({"check", good, "--json"});
+    const CliRun ok = runCli({"check", good, "--json"});
     QCOMPARE(ok.exitCode, 0);
     const QJsonObject okRoot = QJsonDocument::fromJson(ok.out.toUtf8()).object();
     QCOMPARE(okRoot["valid"].toBool(), true);
@@ -104,7 +93,7 @@ class TestCheckCommand : public QObject {
     mesh.segments = {{0, 1, 1}, {1, 2, 1}, {2, 3, 1}, {3, 0, 1}};
     const std::string path = dir.filePath("square.ele").toStdString();
     writeFile(path, project);
-    const Run run = runCli({"check", QString::fromStdString(path)});
+    const CliRun run = runCli({"check", QString::fromStdString(path)});
     QCOMPARE(run.exitCode, 0);
     QVERIFY2(run.out.contains("mesh of 4 triangles conforms"), qPrintable(run.out + run.err));
   }
@@ -112,13 +101,13 @@ class TestCheckCommand : public QObject {
   void unreadableAndMissingFiles() {
     QTemporaryDir dir;
     const QString garbage = writeText(dir, "garbage.poly", "4 2 0 0\n1 0 0\nnot a vertex\n");
-    const Run bad = runCli({"check", garbage});
+    const CliRun bad = runCli({"check", garbage});
     QCOMPARE(bad.exitCode, 1);
     QVERIFY2(bad.err.contains(garbage + ":3:"), qPrintable(bad.err));
-    const Run missing = runCli({"check", dir.filePath("nothing.poly")});
+    const CliRun missing = runCli({"check", dir.filePath("nothing.poly")});
     QCOMPARE(missing.exitCode, 1);
     QVERIFY(!missing.err.isEmpty());
-    const Run usage = runCli({"check"});
+    const CliRun usage = runCli({"check"});
     QCOMPARE(usage.exitCode, 2);
   }
 };

@@ -6,24 +6,13 @@
 #include <QtTest>
 
 #include "core/io/file_io.h"
+#include "support/cli_run.h"
 #include "support/test_meshes.h"
 
 using namespace fm;
+using namespace fm::test;
 
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  QByteArray out, err;
-};
-
-CliRun runCli(const QStringList& args) {
-  QProcess process;
-  process.start(FRONTMESH_CLI, args);
-  process.waitForFinished(120000);
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          process.readAllStandardOutput(), process.readAllStandardError()};
-}
 
 std::vector<Vec2> boundaryPoints(const TriMesh& mesh) {
   TriMesh copy = mesh;
@@ -65,8 +54,8 @@ class TestImproveCommand : public QObject {
     const QString out = path("improved.ele");
     const CliRun run = runCli({"improve", input_, "-o", out, "--cleanup", "--flips", "delaunay",
                                "--smooth", "smart", "--iterations", "5", "--stats"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QVERIFY(!stats.isEmpty());
     const QJsonObject before = stats["before"].toObject(), after = stats["after"].toObject();
     QCOMPARE(before["triangles"].toInt(), original_.numTriangles());
@@ -112,8 +101,8 @@ class TestImproveCommand : public QObject {
     const QString improved = path("from_msh.ele");
     const CliRun run = runCli({"improve", msh, "-o", improved, "--smooth", "smart", "--flips",
                                "delaunay", "--iterations", "5", "--stats"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QVERIFY(stats["after"].toObject()["mean_radius_ratio"].toDouble() >
             stats["before"].toObject()["mean_radius_ratio"].toDouble() + 0.05);
     TriMesh mesh = *readFile(improved.toStdString()).mesh;
@@ -136,8 +125,8 @@ class TestImproveCommand : public QObject {
     QFETCH(QStringList, options);
     const QString out = path("method.ele");
     const CliRun run = runCli(QStringList{"improve", input_, "-o", out, "--stats"} + options);
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QVERIFY(stats["after"].toObject()["mean_radius_ratio"].toDouble() >
             stats["before"].toObject()["mean_radius_ratio"].toDouble());
     QCOMPARE(stats["after"].toObject()["inverted"].toInt(), 0);
@@ -145,8 +134,8 @@ class TestImproveCommand : public QObject {
 
   void withoutOperationsRunsTheLightCleanup() {
     const CliRun run = runCli({"improve", input_, "-o", path("light.ele"), "--stats"});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QJsonObject stats = QJsonDocument::fromJson(run.out).object();
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QCOMPARE(stats["sweeps"].toInt(), 3);
     QVERIFY(stats["flips"].toInt() > 0);
     QCOMPARE(stats["collapses"].toInt(), 0);

@@ -4,25 +4,13 @@
 #include <cstdlib>
 
 #include "core/io/file_io.h"
+#include "support/cli_run.h"
 #include "test_io_support.h"
 
 using namespace fm;
 using namespace fm::test;
 
 namespace {
-
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(FRONTMESH_CLI, args);
-  process.waitForFinished(120000);
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
-}
 
 QString sample(const char* name) {
   return QString(FRONTMESH_SAMPLES) + "/" + name;
@@ -48,7 +36,7 @@ class TestIoConvert : public QObject {
     QFETCH(QString, version);
     QTemporaryDir dir;
     const QString out = dir.filePath("out.msh");
-    const Run run =
+    const CliRun run =
         runCli({"convert", sample("square_circle_hole.poly"), out, "--msh-version", version});
     QCOMPARE(run.exitCode, 0);
     QVERIFY2(run.err.isEmpty(), qPrintable(run.err));
@@ -84,7 +72,7 @@ class TestIoConvert : public QObject {
                                "e.msh"};
     for (qsizetype i = 0; i < steps.size(); i += 2) {
       const QString in = i == 0 ? steps[i] : dir.filePath(steps[i]);
-      const Run run = runCli({"convert", in, dir.filePath(steps[i + 1])});
+      const CliRun run = runCli({"convert", in, dir.filePath(steps[i + 1])});
       QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     }
     const Project end = readFile(dir.filePath("e.msh").toStdString());
@@ -99,7 +87,7 @@ class TestIoConvert : public QObject {
   void writesAnSvgFigure() {
     QTemporaryDir dir;
     const QString out = dir.filePath("figure.svg");
-    const Run run =
+    const CliRun run =
         runCli({"convert", data("gmsh/square_hole_22.msh"), out, "--colour-by", "min-angle"});
     QCOMPARE(run.exitCode, 0);
     const std::string svg = readText(out.toStdString());
@@ -114,21 +102,21 @@ class TestIoConvert : public QObject {
     QTemporaryDir dir;
     const QString bad = dir.filePath("bad.poly");
     writeText(bad.toStdString(), "3 2 0 0\n1 0 0\n2 1 0\n3 0 x\n3 0\n");
-    const Run run = runCli({"convert", bad, dir.filePath("out.msh")});
+    const CliRun run = runCli({"convert", bad, dir.filePath("out.msh")});
     QCOMPARE(run.exitCode, 1);
     QVERIFY2(run.err.contains(bad + ":4: y 'x' is not a number"), qPrintable(run.err));
     QVERIFY(!QFile::exists(dir.filePath("out.msh")));
   }
 
   void missingInputExitsOne() {
-    const Run run = runCli({"convert", "/nonexistent/in.poly", "/tmp/out.msh"});
+    const CliRun run = runCli({"convert", "/nonexistent/in.poly", "/tmp/out.msh"});
     QCOMPARE(run.exitCode, 1);
     QVERIFY(run.err.contains("/nonexistent/in.poly: cannot open"));
   }
 
   void domainToEleExitsOne() {
     QTemporaryDir dir;
-    const Run run = runCli({"convert", sample("e_shape.poly"), dir.filePath("e.ele")});
+    const CliRun run = runCli({"convert", sample("e_shape.poly"), dir.filePath("e.ele")});
     QCOMPARE(run.exitCode, 1);
     QVERIFY(run.err.contains("holds a domain and no mesh"));
   }
@@ -154,14 +142,14 @@ class TestIoConvert : public QObject {
   void usageErrorsExitTwo() {
     QFETCH(QStringList, args);
     QFETCH(QString, message);
-    const Run run = runCli(args);
+    const CliRun run = runCli(args);
     QCOMPARE(run.exitCode, 2);
     QVERIFY2(run.err.contains(message), qPrintable(run.err));
     QVERIFY(run.err.contains("usage: frontmesh-cli convert IN OUT"));
   }
 
   void help() {
-    const Run run = runCli({"convert", "--help"});
+    const CliRun run = runCli({"convert", "--help"});
     QCOMPARE(run.exitCode, 0);
     QVERIFY(run.out.contains("--msh-version"));
   }

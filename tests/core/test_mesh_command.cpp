@@ -3,22 +3,12 @@
 
 #include "core/io/file_io.h"
 #include "core/pipeline/mesh_pipeline.h"
+#include "support/cli_run.h"
 
 using namespace fm;
+using namespace fm::test;
 
 namespace {
-
-struct Result {
-  int exitCode;
-  QByteArray out, err;
-};
-
-Result runCli(const QStringList& args) {
-  QProcess process;
-  process.start(FRONTMESH_CLI, args);
-  process.waitForFinished(60000);
-  return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
-}
 
 QString writePoly(const QString& name, const std::string& text) {
   const QString path = QDir::tempPath() + "/" + name;
@@ -41,10 +31,10 @@ class TestMeshCommand : public QObject {
     const QString in = writePoly("fm_cli_square.poly", kSquareWithHole);
     const QString out = QDir::tempPath() + "/fm_cli_square_mesh.ele";
     const QString trace = QDir::tempPath() + "/fm_cli_square.jsonl";
-    const Result r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--stats", "--trace", trace});
-    QVERIFY2(r.exitCode == 0, r.err.constData());
-    const QJsonDocument stats = QJsonDocument::fromJson(r.out);
-    QVERIFY2(stats.isObject(), r.out.constData());
+    const CliRun r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--stats", "--trace", trace});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonDocument stats = QJsonDocument::fromJson(r.out.toUtf8());
+    QVERIFY2(stats.isObject(), qPrintable(r.out));
     const QJsonObject o = stats.object();
     for (const char* key : {"triangles", "vertices", "seconds", "quality", "steps"})
       QVERIFY2(o.contains(key), key);
@@ -66,10 +56,10 @@ class TestMeshCommand : public QObject {
     const QString in = writePoly("fm_cli_bad.poly",
                                  "6 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0 0.5\n6 1 0.2\n6 0\n"
                                  "1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n6 2 4\n0\n");
-    const Result r = runCli({"mesh", in, "-o", QDir::tempPath() + "/fm_cli_bad_mesh.ele"});
+    const CliRun r = runCli({"mesh", in, "-o", QDir::tempPath() + "/fm_cli_bad_mesh.ele"});
     QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.err.contains("error"), r.err.constData());
-    QVERIFY2(r.err.contains("cross"), r.err.constData());
+    QVERIFY2(r.err.contains("error"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("cross"), qPrintable(r.err));
   }
 
   void usageErrorsExitTwo() {

@@ -6,24 +6,12 @@
 #include <QtTest>
 #include <cmath>
 
+#include "support/cli_run.h"
 #include "test_io_support.h"
 
 using namespace fm::test;
 
 namespace {
-
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(FRONTMESH_CLI, args);
-  process.waitForFinished(60000);
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
-}
 
 // Three triangles: an equilateral one (rho 1), a right isoceles one (rho 2(sqrt2 - 1) = 0.828),
 // and a 30-60-90 one (rho sqrt3 - 1 = 0.732), apart from each other.
@@ -47,7 +35,7 @@ class TestQualityCommand : public QObject {
   void textSummaryAndHistogram() {
     QTemporaryDir dir;
     const QString mesh = knownMesh(dir);
-    const Run run = runCli({"quality", mesh});
+    const CliRun run = runCli({"quality", mesh});
     QCOMPARE(run.exitCode, 0);
     const QStringList lines = run.out.split('\n');
     QCOMPARE(lines[0], mesh + ": 3 triangles, radius-ratio (higher is better)");
@@ -62,8 +50,8 @@ class TestQualityCommand : public QObject {
 
   void jsonOutput() {
     QTemporaryDir dir;
-    const Run run = runCli({"quality", knownMesh(dir), "--metric", "min-angle", "--bins", "3",
-                            "--json", "--threshold", "40"});
+    const CliRun run = runCli({"quality", knownMesh(dir), "--metric", "min-angle", "--bins", "3",
+                               "--json", "--threshold", "40"});
     QCOMPARE(run.exitCode, 0);
     QJsonParseError error;
     const QJsonObject json = QJsonDocument::fromJson(run.out.toUtf8(), &error).object();
@@ -89,10 +77,11 @@ class TestQualityCommand : public QObject {
   void sizeRatioNeedsATarget() {
     QTemporaryDir dir;
     const QString mesh = knownMesh(dir);
-    const Run without = runCli({"quality", mesh, "--metric", "size-ratio"});
+    const CliRun without = runCli({"quality", mesh, "--metric", "size-ratio"});
     QCOMPARE(without.exitCode, 2);
     QVERIFY(without.err.contains("needs --target"));
-    const Run with = runCli({"quality", mesh, "--metric", "size-ratio", "--target", "1", "--json"});
+    const CliRun with =
+        runCli({"quality", mesh, "--metric", "size-ratio", "--target", "1", "--json"});
     QCOMPARE(with.exitCode, 0);
     const QJsonObject summary =
         QJsonDocument::fromJson(with.out.toUtf8()).object()["summary"].toObject();
@@ -104,13 +93,13 @@ class TestQualityCommand : public QObject {
     const std::string base = dir.filePath("flat").toStdString();
     writeText(base + ".node", "6 2\n1 0 0\n2 1 0\n3 1 1\n4 5 0\n5 6 0\n6 7 0\n");
     writeText(base + ".ele", "2\n1 1 2 3\n2 4 5 6\n");  // the second is flat
-    const Run run =
+    const CliRun run =
         runCli({"quality", QString::fromStdString(base + ".ele"), "--metric", "aspect", "--json"});
     QCOMPARE(run.exitCode, 0);
     const QJsonObject json = QJsonDocument::fromJson(run.out.toUtf8()).object();
     QVERIFY(json["summary"].toObject()["max"].isNull());
     QCOMPARE(json["histogram"].toObject()["above_range"].toInt(), 1);
-    const Run text =
+    const CliRun text =
         runCli({"quality", QString::fromStdString(base + ".ele"), "--metric", "aspect"});
     QVERIFY(text.out.contains("max inf"));
   }
@@ -120,11 +109,11 @@ class TestQualityCommand : public QObject {
     const std::string base = dir.filePath("cut").toStdString();
     writeText(base + ".node", "3 2\n1 0 0\n2 1 0\n3 0 1\n");
     writeText(base + ".ele", "2\n1 1 2 3\n");
-    const Run cut = runCli({"quality", QString::fromStdString(base + ".ele")});
+    const CliRun cut = runCli({"quality", QString::fromStdString(base + ".ele")});
     QCOMPARE(cut.exitCode, 1);
     QVERIFY2(cut.err.contains(QString::fromStdString(base) + ".ele:2: unexpected end of file"),
              qPrintable(cut.err));
-    const Run domain = runCli({"quality", QString(FRONTMESH_SAMPLES) + "/e_shape.poly"});
+    const CliRun domain = runCli({"quality", QString(FRONTMESH_SAMPLES) + "/e_shape.poly"});
     QCOMPARE(domain.exitCode, 1);
     QVERIFY(domain.err.contains("holds no triangles"));
   }
@@ -146,7 +135,7 @@ class TestQualityCommand : public QObject {
   void usageErrorsExitTwo() {
     QFETCH(QStringList, args);
     QFETCH(QString, message);
-    const Run run = runCli(args);
+    const CliRun run = runCli(args);
     QCOMPARE(run.exitCode, 2);
     QVERIFY2(run.err.contains(message), qPrintable(run.err));
   }
