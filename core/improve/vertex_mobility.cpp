@@ -6,15 +6,11 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/mesh/edge_key.h"
+
 namespace fm {
 
 namespace {
-
-std::uint64_t undirectedKey(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 
 // Boundary edges without a segment get this marker, so two of them can still form a straight run.
 constexpr int kNoMarker = INT_MIN;
@@ -60,15 +56,16 @@ VertexMobility::VertexMobility(const TriMesh& mesh, BoundaryMode mode) {
   segmentMarkers.reserve(mesh.segments.size());
   std::vector<int> segmentEnds(n, 0);
   for (const Segment& s : mesh.segments) {
-    segmentMarkers.push_back({undirectedKey(s.a, s.b), s.marker});
+    segmentMarkers.push_back({undirectedEdgeKey(s.a, s.b), s.marker});
     ++segmentEnds[static_cast<size_t>(s.a)];
     ++segmentEnds[static_cast<size_t>(s.b)];
   }
   std::sort(segmentMarkers.begin(), segmentMarkers.end());
   auto markerOf = [&](int a, int b) {
     auto it = std::lower_bound(segmentMarkers.begin(), segmentMarkers.end(),
-                               std::make_pair(undirectedKey(a, b), INT_MIN));
-    return it != segmentMarkers.end() && it->first == undirectedKey(a, b) ? it->second : kNoMarker;
+                               std::make_pair(undirectedEdgeKey(a, b), INT_MIN));
+    return it != segmentMarkers.end() && it->first == undirectedEdgeKey(a, b) ? it->second
+                                                                              : kNoMarker;
   };
 
   // Boundary edges per vertex (each undirected edge once): their count and the first two.

@@ -10,16 +10,11 @@
 
 #include "core/geometry/predicates.h"
 #include "core/io/file_io.h"
+#include "core/mesh/edge_key.h"
 
 namespace fm {
 
 namespace {
-
-std::uint64_t undirectedKey(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
 
 std::string pointText(const Vec2& p) {
   std::ostringstream out;
@@ -38,7 +33,7 @@ void dropRepeatedSegments(std::vector<Segment>& segments, std::vector<int>* line
   std::vector<std::pair<std::uint64_t, size_t>> order;
   order.reserve(segments.size());
   for (size_t i = 0; i < segments.size(); ++i)
-    order.push_back({undirectedKey(segments[i].a, segments[i].b), i});
+    order.push_back({undirectedEdgeKey(segments[i].a, segments[i].b), i});
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
   std::vector<char> keep(segments.size(), 1);
@@ -128,7 +123,7 @@ TriMesh assembleMesh(ElementLists& lists,
     const Triangle& tri = mesh.triangle(t);
     for (int i = 0; i < 3; ++i) {
       const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      halfEdges.push_back({undirectedKey(a, b), t, a, b});
+      halfEdges.push_back({undirectedEdgeKey(a, b), t, a, b});
     }
   }
   std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
@@ -159,7 +154,7 @@ TriMesh assembleMesh(ElementLists& lists,
   for (size_t s = 0; s < lists.segments.size(); ++s) {
     const Segment& seg = lists.segments[s];
     const int a = mapped(seg.a), b = mapped(seg.b);
-    const std::uint64_t key = undirectedKey(a, b);
+    const std::uint64_t key = undirectedEdgeKey(a, b);
     const bool isEdge =
         a >= 0 && b >= 0 && a != b &&
         std::binary_search(halfEdges.begin(), halfEdges.end(), HalfEdge{key, -1, 0, 0},

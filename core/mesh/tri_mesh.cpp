@@ -4,18 +4,9 @@
 #include <cstdint>
 
 #include "core/geometry/vec2.h"
+#include "core/mesh/edge_key.h"
 
 namespace fm {
-
-namespace {
-
-// Half-edge key: from-vertex in the high half, to-vertex in the low half.
-std::uint64_t edgeKey(int from, int to) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-         static_cast<std::uint32_t>(to);
-}
-
-}  // namespace
 
 void TriMesh::buildAdjacency() {
   const size_t n = triangles.size();
@@ -34,7 +25,7 @@ void TriMesh::buildAdjacency() {
     const Triangle& tri = triangles[t];
     for (int i = 0; i < 3; ++i) {
       const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      halfEdges.push_back({edgeKey(std::min(a, b), std::max(a, b)), static_cast<int>(t), i});
+      halfEdges.push_back({undirectedEdgeKey(a, b), static_cast<int>(t), i});
     }
   }
   std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
@@ -54,8 +45,7 @@ void TriMesh::buildAdjacency() {
 
   std::vector<std::uint64_t> segmentKeys;
   segmentKeys.reserve(segments.size());
-  for (const Segment& s : segments)
-    segmentKeys.push_back(edgeKey(std::min(s.a, s.b), std::max(s.a, s.b)));
+  for (const Segment& s : segments) segmentKeys.push_back(undirectedEdgeKey(s.a, s.b));
   std::sort(segmentKeys.begin(), segmentKeys.end());
   for (const HalfEdge& h : halfEdges) {
     if (std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.undirected))
