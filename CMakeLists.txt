@@ -34,7 +34,7 @@ if(FRONTMESH_BUILD_GUI)
   find_package(MPI COMPONENTS C)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingFreeType
-    RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
+    RenderingAnnotation RenderingLabel RenderingContext2D RenderingContextOpenGL2 ChartsCore ViewsContext2D
     InteractionStyle IOXML IOImage FiltersCore FiltersSources FiltersVerdict)
   add_subdirectory(ui)
 elseif(FRONTMESH_BUILD_TESTS)

@@ -1,14 +1,115 @@
 // frontmesh: the interactive editor.
+//   frontmesh [FILE] [--mesh] [--export OUT] [--screenshot PNG] [--size WxH]
+// With --export or --screenshot it runs without a user: it does what was asked, prints any
+// error to stderr and exits (0 ok, 1 failed, 2 usage).
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QRegularExpression>
 #include <QSurfaceFormat>
+#include <QWindow>
+#include <cstdio>
 
 #include "ui/main_window.h"
+#include "ui/theme.h"
+
+namespace {
+
+// The sample opened when no file is given: next to the build tree or the installed program.
+QString defaultSample() {
+  const QDir exe(QCoreApplication::applicationDirPath());
+  for (const QString& relative : {QStringLiteral("../../samples"), QStringLiteral("../samples"),
+                                  QStringLiteral("../share/frontmesh/samples")}) {
+    const QString path = exe.filePath(relative + "/plate_with_holes.poly");
+    if (QFileInfo::exists(path)) return QFileInfo(path).absoluteFilePath();
+  }
+  return {};
+}
+
+// Lets the window map, lay out and paint (its VTK views render on their first paint).
+void settle(QWidget& window) {
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 5000 && !(window.windowHandle() && window.windowHandle()->isExposed()))
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+int usage(const QString& message) {
+  std::fprintf(stderr, "frontmesh: %s\nTry 'frontmesh --help'.\n",
+               message.toLocal8Bit().constData());
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  // VTK needs a core-profile 3.2 context with a depth buffer; set before the application exists.
+  QSurfaceFormat format;
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+
   QApplication app(argc, argv);
   QApplication::setApplicationName("FrontMesh");
   QApplication::setOrganizationName("FrontMesh");
-  fm::ui::MainWindow window;
+  QApplication::setApplicationVersion("0.1.0");
+  fm::ui::applyLightTheme(app);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("FrontMesh: interactive 2D triangle mesh editor.");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  parser.addPositionalArgument(
+      "FILE", "A domain, mesh or project to open (.poly .node .ele .msh .fmproj).", "[FILE]");
+  const QCommandLineOption meshOption("mesh", "Mesh the file with the saved (or default) options.");
+  const QCommandLineOption exportOption("export",
+                                        "Write the mesh (or domain) to OUT, by extension "
+                                        "(.vtu .msh .ele .poly .svg .png .fmproj), then exit.",
+                                        "OUT");
+  const QCommandLineOption screenshotOption("screenshot",
+                                            "Render the whole window to PNG, then exit.", "PNG");
+  const QCommandLineOption sizeOption("size", "Window size, e.g. 1600x1000.", "WxH");
+  parser.addOptions({meshOption, exportOption, screenshotOption, sizeOption});
+  parser.process(app);
+
+  const QStringList files = parser.positionalArguments();
+  if (files.size() > 1) return usage("only one FILE can be opened");
+  QSize size;
+  if (parser.isSet(sizeOption)) {
+    const auto match = QRegularExpression("^(\\d+)x(\\d+)$").match(parser.value(sizeOption));
+    if (!match.hasMatch()) return usage("--size takes WxH, e.g. 1600x1000");
+    size = QSize(match.captured(1).toInt(), match.captured(2).toInt());
+    if (size.width() < 200 || size.height() < 150 || size.width() > 16384 || size.height() > 16384)
+      return usage("--size must be between 200x150 and 16384x16384");
+  }
+  const bool headless = parser.isSet(exportOption) || parser.isSet(screenshotOption);
+  if (parser.isSet(meshOption) && files.isEmpty()) return usage("--mesh needs a FILE");
+
+  // Figures are made with the default layout, whatever the user's saved one is.
+  fm::ui::MainWindow window(!parser.isSet(screenshotOption));
+  window.setInteractive(!headless);
+  if (size.isValid()) window.resize(size);
   window.show();
+  settle(window);
+
+  const QString file = files.isEmpty() ? defaultSample() : files.front();
+  if (!file.isEmpty() && !window.openFile(file) && headless) return 1;
+  if (parser.isSet(meshOption) && !window.meshNow() && headless) return 1;
+  if (parser.isSet(exportOption) && !window.exportTo(parser.value(exportOption))) return 1;
+  if (parser.isSet(screenshotOption)) {
+    settle(window);
+    const QString out = parser.value(screenshotOption);
+    if (!window.windowImage().save(out, "PNG")) {
+      std::fprintf(stderr, "frontmesh: %s: cannot write the screenshot\n",
+                   out.toLocal8Bit().constData());
+      return 1;
+    }
+  }
+  if (headless) return 0;
   return app.exec();
 }

@@ -1,20 +1,952 @@
 #include "ui/main_window.h"
 
-#include <vtkNew.h>
-#include <vtkRenderer.h>
-#include <vtkVersion.h>
-
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
 #include <QLabel>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoView>
+#include <QVBoxLayout>
+#include <cmath>
+#include <cstdio>
+
+#include "core/domain/validate.h"
+#include "core/pipeline/mesh_pipeline.h"
+#include "ui/boundary_editor.h"
+#include "ui/boundary_layer.h"
+#include "ui/boundary_panel.h"
+#include "ui/document.h"
+#include "ui/document_commands.h"
+#include "ui/document_io.h"
+#include "ui/grid_layer.h"
+#include "ui/marker_layer.h"
+#include "ui/mesh_layer.h"
+#include "ui/mesher_panel.h"
+#include "ui/problems_panel.h"
+#include "ui/quality_colours.h"
+#include "ui/quality_panel.h"
+#include "ui/quality_stats.h"
+#include "ui/tool_overlay_layer.h"
+#include "ui/vtk_view.h"
+
+// The icons live in the static frontmesh_ui library, whose resource initialiser the linker
+// would drop unless something refers to it.
+static void initResources() {
+  Q_INIT_RESOURCE(frontmesh);
+}
 
 namespace fm::ui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle("FrontMesh");
-  vtkNew<vtkRenderer> renderer;
-  auto* label = new QLabel(tr("FrontMesh (VTK %1)").arg(vtkVersion::GetVTKVersion()), this);
-  label->setAlignment(Qt::AlignCenter);
-  setCentralWidget(label);
-  resize(1200, 800);
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+constexpr int kValidationDelayMs = 60;
+constexpr QSize kDefaultWindowSize(1480, 920);
+
+QIcon icon(const char* name) {
+  return QIcon(QStringLiteral(":/icons/%1.svg").arg(name));
+}
+
+// An action whose tooltip names its shortcut, so the toolbar teaches the keyboard.
+QAction* makeAction(QObject* parent, const QString& objectName, const QString& text,
+                    const char* iconName, const QKeySequence& shortcut, const QString& tip) {
+  auto* a = new QAction(text, parent);
+  a->setObjectName(objectName);
+  if (iconName) a->setIcon(icon(iconName));
+  if (!shortcut.isEmpty()) a->setShortcut(shortcut);
+  QString tooltip =
+      tip.isEmpty() ? QString(text).remove('&').remove(QStringLiteral("\u2026")) : tip;
+  if (!shortcut.isEmpty())
+    tooltip += QStringLiteral(" (%1)").arg(shortcut.toString(QKeySequence::NativeText));
+  a->setToolTip(tooltip);
+  a->setStatusTip(tooltip);
+  return a;
+}
+
+QAction* makeToggle(QObject* parent, const QString& objectName, const QString& text, bool on,
+                    const QString& tip) {
+  auto* a = makeAction(parent, objectName, text, nullptr, {}, tip);
+  a->setCheckable(true);
+  a->setChecked(on);
+  return a;
+}
+
+QString formatCoordinate(double value, double worldPerPixel) {
+  // Enough decimals to tell neighbouring pixels apart.
+  const int decimals =
+      std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(worldPerPixel, 1e-300)))), 0, 12);
+  return QString::number(value, 'f', decimals);
+}
+
+MeshOptions readOptions(QSettings& settings) {
+  MeshOptions options;
+  settings.beginGroup("mesher");
+  if (auto a = parseAlgorithm(settings.value("algorithm").toString().toStdString()))
+    options.algorithm = *a;
+  options.size.automatic = settings.value("automatic", options.size.automatic).toBool();
+  options.size.h = settings.value("h", options.size.h).toDouble();
+  options.cleanup = settings.value("cleanup", options.cleanup).toBool();
+  options.threads = settings.value("threads", options.threads).toInt();
+  settings.endGroup();
+  return options;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
+    : QMainWindow(parent), document_(new Document(this)), restoreSettings_(restoreSettings) {
+  initResources();
+  setObjectName("mainWindow");
+  setWindowIcon(icon("frontmesh"));
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  setDocumentMode(true);
+
+  view_ = new VtkView(this);
+  view_->setObjectName("meshView");
+  setCentralWidget(view_);
+  createLayers();
+  editor_ = new BoundaryEditor(*document_, *view_, *overlayLayer_, this);
+  view_->setTool(editor_);
+
+  createActions();
+  createDocks();
+  createMenus();
+  createToolBars();
+  createStatusBar();
+  connectDocument();
+
+  validationTimer_.setSingleShot(true);
+  validationTimer_.setInterval(kValidationDelayMs);
+  connect(&validationTimer_, &QTimer::timeout, this, &MainWindow::validateNow);
+
+  resize(kDefaultWindowSize);
+  readSettings(restoreSettings);
+  updateTitle();
+  updateDomainStatus();
+  updateMeshStatus();
+  updateActions();
+  messageLabel_->setText(BoundaryEditor::toolHint(editor_->tool()));
+}
+
+MainWindow::~MainWindow() = default;
+
+QAction* MainWindow::action(const QString& objectName) const {
+  return findChild<QAction*>(objectName);
+}
+
+// --- construction ----------------------------------------------------------------------------
+
+void MainWindow::createLayers() {
+  gridLayer_ = new GridLayer(this);
+  meshLayer_ = new MeshLayer(this);
+  markerLayer_ = new MarkerLayer(*document_, this);
+  boundaryLayer_ = new BoundaryLayer(*document_, this);
+  overlayLayer_ = new ToolOverlayLayer(this);
+  gridLayer_->setVisible(false);
+  markerLayer_->setVisible(false);
+  for (ViewLayer* layer : std::initializer_list<ViewLayer*>{gridLayer_, meshLayer_, markerLayer_,
+                                                            boundaryLayer_, overlayLayer_})
+    view_->addLayer(layer);
+}
+
+void MainWindow::createActions() {
+  QUndoStack* stack = document_->undoStack();
+  // File
+  auto* newAction = makeAction(this, "actionNew", tr("&New"), "new", QKeySequence::New,
+                               tr("Start an empty domain"));
+  connect(newAction, &QAction::triggered, this, &MainWindow::newDocument);
+  auto* open = makeAction(this, "actionOpen", tr("&Open\u2026"), "open", QKeySequence::Open,
+                          tr("Open a domain, mesh or project"));
+  connect(open, &QAction::triggered, this, &MainWindow::openDialog);
+  auto* saveAction = makeAction(this, "actionSave", tr("&Save"), "save", QKeySequence::Save,
+                                tr("Save the project"));
+  connect(saveAction, &QAction::triggered, this, &MainWindow::save);
+  auto* saveAs = makeAction(this, "actionSaveAs", tr("Save &As\u2026"), "save-as",
+                            QKeySequence::SaveAs, tr("Save the project under a new name"));
+  connect(saveAs, &QAction::triggered, this, &MainWindow::saveAsDialog);
+  auto* exportAction = makeAction(
+      this, "actionExport", tr("&Export\u2026"), "export", QKeySequence(Qt::CTRL | Qt::Key_E),
+      tr("Export the mesh or the domain (.vtu, .msh, .ele, .poly, .svg, .png)"));
+  connect(exportAction, &QAction::triggered, this, &MainWindow::exportDialog);
+  auto* quit = makeAction(this, "actionQuit", tr("&Quit"), nullptr, QKeySequence::Quit, {});
+  connect(quit, &QAction::triggered, this, &QWidget::close);
+
+  // Edit
+  QAction* undo = stack->createUndoAction(this, tr("&Undo"));
+  undo->setObjectName("actionUndo");
+  undo->setIcon(icon("undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setToolTip(tr("Undo (%1)").arg(undo->shortcut().toString(QKeySequence::NativeText)));
+  addAction(undo);
+  QAction* redo = stack->createRedoAction(this, tr("&Redo"));
+  redo->setObjectName("actionRedo");
+  redo->setIcon(icon("redo"));
+  redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  redo->setToolTip(
+      tr("Redo (%1)").arg(QKeySequence(QKeySequence::Redo).toString(QKeySequence::NativeText)));
+  addAction(redo);
+  auto* selectAll =
+      makeAction(this, "actionSelectAll", tr("Select &All"), "select-all", QKeySequence::SelectAll,
+                 tr("Select every vertex, segment and hole point"));
+  connect(selectAll, &QAction::triggered, editor_, &BoundaryEditor::selectAll);
+  auto* del = makeAction(this, "actionDelete", tr("&Delete"), "delete", QKeySequence::Delete,
+                         tr("Delete the selection; a deleted loop vertex joins its neighbours"));
+  connect(del, &QAction::triggered, editor_, &BoundaryEditor::deleteSelection);
+  auto* delLoop = makeAction(this, "actionDeleteLoop", tr("Delete &Loop"), "delete-loop",
+                             QKeySequence(Qt::SHIFT | Qt::Key_Delete),
+                             tr("Delete the whole loops the selection touches, with their holes"));
+  connect(delLoop, &QAction::triggered, editor_, &BoundaryEditor::deleteSelectedChains);
+
+  // Tools
+  toolGroup_ = new QActionGroup(this);
+  struct ToolSpec {
+    BoundaryEditor::Tool tool;
+    const char* name;
+    QString text;
+    const char* iconName;
+    Qt::Key key;
+    QString tip;
+  };
+  const ToolSpec tools[] = {
+      {BoundaryEditor::Tool::Select, "actionToolSelect", tr("&Select"), "select", Qt::Key_S,
+       tr("Select and move vertices, segments and holes")},
+      {BoundaryEditor::Tool::DrawOuter, "actionToolOuter", tr("Draw &Outer Boundary"), "draw-outer",
+       Qt::Key_O, tr("Draw the outer boundary loop")},
+      {BoundaryEditor::Tool::DrawHole, "actionToolHole", tr("Draw &Hole"), "draw-hole", Qt::Key_H,
+       tr("Draw a hole loop")},
+      {BoundaryEditor::Tool::DrawConstraint, "actionToolConstraint", tr("Draw &Constraint"),
+       "draw-constraint", Qt::Key_C, tr("Draw interior constraint segments")},
+      {BoundaryEditor::Tool::InsertVertex, "actionToolInsert", tr("&Insert Vertex"),
+       "insert-vertex", Qt::Key_I, tr("Insert a vertex on a segment")},
+  };
+  for (const ToolSpec& spec : tools) {
+    auto* a =
+        makeAction(this, spec.name, spec.text, spec.iconName, QKeySequence(spec.key), spec.tip);
+    a->setCheckable(true);
+    a->setData(static_cast<int>(spec.tool));
+    toolGroup_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, tool = spec.tool] { editor_->setTool(tool); });
+  }
+  action("actionToolSelect")->setChecked(true);
+  connect(editor_, &BoundaryEditor::toolChanged, this, [this](BoundaryEditor::Tool tool) {
+    for (QAction* a : toolGroup_->actions())
+      if (a->data().toInt() == static_cast<int>(tool)) a->setChecked(true);
+  });
+  auto* snap = makeAction(this, "actionSnap", tr("Snap to &Grid"), "snap-grid",
+                          QKeySequence(Qt::Key_G), tr("Snap placed and moved points to the grid"));
+  snap->setCheckable(true);
+  connect(snap, &QAction::toggled, this, [this](bool on) {
+    editor_->setSnapToGrid(on);
+    gridLayer_->setVisible(on);
+    if (QAction* grid = action("actionShowGrid")) grid->setChecked(on);
+  });
+
+  // View
+  auto* fit = makeAction(this, "actionFit", tr("&Fit to Data"), "fit", QKeySequence(Qt::Key_F),
+                         tr("Show everything"));
+  connect(fit, &QAction::triggered, view_, &VtkView::fitToData);
+  auto* zoomIn =
+      makeAction(this, "actionZoomIn", tr("Zoom &In"), "zoom-in", QKeySequence::ZoomIn, {});
+  connect(zoomIn, &QAction::triggered, view_, &VtkView::zoomIn);
+  auto* zoomOut =
+      makeAction(this, "actionZoomOut", tr("Zoom &Out"), "zoom-out", QKeySequence::ZoomOut, {});
+  connect(zoomOut, &QAction::triggered, view_, &VtkView::zoomOut);
+
+  auto bindLayer = [this](QAction* a, auto apply) {
+    connect(a, &QAction::toggled, this, apply);
+    return a;
+  };
+  bindLayer(makeToggle(this, "actionShowMesh", tr("&Mesh"), true, tr("Show the mesh's triangles")),
+            [this](bool on) { meshLayer_->setVisible(on); });
+  bindLayer(makeToggle(this, "actionShowEdges", tr("Mesh &Edges"), true,
+                       tr("Draw the triangles' edges (hidden when too dense to see)")),
+            [this](bool on) { meshLayer_->setEdgesVisible(on); });
+  bindLayer(makeToggle(this, "actionShowMeshVertices", tr("Mesh &Vertices"), false,
+                       tr("Draw the mesh's vertices (when zoomed in enough)")),
+            [this](bool on) { meshLayer_->setVerticesVisible(on); });
+  bindLayer(makeToggle(this, "actionShowColourBar", tr("&Colour Bar"), true,
+                       tr("Show the quality colour scale")),
+            [this](bool on) { meshLayer_->setColourBarVisible(on); });
+  bindLayer(makeToggle(this, "actionShowBoundary", tr("&Boundary"), true,
+                       tr("Show the domain's segments, vertices and holes")),
+            [this](bool on) { boundaryLayer_->setVisible(on); });
+  bindLayer(makeToggle(this, "actionShowBoundaryVertices", tr("Boundary V&ertices"), true,
+                       tr("Show the domain's vertices")),
+            [this](bool on) { boundaryLayer_->setVerticesVisible(on); });
+  bindLayer(makeToggle(this, "actionShowTargetSizes", tr("&Target Sizes"), true,
+                       tr("Show per-vertex target sizes as circles of that diameter")),
+            [this](bool on) { boundaryLayer_->setTargetSizesVisible(on); });
+  bindLayer(makeToggle(this, "actionShowMarkers", tr("Boundary Mar&kers"), false,
+                       tr("Colour segments by boundary marker and label them")),
+            [this](bool on) { markerLayer_->setVisible(on); });
+  bindLayer(makeToggle(this, "actionShowGrid", tr("&Grid"), false, tr("Show the snapping grid")),
+            [this](bool on) { gridLayer_->setVisible(on); });
+
+  // Mesh
+  auto* mesh =
+      makeAction(this, "actionMesh", tr("&Mesh"), "mesh", QKeySequence(Qt::CTRL | Qt::Key_M),
+                 tr("Mesh the domain with the Mesher dock's options"));
+  auto* cancel = makeAction(this, "actionCancelMesh", tr("&Cancel Meshing"), "cancel",
+                            QKeySequence(Qt::CTRL | Qt::Key_Period), tr("Stop the running mesher"));
+  auto* clear = makeAction(this, "actionClearMesh", tr("C&lear Mesh"), "clear-mesh", {},
+                           tr("Remove the mesh (undoable)"));
+  connect(clear, &QAction::triggered, this, [this] {
+    if (document_->mesh())
+      document_->undoStack()->push(
+          new SetMeshCommand(*document_, tr("Clear mesh"), nullptr, nullptr));
+  });
+  Q_UNUSED(mesh);
+  Q_UNUSED(cancel);
+}
+
+void MainWindow::createDocks() {
+  auto makeDock = [this](const QString& objectName, const QString& title, QWidget* content,
+                         Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);
+    dock->setWidget(content);
+    dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
+                          Qt::BottomDockWidgetArea);
+    addDockWidget(area, dock);
+    return dock;
+  };
+
+  boundaryPanel_ = new BoundaryPanel(*document_, *editor_, action("actionSnap"));
+  connect(boundaryPanel_, &BoundaryPanel::gridSpacingChanged, gridLayer_, &GridLayer::setSpacing);
+  connect(boundaryPanel_, &BoundaryPanel::resampleRequested, this, &MainWindow::resampleSelection);
+  auto* boundaryDock =
+      makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
+
+  // Display: the layer toggles as check boxes, and how to colour the mesh.
+  auto* display = new QWidget;
+  auto* displayLayout = new QVBoxLayout(display);
+  colouringBox_ = new QComboBox;
+  colouringBox_->setObjectName("colouringBox");
+  colouringBox_->addItem(tr("Quality"), static_cast<int>(MeshLayer::Colouring::Quality));
+  colouringBox_->addItem(tr("Flat"), static_cast<int>(MeshLayer::Colouring::Flat));
+  colouringBox_->addItem(tr("Partition / region tag"), static_cast<int>(MeshLayer::Colouring::Tag));
+  colouringBox_->setToolTip(
+      tr("Colour the triangles by the Quality dock's metric, by their tag, or not"));
+  connect(colouringBox_, &QComboBox::currentIndexChanged, this, [this] {
+    meshLayer_->setColouring(
+        static_cast<MeshLayer::Colouring>(colouringBox_->currentData().toInt()));
+  });
+  auto* colourRow = new QFormLayout;
+  colourRow->addRow(tr("Colour by"), colouringBox_);
+  displayLayout->addLayout(colourRow);
+  for (const char* name :
+       {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
+        "actionShowBoundary", "actionShowBoundaryVertices", "actionShowTargetSizes",
+        "actionShowMarkers", "actionShowGrid"}) {
+    QAction* a = action(name);
+    auto* box = new QCheckBox(QString(a->text()).remove('&'));
+    box->setToolTip(a->toolTip());
+    box->setChecked(a->isChecked());
+    connect(box, &QCheckBox::toggled, a, &QAction::setChecked);
+    connect(a, &QAction::toggled, box, &QCheckBox::setChecked);
+    displayLayout->addWidget(box);
+  }
+  displayLayout->addStretch(1);
+  auto* displayDock = makeDock("displayDock", tr("Display"), display, Qt::LeftDockWidgetArea);
+
+  undoView_ = new QUndoView(document_->undoStack());
+  undoView_->setEmptyLabel(tr("<opened>"));
+  undoView_->setObjectName("undoView");
+  auto* historyDock = makeDock("historyDock", tr("History"), undoView_, Qt::LeftDockWidgetArea);
+
+  problemsPanel_ = new ProblemsPanel;
+  connect(problemsPanel_, &ProblemsPanel::issueActivated, this, &MainWindow::showIssue);
+  auto* problemsDock =
+      makeDock("problemsDock", tr("Problems"), problemsPanel_, Qt::LeftDockWidgetArea);
+
+  mesherPanel_ = new MesherPanel(*document_);
+  connect(mesherPanel_, &MesherPanel::status, this,
+          [this](const QString& text) { messageLabel_->setText(text); });
+  connect(mesherPanel_, &MesherPanel::meshingChanged, this, [this] { updateActions(); });
+  connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
+  connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
+          &MesherPanel::cancelMeshing);
+  auto* mesherDock = makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
+
+  qualityPanel_ = new QualityPanel(*document_);
+  connect(qualityPanel_, &QualityPanel::metricChanged, meshLayer_, &MeshLayer::setMetric);
+  connect(qualityPanel_, &QualityPanel::highlightRequested, this,
+          [this](const std::vector<int>& triangles, const QString& text) {
+            meshLayer_->setHighlight(triangles);
+            if (!text.isEmpty()) messageLabel_->setText(text);
+          });
+  connect(qualityPanel_, &QualityPanel::zoomToTriangleRequested, this, &MainWindow::zoomToTriangle);
+  auto* qualityDock =
+      makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
+
+  tabifyDockWidget(displayDock, historyDock);
+  tabifyDockWidget(historyDock, problemsDock);
+  displayDock->raise();
+  resizeDocks({boundaryDock, displayDock}, {430, 330}, Qt::Vertical);
+  resizeDocks({mesherDock, qualityDock}, {230, 560}, Qt::Vertical);
+  resizeDocks({boundaryDock, mesherDock}, {300, 360}, Qt::Horizontal);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(action("actionNew"));
+  file->addAction(action("actionOpen"));
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  recentMenu_->setObjectName("recentMenu");
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  file->addSeparator();
+  file->addAction(action("actionSave"));
+  file->addAction(action("actionSaveAs"));
+  file->addAction(action("actionExport"));
+  file->addSeparator();
+  file->addAction(action("actionQuit"));
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(action("actionUndo"));
+  edit->addAction(action("actionRedo"));
+  edit->addSeparator();
+  edit->addAction(action("actionSelectAll"));
+  edit->addAction(action("actionDelete"));
+  edit->addAction(action("actionDeleteLoop"));
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addActions(toolGroup_->actions());
+  tools->addSeparator();
+  tools->addAction(action("actionSnap"));
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  viewMenu_->addAction(action("actionFit"));
+  viewMenu_->addAction(action("actionZoomIn"));
+  viewMenu_->addAction(action("actionZoomOut"));
+  viewMenu_->addSeparator();
+  for (const char* name :
+       {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
+        "actionShowBoundary", "actionShowBoundaryVertices", "actionShowTargetSizes",
+        "actionShowMarkers", "actionShowGrid"})
+    viewMenu_->addAction(action(name));
+  viewMenu_->addSeparator();
+  QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>())
+    panels->addAction(dock->toggleViewAction());
+
+  QMenu* mesh = menuBar()->addMenu(tr("&Mesh"));
+  mesh->addAction(action("actionMesh"));
+  mesh->addAction(action("actionCancelMesh"));
+  mesh->addAction(action("actionClearMesh"));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  auto* about = help->addAction(tr("&About FrontMesh"));
+  connect(about, &QAction::triggered, this, [this] {
+    QMessageBox::about(this, tr("About FrontMesh"),
+                       tr("<h3>FrontMesh</h3><p>An interactive editor for 2D triangle meshes: draw "
+                          "or open a boundary, mesh it with the advancing front and read its "
+                          "quality.</p><p>Pan: middle or right drag, or Space+drag. Zoom: wheel "
+                          "(about the cursor). Fit: F.</p>"));
+  });
+}
+
+void MainWindow::createToolBars() {
+  QToolBar* main = addToolBar(tr("Main"));
+  main->setObjectName("mainToolBar");
+  main->setIconSize(QSize(22, 22));
+  for (const char* name : {"actionNew", "actionOpen", "actionSave", "actionExport"})
+    main->addAction(action(name));
+  main->addSeparator();
+  main->addAction(action("actionUndo"));
+  main->addAction(action("actionRedo"));
+  main->addSeparator();
+  main->addAction(action("actionFit"));
+  main->addAction(action("actionZoomIn"));
+  main->addAction(action("actionZoomOut"));
+  main->addSeparator();
+  main->addAction(action("actionMesh"));
+  main->addAction(action("actionCancelMesh"));
+
+  QToolBar* tools = new QToolBar(tr("Tools"), this);
+  tools->setObjectName("toolsToolBar");
+  tools->setIconSize(QSize(24, 24));
+  addToolBar(Qt::LeftToolBarArea, tools);
+  tools->addActions(toolGroup_->actions());
+  tools->addSeparator();
+  tools->addAction(action("actionDelete"));
+  tools->addAction(action("actionDeleteLoop"));
+  tools->addSeparator();
+  tools->addAction(action("actionSnap"));
+}
+
+void MainWindow::createStatusBar() {
+  messageLabel_ = new QLabel;
+  messageLabel_->setMinimumWidth(200);
+  messageLabel_->setTextFormat(Qt::PlainText);
+  problemLabel_ = new QLabel;
+  problemLabel_->setObjectName("problemLabel");
+  domainLabel_ = new QLabel;
+  meshLabel_ = new QLabel;
+  cursorLabel_ = new QLabel;
+  cursorLabel_->setMinimumWidth(190);
+  statusBar()->addWidget(messageLabel_, 1);
+  statusBar()->addPermanentWidget(problemLabel_);
+  statusBar()->addPermanentWidget(domainLabel_);
+  statusBar()->addPermanentWidget(meshLabel_);
+  statusBar()->addPermanentWidget(cursorLabel_);
+  connect(editor_, &BoundaryEditor::hint, messageLabel_, &QLabel::setText);
+  connect(view_, &VtkView::cursorMoved, this, [this](const Vec2& p) { showCursor(p.x(), p.y()); });
+  connect(view_, &VtkView::cursorLeft, cursorLabel_, &QLabel::clear);
+}
+
+void MainWindow::connectDocument() {
+  connect(document_, &Document::domainChanged, this, [this] {
+    updateDomainStatus();
+    scheduleValidation();
+  });
+  connect(document_, &Document::verticesMoved, this, &MainWindow::scheduleValidation);
+  connect(document_, &Document::targetSizesChanged, this, &MainWindow::scheduleValidation);
+  connect(document_, &Document::meshChanged, this, [this] {
+    meshLayer_->setMesh(document_->mesh());
+    updateMeshStatus();
+    updateActions();
+  });
+  connect(document_, &Document::meshStaleChanged, this, [this](bool stale) {
+    meshLayer_->setStale(stale);
+    updateMeshStatus();
+  });
+  connect(document_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(document_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &Document::optionsChanged, this, &MainWindow::saveLastOptions);
+  connect(editor_, &BoundaryEditor::selectionChanged, this, [this] {
+    boundaryLayer_->setSelection(editor_->selection());
+    updateActions();
+  });
+  connect(document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateActions);
+}
+
+// --- settings --------------------------------------------------------------------------------
+
+void MainWindow::readSettings(bool restoreLayout) {
+  if (!restoreLayout) return;
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  settings.beginGroup("view");
+  for (QAction* a : findChildren<QAction*>()) {
+    if (!a->isCheckable() || !a->objectName().startsWith("actionShow")) continue;
+    a->setChecked(settings.value(a->objectName(), a->isChecked()).toBool());
+  }
+  colouringBox_->setCurrentIndex(
+      settings.value("colouring", colouringBox_->currentIndex()).toInt());
+  settings.endGroup();
+  settings.beginGroup("editor");
+  boundaryPanel_->setGridSpacing(settings.value("gridSpacing", editor_->gridSpacing()).toDouble());
+  action("actionSnap")->setChecked(settings.value("snap", false).toBool());
+  settings.endGroup();
+  settings.beginGroup("quality");
+  if (auto m = parseMetric(settings.value("metric").toString().toStdString()))
+    qualityPanel_->setMetric(*m);
+  qualityPanel_->setBins(settings.value("bins", qualityPanel_->bins()).toInt());
+  qualityPanel_->setRange(settings.value("fullRange", false).toBool() ? QualityPanel::Range::Full
+                                                                      : QualityPanel::Range::Data);
+  qualityPanel_->setWorstCount(settings.value("worst", qualityPanel_->worstCount()).toInt());
+  settings.endGroup();
+  document_->reset({}, nullptr, readOptions(settings), QString());
+}
+
+void MainWindow::writeSettings() {
+  if (!restoreSettings_) return;
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  settings.beginGroup("view");
+  for (QAction* a : findChildren<QAction*>())
+    if (a->isCheckable() && a->objectName().startsWith("actionShow"))
+      settings.setValue(a->objectName(), a->isChecked());
+  settings.setValue("colouring", colouringBox_->currentIndex());
+  settings.endGroup();
+  settings.beginGroup("editor");
+  settings.setValue("gridSpacing", editor_->gridSpacing());
+  settings.setValue("snap", editor_->snapToGrid());
+  settings.endGroup();
+  settings.beginGroup("quality");
+  settings.setValue("metric", QString::fromUtf8(metricName(qualityPanel_->metric()).data()));
+  settings.setValue("bins", qualityPanel_->bins());
+  settings.setValue("fullRange", qualityPanel_->range() == QualityPanel::Range::Full);
+  settings.setValue("worst", qualityPanel_->worstCount());
+  settings.endGroup();
+  saveLastOptions();
+}
+
+void MainWindow::saveLastOptions() {
+  if (!restoreSettings_) return;
+  QSettings settings;
+  const MeshOptions& o = document_->options();
+  settings.beginGroup("mesher");
+  settings.setValue("algorithm", QString::fromUtf8(algorithmName(o.algorithm).data()));
+  settings.setValue("automatic", o.size.automatic);
+  settings.setValue("h", o.size.h);
+  settings.setValue("cleanup", o.cleanup);
+  settings.setValue("threads", o.threads);
+  settings.endGroup();
+}
+
+// --- files -----------------------------------------------------------------------------------
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  if (interactive_)
+    QMessageBox::critical(this, title, message);
+  else
+    std::fprintf(stderr, "frontmesh: %s\n", message.toLocal8Bit().constData());
+  messageLabel_->setText(message);
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified() || !interactive_) return true;
+  const auto answer = QMessageBox::warning(
+      this, tr("Unsaved changes"),
+      tr("\"%1\" has unsaved changes. Save them first?").arg(document_->displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newDocument() {
+  if (!maybeSave()) return;
+  mesherPanel_->cancelMeshing();
+  document_->reset({}, nullptr, document_->options(), QString());
+  view_->fitToData();
+  messageLabel_->setText(tr("New domain: draw the outer boundary with the Outer tool (O)."));
+}
+
+void MainWindow::openDialog() {
+  if (!maybeSave()) return;
+  const QString dir =
+      document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).path();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), dir, openFilter());
+  if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path) {
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  LoadResult result = loadFile(path);
+  QApplication::restoreOverrideCursor();
+  if (!result.file) {
+    reportError(tr("Cannot open file"),
+                tr("Cannot open %1:\n\n%2").arg(QFileInfo(path).fileName(), result.error));
+    return false;
+  }
+  mesherPanel_->cancelMeshing();
+  LoadedFile& file = *result.file;
+  document_->reset(std::move(file.domain), std::move(file.mesh),
+                   file.options ? *file.options : document_->options(),
+                   QFileInfo(path).absoluteFilePath());
+  editor_->clearSelection();
+  view_->fitToData();
+  addRecentFile(QFileInfo(path).absoluteFilePath());
+  validateNow();
+  messageLabel_->setText(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+bool MainWindow::save() {
+  // Only projects are saved in place; anything else opened is saved as a project.
+  const QString path = document_->filePath();
+  if (path.isEmpty() || QFileInfo(path).suffix().toLower() != "fmproj") return saveAsDialog();
+  return saveTo(path);
+}
+
+bool MainWindow::saveAsDialog() {
+  const QString current = document_->filePath();
+  const QString suggestion =
+      current.isEmpty()
+          ? tr("untitled.fmproj")
+          : QFileInfo(current).dir().filePath(QFileInfo(current).completeBaseName() + ".fmproj");
+  QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggestion,
+                                              tr("FrontMesh projects (*.fmproj)"));
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().toLower() != "fmproj") path += ".fmproj";
+  return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const QString error = saveProject(*document_, path);
+  QApplication::restoreOverrideCursor();
+  if (!error.isEmpty()) {
+    reportError(tr("Cannot save"), tr("The project was not saved:\n\n%1").arg(error));
+    return false;
+  }
+  document_->markSaved(QFileInfo(path).absoluteFilePath());
+  addRecentFile(QFileInfo(path).absoluteFilePath());
+  messageLabel_->setText(tr("Saved %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+void MainWindow::exportDialog() {
+  const QString base = document_->filePath().isEmpty()
+                           ? tr("mesh")
+                           : QFileInfo(document_->filePath()).completeBaseName();
+  QString selected;
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Export"), base + ".vtu", exportFilter(), &selected);
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) {
+    // Take the extension from the chosen filter, e.g. "Gmsh mesh (*.msh)".
+    const qsizetype star = selected.indexOf("*.");
+    if (star >= 0) path += selected.mid(star + 1, selected.indexOf(')', star) - star - 1);
+  }
+  exportTo(path);
+}
+
+bool MainWindow::exportTo(const QString& path) {
+  QString error;
+  if (QFileInfo(path).suffix().toLower() == "png") {
+    if (!viewImage().save(path, "PNG")) error = tr("%1: cannot write the image").arg(path);
+  } else {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    error = exportFile(*document_, path);
+    QApplication::restoreOverrideCursor();
+  }
+  if (!error.isEmpty()) {
+    reportError(tr("Cannot export"), tr("Nothing was exported:\n\n%1").arg(error));
+    return false;
+  }
+  messageLabel_->setText(tr("Exported %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  if (!restoreSettings_) return;
+  QSettings settings;
+  QStringList files = settings.value("recentFiles").toStringList();
+  files.removeAll(path);
+  files.prepend(path);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  settings.setValue("recentFiles", files);
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = QSettings().value("recentFiles").toStringList();
+  int n = 0;
+  for (const QString& path : files) {
+    QAction* a = recentMenu_->addAction(
+        QStringLiteral("&%1  %2").arg(++n % 10).arg(QFileInfo(path).fileName()));
+    a->setToolTip(path);
+    a->setStatusTip(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (maybeSave()) openFile(path);
+    });
+  }
+  if (files.isEmpty()) recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  QAction* clear = recentMenu_->addAction(tr("Clear List"));
+  clear->setEnabled(!files.isEmpty());
+  connect(clear, &QAction::triggered, this, [] { QSettings().remove("recentFiles"); });
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && isOpenable(url.toLocalFile())) {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!url.isLocalFile() || !isOpenable(url.toLocalFile())) continue;
+    event->acceptProposedAction();
+    // Open after the drop returns, so a dialog does not block the drag source.
+    const QString path = url.toLocalFile();
+    QTimer::singleShot(0, this, [this, path] {
+      if (maybeSave()) openFile(path);
+    });
+    return;
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  mesherPanel_->cancelMeshing();
+  writeSettings();
+  event->accept();
+}
+
+// --- meshing and images ----------------------------------------------------------------------
+
+bool MainWindow::meshNow() {
+  MeshResult result = meshDomain(document_->domain(), document_->options());
+  if (!result.ok()) {
+    QString message;
+    if (result.status == MeshResult::Status::InvalidDomain) {
+      QStringList lines;
+      for (const DomainIssue& issue : result.issues)
+        if (issue.severity == DomainIssue::Severity::Error)
+          lines << QString::fromStdString(issue.message());
+      message = tr("the domain is not valid:\n%1").arg(lines.join("\n"));
+    } else if (result.status == MeshResult::Status::Failed && result.error) {
+      message = QString::fromStdString(result.error->message);
+    } else {
+      message = tr("meshing did not finish");
+    }
+    reportError(tr("Cannot mesh"), tr("Cannot mesh: %1").arg(message));
+    return false;
+  }
+  document_->undoStack()->push(new SetMeshCommand(
+      *document_, tr("Mesh"), std::make_shared<const TriMesh>(std::move(result.mesh)),
+      std::make_shared<const Domain>(document_->domain())));
+  return true;
+}
+
+QImage MainWindow::viewImage() {
+  return view_->grabFramebuffer();
+}
+
+QImage MainWindow::windowImage() {
+  return grab().toImage();
+}
+
+// --- status ----------------------------------------------------------------------------------
+
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("%1[*] \u2014 FrontMesh").arg(document_->displayName()));
+  setWindowModified(document_->isModified());
+}
+
+void MainWindow::updateDomainStatus() {
+  const Domain& d = document_->domain();
+  const QLocale locale;
+  QStringList parts{
+      tr("%1 vertices").arg(locale.toString(static_cast<qlonglong>(d.vertices.size()))),
+      tr("%1 segments").arg(locale.toString(static_cast<qlonglong>(d.segments.size())))};
+  if (!d.holes.empty()) parts << tr("%n hole(s)", nullptr, static_cast<int>(d.holes.size()));
+  domainLabel_->setText(parts.join(QStringLiteral(" \u00b7 ")));
+}
+
+void MainWindow::updateMeshStatus() {
+  if (!document_->hasMesh()) {
+    meshLabel_->setText(tr("No mesh"));
+    meshLabel_->setToolTip(tr("Mesh the domain with Ctrl+M"));
+    return;
+  }
+  const TriMesh& mesh = *document_->mesh();
+  const QualitySummary rho = summarize(triangleQualities(mesh, Metric::RadiusRatio));
+  const QLocale locale;
+  QString text = tr("%1 triangles \u00b7 %2 points \u00b7 \u03c1 min %3, mean %4")
+                     .arg(locale.toString(mesh.numTriangles()), locale.toString(mesh.numPoints()),
+                          QString::number(rho.min, 'f', 3), QString::number(rho.mean, 'f', 3));
+  if (document_->meshIsStale()) text += tr(" \u00b7 out of date");
+  meshLabel_->setText(text);
+  meshLabel_->setToolTip(
+      document_->meshIsStale()
+          ? tr("The boundary changed since this mesh was made: mesh again (Ctrl+M)")
+          : QString());
+}
+
+void MainWindow::updateActions() {
+  const bool meshing = mesherPanel_ && mesherPanel_->isMeshing();
+  const DomainSelection& s = editor_->selection();
+  action("actionMesh")->setEnabled(!meshing);
+  action("actionCancelMesh")->setEnabled(meshing);
+  action("actionClearMesh")->setEnabled(document_->mesh() != nullptr && !meshing);
+  action("actionDelete")->setEnabled(!s.empty());
+  action("actionDeleteLoop")->setEnabled(!s.vertices.empty() || !s.segments.empty());
+}
+
+void MainWindow::showCursor(double x, double y) {
+  const double wpp = view_->worldPerPixel();
+  cursorLabel_->setText(tr("x %1   y %2").arg(formatCoordinate(x, wpp), formatCoordinate(y, wpp)));
+}
+
+void MainWindow::scheduleValidation() {
+  validationTimer_.start();
+}
+
+void MainWindow::validateNow() {
+  validationTimer_.stop();
+  issues_ =
+      document_->domain().empty() ? std::vector<DomainIssue>{} : validate(document_->domain());
+  boundaryLayer_->setIssues(issues_);
+  problemsPanel_->setIssues(issues_);
+  int errors = 0;
+  const DomainIssue* first = nullptr;
+  for (const DomainIssue& issue : issues_)
+    if (issue.severity == DomainIssue::Severity::Error && errors++ == 0) first = &issue;
+  if (first) {
+    const QString message = QString::fromStdString(first->message());
+    problemLabel_->setText(errors == 1
+                               ? tr("\u26a0 %1").arg(message)
+                               : tr("\u26a0 %1 (and %n more)", nullptr, errors - 1).arg(message));
+    problemLabel_->setToolTip(tr("See the Problems panel"));
+  } else {
+    problemLabel_->clear();
+  }
+}
+
+void MainWindow::showIssue(const DomainIssue& issue) {
+  const Domain& d = document_->domain();
+  BBox box;
+  DomainSelection selection;
+  for (int s : issue.segments) {
+    if (s < 0 || s >= static_cast<int>(d.segments.size())) continue;
+    selection.segments.insert(s);
+    const Segment& seg = d.segments[static_cast<size_t>(s)];
+    if (seg.a >= 0 && seg.a < static_cast<int>(d.vertices.size())) box.extend(d.point(seg.a));
+    if (seg.b >= 0 && seg.b < static_cast<int>(d.vertices.size())) box.extend(d.point(seg.b));
+  }
+  for (int v : issue.vertices)
+    if (v >= 0 && v < static_cast<int>(d.vertices.size())) {
+      selection.vertices.insert(v);
+      box.extend(d.point(v));
+    }
+  if (issue.point.allFinite()) box.extend(issue.point);
+  if (!box.empty())
+    view_->fitTo(box.inflated(std::max(box.diagonal(), 0.05 * d.bounds().diagonal())));
+  editor_->setSelection(selection);
+  messageLabel_->setText(QString::fromStdString(issue.message()));
+}
+
+void MainWindow::zoomToTriangle(int triangle) {
+  const TriMesh* mesh = document_->mesh().get();
+  if (!mesh || triangle < 0 || triangle >= mesh->numTriangles()) return;
+  const Triangle& t = mesh->triangle(triangle);
+  BBox box;
+  for (int c : t) box.extend(mesh->point(c));
+  // The triangle and a few rings of neighbours around it.
+  view_->fitTo(box.inflated(3.0 * box.diagonal()));
+  meshLayer_->setHighlight({triangle});
+  const double rho = radiusRatio(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
+  const double angle = minAngleDegrees(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
+  messageLabel_->setText(tr("Triangle %1: \u03c1 = %2, min angle %3\u00b0")
+                             .arg(triangle)
+                             .arg(rho, 0, 'f', 4)
+                             .arg(angle, 0, 'f', 2));
+}
+
+void MainWindow::resampleSelection(double spacing, double cornerAngle) {
+  const QString error = editor_->resampleSelection(spacing, cornerAngle);
+  if (!error.isEmpty())
+    reportError(tr("Cannot resample"), error);
+  else
+    messageLabel_->setText(tr("Resampled to spacing %1.").arg(spacing));
 }
 
 }  // namespace fm::ui

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <QColor>
+#include <array>
+
+// The editor's palette, in one place so the views, the legend and the panels agree.
+namespace fm::ui::colours {
+
+inline const QColor kBoundary{0x1f, 0x2d, 0x3d};
+inline const QColor kBoundaryVertex{0x1f, 0x4e, 0x79};
+inline const QColor kConstraint{0x6a, 0x3d, 0x9a};
+inline const QColor kHole{0x8a, 0x94, 0xa0};
+inline const QColor kInvalid{0xd6, 0x27, 0x28};
+inline const QColor kSelection{0xff, 0x8c, 0x00};
+inline const QColor kHover{0x2c, 0xa0, 0x2c};
+inline const QColor kDrawing{0x00, 0x78, 0xd4};
+inline const QColor kTargetSize{0x00, 0x78, 0xd4};
+inline const QColor kMeshFlat{0xdc, 0xe6, 0xf0};
+inline const QColor kMeshStale{0xe4, 0xe6, 0xe9};
+inline const QColor kMeshEdge{0x44, 0x52, 0x60};
+inline const QColor kMeshVertex{0x1f, 0x2d, 0x3d};
+inline const QColor kHighlight{0xc2, 0x18, 0x8b};
+inline const QColor kGrid{0xd5, 0xdb, 0xe2};
+inline const QColor kGridAxis{0xb0, 0xb8, 0xc2};
+inline const QColor kText{0x26, 0x32, 0x3f};
+
+// Quality scale from bad to good (ColorBrewer RdYlBu): the bad end is the one that catches the eye.
+inline const std::array<QColor, 5> kQualityScale{QColor(0xa5, 0x00, 0x26), QColor(0xf4, 0x6d, 0x43),
+                                                 QColor(0xfe, 0xe0, 0x90), QColor(0xab, 0xd9, 0xe9),
+                                                 QColor(0x45, 0x75, 0xb4)};
+
+// Categories (tags, partitions, boundary markers): light enough for black edges on top.
+inline const std::array<QColor, 10> kCategories{QColor(0x8d, 0xd3, 0xc7), QColor(0xfd, 0xb4, 0x62),
+                                                QColor(0xbe, 0xba, 0xda), QColor(0xfb, 0x80, 0x72),
+                                                QColor(0x80, 0xb1, 0xd3), QColor(0xb3, 0xde, 0x69),
+                                                QColor(0xfc, 0xcd, 0xe5), QColor(0xff, 0xed, 0x6f),
+                                                QColor(0xbc, 0x80, 0xbd), QColor(0xcc, 0xeb, 0xc5)};
+
+// Boundary markers drawn as lines need stronger colours than filled areas.
+inline const std::array<QColor, 8> kMarkers{QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e),
+                                            QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
+                                            QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
+                                            QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
+
+}  // namespace fm::ui::colours

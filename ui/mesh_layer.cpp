@@ -1,0 +1,351 @@
+#include "ui/mesh_layer.h"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTypeInt32Array.h>
+
+#include <QObject>
+#include <cmath>
+
+#include "ui/colours.h"
+#include "ui/quality_colours.h"
+#include "ui/vtk_helpers.h"
+#include "ui/vtk_view.h"
+
+namespace fm::ui {
+
+namespace {
+
+// Edges closer than this on screen turn into a grey haze: they are hidden, as are the vertices
+// below the second threshold.
+constexpr double kMinPixelsForEdges = 4.0;
+constexpr double kMinPixelsForVertices = 10.0;
+
+float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric) {
+  if (colouring == MeshLayer::Colouring::Tag) {
+    const int tag =
+        mesh.tags.size() == mesh.triangles.size() ? mesh.tags[static_cast<size_t>(t)] : 0;
+    const int n = static_cast<int>(colours::kCategories.size());
+    return static_cast<float>(((tag % n) + n) % n);
+  }
+  const Triangle& tri = mesh.triangle(t);
+  return static_cast<float>(
+      evaluate(metric, mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+}
+
+}  // namespace
+
+MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
+  points_->SetDataTypeToDouble();
+  faces_->SetPoints(points_);
+  faces_->SetPolys(cells_);
+  scalars_->SetName("quality");
+  faces_->GetCellData()->SetScalars(scalars_);
+  facesMapper_->SetInputData(faces_);
+  facesMapper_->SetScalarModeToUseCellData();
+  facesMapper_->SetLookupTable(lookupTable_);
+  facesMapper_->SetColorModeToMapScalars();
+  facesActor_->SetMapper(facesMapper_);
+  vtkProperty* faceProperty = facesActor_->GetProperty();
+  faceProperty->LightingOff();
+  const auto edge = rgb(colours::kMeshEdge);
+  faceProperty->SetEdgeColor(edge[0], edge[1], edge[2]);
+  facesActor_->SetPosition(0, 0, layer_depth::kMesh);
+
+  vertices_->SetPoints(points_);
+  vertices_->SetVerts(vertexCells_);
+  verticesMapper_->SetInputData(vertices_);
+  verticesMapper_->ScalarVisibilityOff();
+  verticesActor_->SetMapper(verticesMapper_);
+  verticesActor_->GetProperty()->LightingOff();
+  verticesActor_->GetProperty()->RenderPointsAsSpheresOn();
+  setColour(verticesActor_->GetProperty(), colours::kMeshVertex);
+  verticesActor_->SetPosition(0, 0, layer_depth::kMeshEdges);
+
+  highlightData_->SetPoints(points_);
+  highlightData_->SetPolys(highlightCells_);
+  highlightMapper_->SetInputData(highlightData_);
+  highlightMapper_->ScalarVisibilityOff();
+  highlightActor_->SetMapper(highlightMapper_);
+  vtkProperty* hp = highlightActor_->GetProperty();
+  hp->LightingOff();
+  setColour(hp, colours::kHighlight);
+  hp->EdgeVisibilityOn();
+  const auto hedge = rgb(colours::kHighlight.darker(170));
+  hp->SetEdgeColor(hedge[0], hedge[1], hedge[2]);
+  highlightActor_->SetPosition(0, 0, layer_depth::kHighlight);
+
+  colourBar_->SetLookupTable(lookupTable_);
+  colourBar_->SetOrientationToVertical();
+  colourBar_->SetNumberOfLabels(6);
+  colourBar_->SetLabelFormat("%.2f");
+  colourBar_->SetBarRatio(0.28);
+  colourBar_->SetMaximumWidthInPixels(110);
+  colourBar_->SetMaximumHeightInPixels(360);
+  colourBar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  colourBar_->GetPositionCoordinate()->SetValue(0.9, 0.06);
+  colourBar_->SetWidth(0.09);
+  colourBar_->SetHeight(0.42);
+  colourBar_->SetTextPositionToPrecedeScalarBar();
+  colourBar_->UnconstrainedFontSizeOn();
+  for (vtkTextProperty* text :
+       {colourBar_->GetTitleTextProperty(), colourBar_->GetLabelTextProperty()}) {
+    setColour(text, colours::kText);
+    text->ShadowOff();
+    text->ItalicOff();
+    text->SetFontFamilyToArial();
+    text->SetFontSize(12);
+  }
+  colourBar_->GetTitleTextProperty()->BoldOn();
+  colourBar_->GetTitleTextProperty()->SetFontSize(13);
+  useUnicodeFont(colourBar_->GetTitleTextProperty());
+  useUnicodeFont(colourBar_->GetLabelTextProperty());
+  colourBar_->GetTitleTextProperty()->SetJustificationToLeft();
+  colourBar_->SetVerticalTitleSeparation(6);
+
+  updateLookupTable();
+  updateLook();
+}
+
+MeshLayer::~MeshLayer() = default;
+
+void MeshLayer::attach(VtkView& view) {
+  vtkRenderer* r = view.renderer();
+  r->AddActor(facesActor_);
+  r->AddActor(verticesActor_);
+  r->AddActor(highlightActor_);
+  r->AddActor2D(colourBar_);
+  applyVisibility();
+}
+
+void MeshLayer::detach(VtkView& view) {
+  vtkRenderer* r = view.renderer();
+  r->RemoveActor(facesActor_);
+  r->RemoveActor(verticesActor_);
+  r->RemoveActor(highlightActor_);
+  r->RemoveActor2D(colourBar_);
+}
+
+BBox MeshLayer::bounds() const {
+  return bounds_;
+}
+
+void MeshLayer::setMesh(std::shared_ptr<const TriMesh> mesh) {
+  mesh_ = std::move(mesh);
+  source_ = mesh_.get();
+  highlight_.clear();
+  rebuild();
+}
+
+void MeshLayer::rebuild() {
+  shownPoints_ = 0;
+  shownTriangles_ = 0;
+  bounds_ = BBox();
+  area_ = 0.0;
+  points_->SetNumberOfPoints(0);
+  connectivity_->SetNumberOfValues(0);
+  vertexIds_->SetNumberOfValues(0);
+  scalars_->SetNumberOfValues(0);
+  if (source_) appendRange(*source_, 0, 0);
+  cells_->SetData(3, connectivity_);
+  vertexCells_->SetData(1, vertexIds_);
+  rebuildHighlight();
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::appendFrom(const TriMesh& mesh) {
+  if (&mesh != source_) {
+    mesh_.reset();
+    source_ = &mesh;
+    highlight_.clear();
+    rebuild();
+    return;
+  }
+  if (mesh.numPoints() < shownPoints_ || mesh.numTriangles() < shownTriangles_) {
+    rebuild();
+    return;
+  }
+  appendRange(mesh, shownPoints_, shownTriangles_);
+  cells_->SetData(3, connectivity_);
+  vertexCells_->SetData(1, vertexIds_);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle) {
+  const int np = mesh.numPoints();
+  const int nt = mesh.numTriangles();
+  points_->SetNumberOfPoints(np);
+  vertexIds_->SetNumberOfValues(np);
+  for (int i = firstPoint; i < np; ++i) {
+    const Vec2& p = mesh.point(i);
+    points_->SetPoint(i, p.x(), p.y(), 0.0);
+    vertexIds_->SetValue(i, i);
+    bounds_.extend(p);
+  }
+  connectivity_->SetNumberOfValues(3 * static_cast<vtkIdType>(nt));
+  int* ids = connectivity_->GetPointer(0);
+  for (int t = firstTriangle; t < nt; ++t) {
+    const Triangle& tri = mesh.triangle(t);
+    ids[3 * t] = tri[0];
+    ids[3 * t + 1] = tri[1];
+    ids[3 * t + 2] = tri[2];
+    area_ += std::abs(signedArea(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+  }
+  shownPoints_ = np;
+  shownTriangles_ = nt;
+  points_->Modified();
+  connectivity_->Modified();
+  vertexIds_->Modified();
+  updateScalars(firstTriangle);
+}
+
+void MeshLayer::updateScalars(int firstTriangle) {
+  scalars_->SetNumberOfValues(shownTriangles_);
+  if (source_ && shownTriangles_ > 0) {
+    float* values = scalars_->GetPointer(0);
+    for (int t = firstTriangle; t < shownTriangles_; ++t)
+      values[t] = triangleValue(*source_, t, colouring_, metric_);
+  }
+  scalars_->Modified();
+}
+
+void MeshLayer::updateLookupTable() {
+  double low = 0.0;
+  double high = 1.0;
+  if (colouring_ == Colouring::Tag) {
+    const int n = static_cast<int>(colours::kCategories.size());
+    lookupTable_->SetNumberOfTableValues(n);
+    for (int i = 0; i < n; ++i) {
+      const QColor& c = colours::kCategories[static_cast<size_t>(i)];
+      lookupTable_->SetTableValue(i, c.redF(), c.greenF(), c.blueF(), 1.0);
+    }
+    lookupTable_->SetTableRange(0, n - 1);
+    facesMapper_->SetScalarRange(0, n - 1);
+    return;
+  }
+  std::tie(low, high) = metricRange(metric_);
+  fillQualityLookupTable(lookupTable_, metric_);
+  facesMapper_->SetScalarRange(low, high);
+  colourBar_->SetTitle(metricLabel(metric_).toUtf8().constData());
+  colourBar_->SetLabelFormat(metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle ? "%.0f"
+                                                                                        : "%.2f");
+}
+
+void MeshLayer::setColouring(Colouring colouring) {
+  if (colouring == colouring_) return;
+  colouring_ = colouring;
+  updateLookupTable();
+  updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setMetric(Metric metric) {
+  if (metric == metric_) return;
+  metric_ = metric;
+  updateLookupTable();
+  if (colouring_ == Colouring::Quality) updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setStale(bool stale) {
+  if (stale == stale_) return;
+  stale_ = stale;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setEdgesVisible(bool visible) {
+  edgesWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setVerticesVisible(bool visible) {
+  verticesWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setColourBarVisible(bool visible) {
+  colourBarWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setHighlight(const std::vector<int>& triangles) {
+  highlight_ = triangles;
+  rebuildHighlight();
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::rebuildHighlight() {
+  vtkNew<vtkTypeInt32Array> ids;
+  ids->SetNumberOfValues(3 * static_cast<vtkIdType>(highlight_.size()));
+  vtkIdType k = 0;
+  if (source_)
+    for (int t : highlight_) {
+      if (t < 0 || t >= shownTriangles_) continue;
+      const Triangle& tri = source_->triangle(t);
+      for (int c = 0; c < 3; ++c) ids->SetValue(k++, tri[static_cast<size_t>(c)]);
+    }
+  ids->SetNumberOfValues(k);
+  highlightCells_->SetData(3, ids);
+  highlightData_->Modified();
+}
+
+double MeshLayer::meanEdgeLength() const {
+  if (shownTriangles_ == 0 || area_ <= 0) return 0.0;
+  // The edge of an equilateral triangle of the mean area.
+  return std::sqrt(4.0 * area_ / (std::sqrt(3.0) * shownTriangles_));
+}
+
+void MeshLayer::viewChanged(const VtkView& view) {
+  devicePixelRatio_ = view.devicePixelRatioF();
+  const double edge = meanEdgeLength();
+  const double pixels = edge > 0 ? edge / view.worldPerPixel() : 1e9;
+  const bool crossed =
+      (pixels >= kMinPixelsForEdges) != (pixelsPerEdge_ >= kMinPixelsForEdges) ||
+      (pixels >= kMinPixelsForVertices) != (pixelsPerEdge_ >= kMinPixelsForVertices);
+  pixelsPerEdge_ = pixels;
+  if (crossed) updateLook();
+}
+
+void MeshLayer::updateLook() {
+  const bool any = shownTriangles_ > 0;
+  const float dpr = static_cast<float>(devicePixelRatio_);
+  vtkProperty* fp = facesActor_->GetProperty();
+  const bool byScalars = !stale_ && colouring_ != Colouring::Flat;
+  facesMapper_->SetScalarVisibility(byScalars);
+  setColour(fp, stale_ ? colours::kMeshStale : colours::kMeshFlat);
+  fp->SetEdgeVisibility(edgesWanted_ && pixelsPerEdge_ >= kMinPixelsForEdges);
+  fp->SetLineWidth(dpr);
+  verticesActor_->GetProperty()->SetPointSize(4.0f * dpr);
+  highlightActor_->GetProperty()->SetLineWidth(1.5f * dpr);
+  const bool visible = isVisible() && any;
+  facesActor_->SetVisibility(visible);
+  verticesActor_->SetVisibility(visible && verticesWanted_ &&
+                                pixelsPerEdge_ >= kMinPixelsForVertices);
+  highlightActor_->SetVisibility(visible && !highlight_.empty());
+  colourBar_->SetVisibility(visible && colourBarWanted_ && byScalars &&
+                            colouring_ == Colouring::Quality);
+}
+
+void MeshLayer::applyVisibility() {
+  updateLook();
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,118 @@
+#pragma once
+
+#include <vtkNew.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/mesh/tri_mesh.h"
+#include "core/quality/triangle_quality.h"
+#include "ui/view_layer.h"
+
+class vtkActor;
+class vtkCellArray;
+class vtkFloatArray;
+class vtkLookupTable;
+class vtkPoints;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkScalarBarActor;
+class vtkTypeInt32Array;
+
+namespace fm::ui {
+
+// The triangles of a mesh, filled (by quality, by tag, or flat) with their edges, optionally its
+// vertices, a colour bar, and a highlighted subset (a histogram bin, a picked triangle).
+// The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
+// gained, so a stepping mesher can redraw every step without a rebuild.
+class MeshLayer : public ViewLayer {
+  Q_OBJECT
+
+ public:
+  enum class Colouring { Quality, Flat, Tag };
+
+  explicit MeshLayer(QObject* parent = nullptr);
+  ~MeshLayer() override;
+
+  void setMesh(std::shared_ptr<const TriMesh> mesh);
+  // Draws a mesh the caller keeps alive (an operation's mesh while it steps). When it is the mesh
+  // drawn before and it only gained points and triangles at the end, only those are added;
+  // otherwise everything is rebuilt.
+  void appendFrom(const TriMesh& mesh);
+  const TriMesh* mesh() const { return source_; }
+
+  void setColouring(Colouring colouring);
+  Colouring colouring() const { return colouring_; }
+  void setMetric(Metric metric);
+  Metric metric() const { return metric_; }
+  // A stale mesh (made from another domain than the one shown) is drawn in grey.
+  void setStale(bool stale);
+
+  void setEdgesVisible(bool visible);
+  bool edgesVisible() const { return edgesWanted_; }
+  void setVerticesVisible(bool visible);
+  bool verticesVisible() const { return verticesWanted_; }
+  void setColourBarVisible(bool visible);
+  bool colourBarVisible() const { return colourBarWanted_; }
+
+  void setHighlight(const std::vector<int>& triangles);
+  const std::vector<int>& highlight() const { return highlight_; }
+
+  void attach(VtkView& view) override;
+  void detach(VtkView& view) override;
+  void viewChanged(const VtkView& view) override;
+  BBox bounds() const override;
+
+ protected:
+  void applyVisibility() override;
+
+ private:
+  void rebuild();
+  void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
+  void updateScalars(int firstTriangle);
+  void updateLookupTable();
+  void updateLook();
+  void rebuildHighlight();
+  double meanEdgeLength() const;
+
+  std::shared_ptr<const TriMesh> mesh_;  // keeps a mesh given by setMesh alive
+  const TriMesh* source_ = nullptr;      // the mesh drawn
+  int shownPoints_ = 0;
+  int shownTriangles_ = 0;
+  BBox bounds_;
+  double area_ = 0.0;
+
+  vtkNew<vtkPoints> points_;
+  vtkNew<vtkTypeInt32Array> connectivity_;
+  vtkNew<vtkCellArray> cells_;
+  vtkNew<vtkFloatArray> scalars_;
+  vtkNew<vtkPolyData> faces_;
+  vtkNew<vtkPolyDataMapper> facesMapper_;
+  vtkNew<vtkActor> facesActor_;
+
+  vtkNew<vtkTypeInt32Array> vertexIds_;
+  vtkNew<vtkCellArray> vertexCells_;
+  vtkNew<vtkPolyData> vertices_;
+  vtkNew<vtkPolyDataMapper> verticesMapper_;
+  vtkNew<vtkActor> verticesActor_;
+
+  vtkNew<vtkCellArray> highlightCells_;
+  vtkNew<vtkPolyData> highlightData_;
+  vtkNew<vtkPolyDataMapper> highlightMapper_;
+  vtkNew<vtkActor> highlightActor_;
+  std::vector<int> highlight_;
+
+  vtkNew<vtkLookupTable> lookupTable_;
+  vtkNew<vtkScalarBarActor> colourBar_;
+
+  Colouring colouring_ = Colouring::Quality;
+  Metric metric_ = Metric::RadiusRatio;
+  bool stale_ = false;
+  bool edgesWanted_ = true;
+  bool verticesWanted_ = false;
+  bool colourBarWanted_ = true;
+  double pixelsPerEdge_ = 1e9;
+  double devicePixelRatio_ = 1.0;
+};
+
+}  // namespace fm::ui

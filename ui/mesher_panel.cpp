@@ -1,0 +1,249 @@
+#include "ui/mesher_panel.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "core/quality/triangle_quality.h"
+#include "ui/document.h"
+#include "ui/document_commands.h"
+#include "ui/mesh_job.h"
+
+namespace fm::ui {
+
+namespace {
+
+QString algorithmTitle(Algorithm a) {
+  switch (a) {
+    case Algorithm::AdvancingFront:
+      return MesherPanel::tr("Advancing front");
+    case Algorithm::DivideAndConquer:
+      return MesherPanel::tr("Divide and conquer");
+  }
+  return {};
+}
+
+// A sensible uniform size for a domain when the user first switches to one.
+double suggestedSize(const Domain& domain) {
+  const double diagonal = domain.bounds().diagonal();
+  return diagonal > 0 ? diagonal / 40.0 : 0.05;
+}
+
+constexpr int kMaxIssuesShown = 8;
+
+}  // namespace
+
+MesherPanel::MesherPanel(Document& document, QWidget* parent)
+    : QWidget(parent), document_(document), job_(new MeshJob(this)) {
+  algorithm_ = new QComboBox;
+  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+    algorithm_->addItem(algorithmTitle(a), QString::fromUtf8(algorithmName(a).data()));
+  algorithm_->setToolTip(tr("The meshing algorithm"));
+
+  automaticSize_ = new QRadioButton(tr("Automatic"));
+  automaticSize_->setToolTip(
+      tr("Element sizes follow the boundary's own spacing and the per-vertex target sizes"));
+  uniformSize_ = new QRadioButton(tr("Uniform h"));
+  uniformSize_->setToolTip(tr("One target edge length everywhere"));
+  auto* sizeGroup = new QButtonGroup(this);
+  sizeGroup->addButton(automaticSize_);
+  sizeGroup->addButton(uniformSize_);
+  sizeH_ = new QDoubleSpinBox;
+  sizeH_->setDecimals(5);
+  sizeH_->setRange(1e-6, 1e6);
+  sizeH_->setSingleStep(0.01);
+  sizeH_->setToolTip(tr("Target edge length"));
+  auto* sizeRow = new QHBoxLayout;
+  sizeRow->addWidget(uniformSize_);
+  sizeRow->addWidget(sizeH_, 1);
+
+  cleanup_ = new QCheckBox(tr("Clean up (smoothing and flips)"));
+  cleanup_->setToolTip(tr("A light smoothing-and-flips pass after meshing"));
+  threads_ = new QSpinBox;
+  threads_->setRange(0, 256);
+  threads_->setSpecialValueText(tr("All cores"));
+  threads_->setToolTip(tr("Threads for divide and conquer (0: all hardware threads)"));
+  threadsLabel_ = new QLabel(tr("Threads"));
+
+  meshButton_ = new QPushButton(QIcon(":/icons/mesh.svg"), tr("Mesh"));
+  meshButton_->setObjectName("primaryButton");
+  meshButton_->setToolTip(tr("Mesh the domain (Ctrl+M)"));
+  cancelButton_ = new QPushButton(QIcon(":/icons/cancel.svg"), tr("Cancel"));
+  cancelButton_->setToolTip(tr("Stop the running mesher (Esc in this panel)"));
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setTextVisible(false);
+  progress_->setFixedHeight(8);
+  result_ = new QLabel;
+  result_->setWordWrap(true);
+  result_->setObjectName("resultLabel");
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  auto* form = new QFormLayout;
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->addRow(tr("Algorithm"), algorithm_);
+  form->addRow(tr("Size"), automaticSize_);
+  form->addRow(QString(), sizeRow);
+  form->addRow(QString(), cleanup_);
+  form->addRow(threadsLabel_, threads_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(meshButton_, 1);
+  buttons->addWidget(cancelButton_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(result_);
+  layout->addStretch(1);
+
+  connect(algorithm_, &QComboBox::currentIndexChanged, this, [this] { readOptions(); });
+  connect(automaticSize_, &QRadioButton::toggled, this, [this] { readOptions(); });
+  connect(sizeH_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(cleanup_, &QCheckBox::toggled, this, [this] { readOptions(); });
+  connect(threads_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(meshButton_, &QPushButton::clicked, this, &MesherPanel::startMeshing);
+  connect(cancelButton_, &QPushButton::clicked, this, &MesherPanel::cancelMeshing);
+  connect(&document_, &Document::optionsChanged, this,
+          [this] { showOptions(document_.options()); });
+  connect(job_, &MeshJob::progressChanged, this,
+          [this](double p) { progress_->setValue(static_cast<int>(std::lround(1000 * p))); });
+  connect(job_, &MeshJob::finished, this, &MesherPanel::onFinished);
+
+  showOptions(document_.options());
+  updateEnabled();
+}
+
+bool MesherPanel::isMeshing() const {
+  return job_->isRunning();
+}
+
+void MesherPanel::showOptions(const MeshOptions& options) {
+  updating_ = true;
+  const int index =
+      algorithm_->findData(QString::fromUtf8(algorithmName(options.algorithm).data()));
+  algorithm_->setCurrentIndex(std::max(0, index));
+  automaticSize_->setChecked(options.size.automatic);
+  uniformSize_->setChecked(!options.size.automatic);
+  sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
+  cleanup_->setChecked(options.cleanup);
+  threads_->setValue(options.threads);
+  updating_ = false;
+  updateEnabled();
+}
+
+void MesherPanel::readOptions() {
+  if (updating_) return;
+  MeshOptions options = document_.options();
+  options.algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
+                          .value_or(Algorithm::AdvancingFront);
+  options.size.automatic = automaticSize_->isChecked();
+  options.size.h = sizeH_->value();
+  options.cleanup = cleanup_->isChecked();
+  options.threads = threads_->value();
+  document_.setOptions(options);
+  updateEnabled();
+}
+
+void MesherPanel::updateEnabled() {
+  const bool running = job_->isRunning();
+  meshButton_->setEnabled(!running);
+  cancelButton_->setEnabled(running);
+  for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
+                                                    cleanup_, threads_})
+    w->setEnabled(!running);
+  sizeH_->setEnabled(!running && uniformSize_->isChecked());
+  const bool dc = algorithm_->currentData().toString() ==
+                  QString::fromUtf8(algorithmName(Algorithm::DivideAndConquer).data());
+  threads_->setVisible(dc);
+  threadsLabel_->setVisible(dc);
+  progress_->setVisible(running);
+}
+
+void MesherPanel::startMeshing() {
+  if (job_->isRunning()) return;
+  if (document_.domain().empty()) {
+    emit status(tr("Nothing to mesh: draw or open a boundary first."));
+    return;
+  }
+  readOptions();
+  job_->start(document_.domain(), document_.options());
+  result_->setText(tr("Meshing\u2026"));
+  updateEnabled();
+  emit meshingChanged(true);
+  emit status(tr("Meshing\u2026"));
+}
+
+void MesherPanel::cancelMeshing() {
+  if (!job_->isRunning()) return;
+  job_->cancel();
+  emit status(tr("Cancelling\u2026"));
+}
+
+void MesherPanel::onFinished() {
+  updateEnabled();
+  emit meshingChanged(false);
+  MeshResult& r = *job_->result();
+  const QLocale locale;
+  switch (r.status) {
+    case MeshResult::Status::Ok: {
+      auto mesh = std::make_shared<const TriMesh>(std::move(r.mesh));
+      const QString text =
+          tr("%1 triangles, %2 points in %3 s")
+              .arg(locale.toString(mesh->numTriangles()), locale.toString(mesh->numPoints()),
+                   QString::number(job_->seconds(), 'f', 2));
+      result_->setText(text);
+      document_.undoStack()->push(
+          new SetMeshCommand(document_, tr("Mesh"), std::move(mesh), job_->source()));
+      emit status(tr("Meshed: %1").arg(text));
+      return;
+    }
+    case MeshResult::Status::Cancelled:
+      result_->setText(tr("Cancelled."));
+      emit status(tr("Meshing cancelled."));
+      return;
+    case MeshResult::Status::InvalidDomain: {
+      QStringList lines;
+      int errors = 0;
+      for (const DomainIssue& issue : r.issues) {
+        if (issue.severity != DomainIssue::Severity::Error) continue;
+        if (++errors <= kMaxIssuesShown) lines << QString::fromStdString(issue.message());
+      }
+      if (errors > kMaxIssuesShown)
+        lines << tr("\u2026 and %n more", nullptr, errors - kMaxIssuesShown);
+      result_->setText(tr("The domain is not valid."));
+      emit status(tr("Meshing refused: the domain is not valid (see Problems)."));
+      QMessageBox::warning(
+          this, tr("Cannot mesh"),
+          tr("The domain has %n problem(s) to fix before it can be meshed:", nullptr, errors) +
+              "\n\n\u2022 " + lines.join("\n\u2022 "));
+      return;
+    }
+    case MeshResult::Status::Failed: {
+      const QString message =
+          r.error ? QString::fromStdString(r.error->message) : tr("unknown error");
+      const QString where = r.error ? tr(" near (%1, %2)")
+                                          .arg(r.error->where.x(), 0, 'g', 6)
+                                          .arg(r.error->where.y(), 0, 'g', 6)
+                                    : QString();
+      result_->setText(tr("Failed: %1").arg(message));
+      emit status(tr("Meshing failed: %1").arg(message));
+      QMessageBox::critical(this, tr("Meshing failed"),
+                            tr("The mesher stopped%1:\n\n%2").arg(where, message));
+      return;
+    }
+  }
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <QWidget>
+
+#include "core/pipeline/mesh_options.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+class QSpinBox;
+
+namespace fm::ui {
+
+class Document;
+class MeshJob;
+
+// The Mesher dock: the algorithm and its options (they are the document's options), the Mesh
+// and Cancel buttons and the progress of the run on the worker thread. A finished run's mesh
+// goes on the undo stack; a refused or failed run is explained in a message box.
+class MesherPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MesherPanel(Document& document, QWidget* parent = nullptr);
+
+  MeshJob& job() { return *job_; }
+  bool isMeshing() const;
+
+ public slots:
+  void startMeshing();
+  void cancelMeshing();
+
+ signals:
+  void status(const QString& message);
+  void meshingChanged(bool running);
+
+ private:
+  void showOptions(const MeshOptions& options);
+  void readOptions();
+  void onFinished();
+  void updateEnabled();
+
+  Document& document_;
+  MeshJob* job_;
+  QComboBox* algorithm_;
+  QRadioButton* automaticSize_;
+  QRadioButton* uniformSize_;
+  QDoubleSpinBox* sizeH_;
+  QCheckBox* cleanup_;
+  QSpinBox* threads_;
+  QLabel* threadsLabel_;
+  QPushButton* meshButton_;
+  QPushButton* cancelButton_;
+  QProgressBar* progress_;
+  QLabel* result_;
+  bool updating_ = false;
+};
+
+}  // namespace fm::ui

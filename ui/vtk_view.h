@@ -1,0 +1,119 @@
+#pragma once
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+#include <QOpenGLWidget>
+#include <QPointF>
+#include <vector>
+
+#include "core/geometry/bbox.h"
+#include "core/geometry/vec2.h"
+
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderer;
+class vtkObject;
+
+namespace fm::ui {
+
+class ViewLayer;
+class ViewTool;
+struct ViewMouseEvent;
+
+// A QOpenGLWidget that hosts a vtkGenericOpenGLRenderWindow (Debian's VTK Qt module is built for
+// Qt 5, so the hosting is done here) with a 2D parallel-projection camera: pan with the middle or
+// right button or space+drag, zoom about the cursor with the wheel or a pinch, fit to the data.
+// Left-button and key input goes to the current ViewTool. Coordinates: widget positions are
+// logical pixels (origin top-left); VTK works in device pixels (origin bottom-left).
+class VtkView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  explicit VtkView(QWidget* parent = nullptr);
+  ~VtkView() override;
+
+  vtkRenderer* renderer() const { return renderer_; }
+  vtkGenericOpenGLRenderWindow* renderWindow() const { return renderWindow_; }
+
+  // Layers are drawn in depth order (layer_depth); the view does not own them.
+  void addLayer(ViewLayer* layer);
+  void removeLayer(ViewLayer* layer);
+  void setTool(ViewTool* tool);
+  ViewTool* tool() const { return tool_; }
+
+  // Off for views that are not a 2D world (the histogram chart): no pan, zoom or fit.
+  void setCameraInteraction(bool enabled) { cameraInteraction_ = enabled; }
+
+  Vec2 toWorld(const QPointF& widgetPos) const;
+  QPointF toWidget(const Vec2& world) const;
+  // World length of one logical pixel at the current zoom.
+  double worldPerPixel() const;
+  Vec2 viewCenter() const;
+  BBox visibleBox() const;
+
+  void setView(const Vec2& center, double worldPerPixel);
+  void fitTo(const BBox& box);
+  void zoomAbout(const QPointF& widgetPos, double factor);
+  void panByPixels(const QPointF& delta);
+
+  // The union of the visible layers' bounds.
+  BBox dataBounds() const;
+
+  // Schedules a repaint (several requests in one event-loop pass give one render).
+  void requestRender() { update(); }
+
+ public slots:
+  void fitToData();
+  void zoomIn();
+  void zoomOut();
+
+ signals:
+  void cursorMoved(const fm::Vec2& world);
+  void cursorLeft();
+  void cameraChanged();
+  // The GL context is ready: VTK objects that need it (charts) may be set up.
+  void initialized();
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void resizeGL(int w, int h) override;
+
+  bool event(QEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void keyReleaseEvent(QKeyEvent* event) override;
+  void leaveEvent(QEvent* event) override;
+
+ private:
+  void onRenderWindowEvent(vtkObject* caller, unsigned long eventId, void* callData);
+  void cleanupContext();
+  void updateRenderWindowSize();
+  void applyCamera();
+  void notifyViewChanged();
+  ViewMouseEvent makeEvent(const QMouseEvent& event) const;
+  void updateCursor();
+
+  vtkNew<vtkGenericOpenGLRenderWindow> renderWindow_;
+  vtkNew<vtkRenderer> renderer_;
+  std::vector<unsigned long> observerIds_;
+  std::vector<ViewLayer*> layers_;
+  ViewTool* tool_ = nullptr;
+
+  Vec2 center_{0.5, 0.5};
+  double worldPerPixel_ = 0.0;  // 0: not set yet, fit on first show
+  bool cameraInteraction_ = true;
+  bool hasFitted_ = false;
+
+  bool panning_ = false;
+  bool spaceHeld_ = false;
+  QPointF lastPanPos_;
+  bool inPaint_ = false;
+  bool glReady_ = false;
+};
+
+}  // namespace fm::ui
