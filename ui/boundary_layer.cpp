@@ -52,7 +52,7 @@ BoundaryLayer::BoundaryLayer(const Document& document, QObject* parent)
       warningSegments_(PolyActor::Kind::Lines, QColor(0xf0, 0xa2, 0x02),
                        layer_depth::kBoundary + 0.05),
       issuePoints_(PolyActor::Kind::Points, colours::kInvalid, layer_depth::kSelection + 0.2),
-      selectedSegments_(PolyActor::Kind::Lines, colours::kSelection, layer_depth::kSelection),
+      selectedSegments_(PolyActor::Kind::Lines, colours::kSelection, layer_depth::kBoundary + 0.2),
       selectedVertices_(PolyActor::Kind::Points, colours::kSelection,
                         layer_depth::kSelection + 0.1),
       selectedHoles_(PolyActor::Kind::Lines, colours::kSelection, layer_depth::kSelection) {
@@ -61,7 +61,7 @@ BoundaryLayer::BoundaryLayer(const Document& document, QObject* parent)
                        &selectedSegments_, &selectedVertices_})
     a->setSharedPoints(points_);
   segments_.setSize(2.0);
-  vertices_.setSize(6.0);
+  vertices_.setSize(8.0);
   targetSizes_.setSize(1.0);
   holes_.setSize(2.0);
   regions_.setSize(1.5);
@@ -70,7 +70,7 @@ BoundaryLayer::BoundaryLayer(const Document& document, QObject* parent)
   issueVertices_.setSize(9.0);
   issuePoints_.setSize(9.0);
   selectedSegments_.setSize(4.0);
-  selectedVertices_.setSize(9.0);
+  selectedVertices_.setSize(11.0);
   selectedHoles_.setSize(3.0);
 
   connect(&document_, &Document::domainChanged, this, &BoundaryLayer::rebuild);

@@ -137,9 +137,12 @@ void BoundaryPanel::updateFromSelection() {
   const DomainSelection& s = editor_.selection();
   const Domain& d = document_.domain();
   QStringList parts;
-  if (!s.vertices.empty()) parts << tr("%n vertices", nullptr, static_cast<int>(s.vertices.size()));
-  if (!s.segments.empty()) parts << tr("%n segments", nullptr, static_cast<int>(s.segments.size()));
-  if (!s.holes.empty()) parts << tr("%n hole points", nullptr, static_cast<int>(s.holes.size()));
+  auto count = [](size_t n, const QString& one, const QString& many) {
+    return QStringLiteral("%1 %2").arg(n).arg(n == 1 ? one : many);
+  };
+  if (!s.vertices.empty()) parts << count(s.vertices.size(), tr("vertex"), tr("vertices"));
+  if (!s.segments.empty()) parts << count(s.segments.size(), tr("segment"), tr("segments"));
+  if (!s.holes.empty()) parts << count(s.holes.size(), tr("hole point"), tr("hole points"));
   summary_->setText(parts.isEmpty() ? tr("Nothing selected. Click or box-select with the Select "
                                          "tool (S).")
                                     : parts.join(QStringLiteral(", ")));

@@ -34,6 +34,7 @@
 #include "ui/document.h"
 #include "ui/document_commands.h"
 #include "ui/document_io.h"
+#include "ui/elided_label.h"
 #include "ui/grid_layer.h"
 #include "ui/marker_layer.h"
 #include "ui/mesh_layer.h"
@@ -142,7 +143,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   updateDomainStatus();
   updateMeshStatus();
   updateActions();
-  messageLabel_->setText(BoundaryEditor::toolHint(editor_->tool()));
+  messageLabel_->setFullText(BoundaryEditor::toolHint(editor_->tool()));
 }
 
 MainWindow::~MainWindow() = default;
@@ -331,8 +332,7 @@ void MainWindow::createDocks() {
   boundaryPanel_ = new BoundaryPanel(*document_, *editor_, action("actionSnap"));
   connect(boundaryPanel_, &BoundaryPanel::gridSpacingChanged, gridLayer_, &GridLayer::setSpacing);
   connect(boundaryPanel_, &BoundaryPanel::resampleRequested, this, &MainWindow::resampleSelection);
-  auto* boundaryDock =
-      makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
+  makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
 
   // Display: the layer toggles as check boxes, and how to colour the mesh.
   auto* display = new QWidget;
@@ -378,30 +378,26 @@ void MainWindow::createDocks() {
 
   mesherPanel_ = new MesherPanel(*document_);
   connect(mesherPanel_, &MesherPanel::status, this,
-          [this](const QString& text) { messageLabel_->setText(text); });
+          [this](const QString& text) { messageLabel_->setFullText(text); });
   connect(mesherPanel_, &MesherPanel::meshingChanged, this, [this] { updateActions(); });
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
   connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
           &MesherPanel::cancelMeshing);
-  auto* mesherDock = makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
+  makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
 
   qualityPanel_ = new QualityPanel(*document_);
   connect(qualityPanel_, &QualityPanel::metricChanged, meshLayer_, &MeshLayer::setMetric);
   connect(qualityPanel_, &QualityPanel::highlightRequested, this,
           [this](const std::vector<int>& triangles, const QString& text) {
             meshLayer_->setHighlight(triangles);
-            if (!text.isEmpty()) messageLabel_->setText(text);
+            if (!text.isEmpty()) messageLabel_->setFullText(text);
           });
   connect(qualityPanel_, &QualityPanel::zoomToTriangleRequested, this, &MainWindow::zoomToTriangle);
-  auto* qualityDock =
-      makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
+  makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
 
   tabifyDockWidget(displayDock, historyDock);
   tabifyDockWidget(historyDock, problemsDock);
   displayDock->raise();
-  resizeDocks({boundaryDock, displayDock}, {430, 330}, Qt::Vertical);
-  resizeDocks({mesherDock, qualityDock}, {230, 560}, Qt::Vertical);
-  resizeDocks({boundaryDock, mesherDock}, {300, 360}, Qt::Horizontal);
 }
 
 void MainWindow::createMenus() {
@@ -492,11 +488,11 @@ void MainWindow::createToolBars() {
 }
 
 void MainWindow::createStatusBar() {
-  messageLabel_ = new QLabel;
-  messageLabel_->setMinimumWidth(200);
+  messageLabel_ = new ElidedLabel;
   messageLabel_->setTextFormat(Qt::PlainText);
-  problemLabel_ = new QLabel;
+  problemLabel_ = new ElidedLabel;
   problemLabel_->setObjectName("problemLabel");
+  problemLabel_->setMaximumWidth(460);
   domainLabel_ = new QLabel;
   meshLabel_ = new QLabel;
   cursorLabel_ = new QLabel;
@@ -506,7 +502,7 @@ void MainWindow::createStatusBar() {
   statusBar()->addPermanentWidget(domainLabel_);
   statusBar()->addPermanentWidget(meshLabel_);
   statusBar()->addPermanentWidget(cursorLabel_);
-  connect(editor_, &BoundaryEditor::hint, messageLabel_, &QLabel::setText);
+  connect(editor_, &BoundaryEditor::hint, messageLabel_, &ElidedLabel::setFullText);
   connect(view_, &VtkView::cursorMoved, this, [this](const Vec2& p) { showCursor(p.x(), p.y()); });
   connect(view_, &VtkView::cursorLeft, cursorLabel_, &QLabel::clear);
 }
@@ -543,10 +539,12 @@ void MainWindow::readSettings(bool restoreLayout) {
   if (!restoreLayout) return;
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
+  layoutRestored_ = restoreState(settings.value("window/state").toByteArray());
   settings.beginGroup("view");
   for (QAction* a : findChildren<QAction*>()) {
-    if (!a->isCheckable() || !a->objectName().startsWith("actionShow")) continue;
+    if (!a->isCheckable() ||
+        !(a->objectName().startsWith("actionShow") || a->objectName() == "actionSmoothLines"))
+      continue;
     a->setChecked(settings.value(a->objectName(), a->isChecked()).toBool());
   }
   colouringBox_->setCurrentIndex(
@@ -574,7 +572,8 @@ void MainWindow::writeSettings() {
   settings.setValue("window/state", saveState());
   settings.beginGroup("view");
   for (QAction* a : findChildren<QAction*>())
-    if (a->isCheckable() && a->objectName().startsWith("actionShow"))
+    if (a->isCheckable() &&
+        (a->objectName().startsWith("actionShow") || a->objectName() == "actionSmoothLines"))
       settings.setValue(a->objectName(), a->isChecked());
   settings.setValue("colouring", colouringBox_->currentIndex());
   settings.endGroup();
@@ -611,7 +610,7 @@ void MainWindow::reportError(const QString& title, const QString& message) {
     QMessageBox::critical(this, title, message);
   else
     std::fprintf(stderr, "frontmesh: %s\n", message.toLocal8Bit().constData());
-  messageLabel_->setText(message);
+  messageLabel_->setFullText(message);
 }
 
 bool MainWindow::maybeSave() {
@@ -629,7 +628,7 @@ void MainWindow::newDocument() {
   mesherPanel_->cancelMeshing();
   document_->reset({}, nullptr, document_->options(), QString());
   view_->fitToData();
-  messageLabel_->setText(tr("New domain: draw the outer boundary with the Outer tool (O)."));
+  messageLabel_->setFullText(tr("New domain: draw the outer boundary with the Outer tool (O)."));
 }
 
 void MainWindow::openDialog() {
@@ -658,7 +657,7 @@ bool MainWindow::openFile(const QString& path) {
   view_->fitToData();
   addRecentFile(QFileInfo(path).absoluteFilePath());
   validateNow();
-  messageLabel_->setText(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  messageLabel_->setFullText(tr("Opened %1").arg(QFileInfo(path).fileName()));
   return true;
 }
 
@@ -692,7 +691,7 @@ bool MainWindow::saveTo(const QString& path) {
   }
   document_->markSaved(QFileInfo(path).absoluteFilePath());
   addRecentFile(QFileInfo(path).absoluteFilePath());
-  messageLabel_->setText(tr("Saved %1").arg(QFileInfo(path).fileName()));
+  messageLabel_->setFullText(tr("Saved %1").arg(QFileInfo(path).fileName()));
   return true;
 }
 
@@ -725,7 +724,7 @@ bool MainWindow::exportTo(const QString& path) {
     reportError(tr("Cannot export"), tr("Nothing was exported:\n\n%1").arg(error));
     return false;
   }
-  messageLabel_->setText(tr("Exported %1").arg(QFileInfo(path).fileName()));
+  messageLabel_->setFullText(tr("Exported %1").arg(QFileInfo(path).fileName()));
   return true;
 }
 
@@ -778,6 +777,20 @@ void MainWindow::dropEvent(QDropEvent* event) {
     });
     return;
   }
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // Dock sizes apply once the window has its size; a restored state already has them.
+  if (layoutRestored_) return;
+  layoutRestored_ = true;
+  auto* boundary = findChild<QDockWidget*>("boundaryDock");
+  auto* display = findChild<QDockWidget*>("displayDock");
+  auto* mesher = findChild<QDockWidget*>("mesherDock");
+  auto* quality = findChild<QDockWidget*>("qualityDock");
+  resizeDocks({boundary, mesher}, {300, 340}, Qt::Horizontal);
+  resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
+  resizeDocks({mesher, quality}, {height() / 4, height() * 3 / 4}, Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -892,12 +905,11 @@ void MainWindow::validateNow() {
     if (issue.severity == DomainIssue::Severity::Error && errors++ == 0) first = &issue;
   if (first) {
     const QString message = QString::fromStdString(first->message());
-    problemLabel_->setText(errors == 1
-                               ? tr("\u26a0 %1").arg(message)
-                               : tr("\u26a0 %1 (and %n more)", nullptr, errors - 1).arg(message));
-    problemLabel_->setToolTip(tr("See the Problems panel"));
+    problemLabel_->setFullText(errors == 1
+                                   ? tr("\u26a0 %1").arg(message)
+                                   : tr("\u26a0 %1 (+%2 more)").arg(message).arg(errors - 1));
   } else {
-    problemLabel_->clear();
+    problemLabel_->setFullText(QString());
   }
 }
 
@@ -921,7 +933,7 @@ void MainWindow::showIssue(const DomainIssue& issue) {
   if (!box.empty())
     view_->fitTo(box.inflated(std::max(box.diagonal(), 0.05 * d.bounds().diagonal())));
   editor_->setSelection(selection);
-  messageLabel_->setText(QString::fromStdString(issue.message()));
+  messageLabel_->setFullText(QString::fromStdString(issue.message()));
 }
 
 void MainWindow::zoomToTriangle(int triangle) {
@@ -935,10 +947,10 @@ void MainWindow::zoomToTriangle(int triangle) {
   meshLayer_->setHighlight({triangle});
   const double rho = radiusRatio(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
   const double angle = minAngleDegrees(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
-  messageLabel_->setText(tr("Triangle %1: \u03c1 = %2, min angle %3\u00b0")
-                             .arg(triangle)
-                             .arg(rho, 0, 'f', 4)
-                             .arg(angle, 0, 'f', 2));
+  messageLabel_->setFullText(tr("Triangle %1: \u03c1 = %2, min angle %3\u00b0")
+                                 .arg(triangle)
+                                 .arg(rho, 0, 'f', 4)
+                                 .arg(angle, 0, 'f', 2));
 }
 
 void MainWindow::resampleSelection(double spacing, double cornerAngle) {
@@ -946,7 +958,7 @@ void MainWindow::resampleSelection(double spacing, double cornerAngle) {
   if (!error.isEmpty())
     reportError(tr("Cannot resample"), error);
   else
-    messageLabel_->setText(tr("Resampled to spacing %1.").arg(spacing));
+    messageLabel_->setFullText(tr("Resampled to spacing %1.").arg(spacing));
 }
 
 }  // namespace fm::ui

@@ -16,6 +16,7 @@ class QUndoView;
 namespace fm::ui {
 
 class BoundaryEditor;
+class ElidedLabel;
 class BoundaryLayer;
 class BoundaryPanel;
 class Document;
@@ -70,6 +71,7 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void createLayers();
@@ -121,8 +123,8 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_;
   QMenu* viewMenu_;
   QComboBox* colouringBox_ = nullptr;
-  QLabel* messageLabel_;
-  QLabel* problemLabel_;
+  ElidedLabel* messageLabel_;
+  ElidedLabel* problemLabel_;
   QLabel* domainLabel_;
   QLabel* meshLabel_;
   QLabel* cursorLabel_;
@@ -131,6 +133,7 @@ class MainWindow : public QMainWindow {
   std::vector<DomainIssue> issues_;
   bool interactive_ = true;
   bool restoreSettings_ = true;
+  bool layoutRestored_ = false;
 };
 
 }  // namespace fm::ui

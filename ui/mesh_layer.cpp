@@ -29,6 +29,9 @@ namespace {
 // below the second threshold.
 constexpr double kMinPixelsForEdges = 4.0;
 constexpr double kMinPixelsForVertices = 10.0;
+// The colour bar's place at the right of the view, in logical pixels.
+constexpr int kColourBarPixels = 96;
+constexpr int kColourBarHeightPixels = 300;
 
 float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric) {
   if (colouring == MeshLayer::Colouring::Tag) {
@@ -88,13 +91,10 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   colourBar_->SetOrientationToVertical();
   colourBar_->SetNumberOfLabels(6);
   colourBar_->SetLabelFormat("%.2f");
-  colourBar_->SetBarRatio(0.28);
-  colourBar_->SetMaximumWidthInPixels(110);
-  colourBar_->SetMaximumHeightInPixels(360);
-  colourBar_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  colourBar_->GetPositionCoordinate()->SetValue(0.9, 0.06);
-  colourBar_->SetWidth(0.09);
-  colourBar_->SetHeight(0.42);
+  colourBar_->SetBarRatio(0.3);
+  // Placed in device pixels at the view's right edge by viewChanged().
+  colourBar_->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  colourBar_->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
   colourBar_->SetTextPositionToPrecedeScalarBar();
   colourBar_->UnconstrainedFontSizeOn();
   for (vtkTextProperty* text :
@@ -137,6 +137,10 @@ void MeshLayer::detach(VtkView& view) {
 
 BBox MeshLayer::bounds() const {
   return bounds_;
+}
+
+QMargins MeshLayer::fitMargins() const {
+  return colourBar_->GetVisibility() ? QMargins(0, 0, kColourBarPixels, 0) : QMargins();
 }
 
 void MeshLayer::setMesh(std::shared_ptr<const TriMesh> mesh) {
@@ -237,7 +241,7 @@ void MeshLayer::updateLookupTable() {
   std::tie(low, high) = metricRange(metric_);
   fillQualityLookupTable(lookupTable_, metric_);
   facesMapper_->SetScalarRange(low, high);
-  colourBar_->SetTitle(metricLabel(metric_).toUtf8().constData());
+  colourBar_->SetTitle(metricShortLabel(metric_).toUtf8().constData());
   colourBar_->SetLabelFormat(metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle ? "%.0f"
                                                                                         : "%.2f");
 }
@@ -315,6 +319,12 @@ double MeshLayer::meanEdgeLength() const {
 
 void MeshLayer::viewChanged(const VtkView& view) {
   devicePixelRatio_ = view.devicePixelRatioF();
+  const double dpr = devicePixelRatio_;
+  const double w = view.width() * dpr;
+  const double h = view.height() * dpr;
+  const double barHeight = std::min(kColourBarHeightPixels * dpr, 0.6 * h);
+  colourBar_->SetPosition(w - (kColourBarPixels - 8) * dpr, 24 * dpr);
+  colourBar_->SetPosition2((kColourBarPixels - 16) * dpr, barHeight);
   const double edge = meanEdgeLength();
   const double pixels = edge > 0 ? edge / view.worldPerPixel() : 1e9;
   const bool crossed =

@@ -62,6 +62,7 @@ class MeshLayer : public ViewLayer {
   void detach(VtkView& view) override;
   void viewChanged(const VtkView& view) override;
   BBox bounds() const override;
+  QMargins fitMargins() const override;
 
  protected:
   void applyVisibility() override;

@@ -77,7 +77,7 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   threads_->setToolTip(tr("Threads for divide and conquer (0: all hardware threads)"));
   threadsLabel_ = new QLabel(tr("Threads"));
 
-  meshButton_ = new QPushButton(QIcon(":/icons/mesh.svg"), tr("Mesh"));
+  meshButton_ = new QPushButton(tr("Mesh"));
   meshButton_->setObjectName("primaryButton");
   meshButton_->setToolTip(tr("Mesh the domain (Ctrl+M)"));
   cancelButton_ = new QPushButton(QIcon(":/icons/cancel.svg"), tr("Cancel"));

@@ -47,6 +47,22 @@ QString metricLabel(Metric metric) {
   return {};
 }
 
+QString metricShortLabel(Metric metric) {
+  switch (metric) {
+    case Metric::RadiusRatio:
+      return QStringLiteral("\u03c1");
+    case Metric::MinAngle:
+      return QObject::tr("min \u2220");
+    case Metric::MaxAngle:
+      return QObject::tr("max \u2220");
+    case Metric::AspectRatio:
+      return QObject::tr("aspect");
+    case Metric::SizeRatio:
+      return QObject::tr("size");
+  }
+  return {};
+}
+
 void fillQualityLookupTable(vtkLookupTable* table, Metric metric) {
   const auto [low, high] = metricRange(metric);
   vtkNew<vtkColorTransferFunction> ramp;

@@ -14,6 +14,8 @@ namespace fm::ui {
 std::pair<double, double> metricRange(Metric metric);
 // "Radius ratio ρ", "Min angle (°)", ...
 QString metricLabel(Metric metric);
+// Short forms for tight places (the colour bar): "ρ", "min angle °", ...
+QString metricShortLabel(Metric metric);
 // The metrics the editor offers, in menu order.
 inline constexpr Metric kShownMetrics[] = {Metric::RadiusRatio, Metric::MinAngle, Metric::MaxAngle,
                                            Metric::AspectRatio};

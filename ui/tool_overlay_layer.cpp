@@ -26,7 +26,7 @@ ToolOverlayLayer::ToolOverlayLayer(QObject* parent)
       snapPoint_(PolyActor::Kind::Points, colours::kDrawing.darker(130), layer_depth::kTool + 0.3),
       selectionBox_(PolyActor::Kind::Lines, colours::kSelection, layer_depth::kTool) {
   chainLines_.setSize(2.5);
-  chainPoints_.setSize(7.0);
+  chainPoints_.setSize(8.0);
   rubberBand_.setSize(1.5);
   hoverPoint_.setSize(12.0);
   hoverSegment_.setSize(5.0);

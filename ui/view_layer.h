@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QMargins>
 #include <QObject>
 
 #include "core/geometry/bbox.h"
@@ -26,6 +27,9 @@ class ViewLayer : public QObject {
   virtual void viewChanged(const VtkView&) {}
   // The world box the layer draws, used by "fit to data"; empty when it draws nothing.
   virtual BBox bounds() const { return {}; }
+  // Room (logical pixels) the layer's screen-fixed parts take at the view's edges, which
+  // "fit to data" keeps the data out of (a colour bar).
+  virtual QMargins fitMargins() const { return {}; }
 
   bool isVisible() const { return visible_; }
   void setVisible(bool visible) {

@@ -175,6 +175,15 @@ void VtkView::paintGL() {
   state->Pop();
 }
 
+void VtkView::setAntialiasing(bool on) {
+  renderer_->SetUseFXAA(on);
+  requestRender();
+}
+
+bool VtkView::antialiasing() const {
+  return renderer_->GetUseFXAA();
+}
+
 void VtkView::addLayer(ViewLayer* layer) {
   if (std::find(layers_.begin(), layers_.end(), layer) != layers_.end()) return;
   layers_.push_back(layer);
@@ -262,12 +271,27 @@ void VtkView::setView(const Vec2& center, double worldPerPixel) {
 
 void VtkView::fitTo(const BBox& box) {
   if (box.empty()) return;
+  QMargins reserved;
+  for (const ViewLayer* layer : layers_)
+    if (layer->isVisible()) {
+      const QMargins m = layer->fitMargins();
+      reserved =
+          QMargins(std::max(reserved.left(), m.left()), std::max(reserved.top(), m.top()),
+                   std::max(reserved.right(), m.right()), std::max(reserved.bottom(), m.bottom()));
+    }
+  // Keep at least half the view for the data, whatever the layers ask for.
+  const int w = std::max(width() / 2, width() - reserved.left() - reserved.right());
+  const int h = std::max(height() / 2, height() - reserved.top() - reserved.bottom());
   const Vec2 size = box.size();
-  double extent = std::max(size.x() / std::max(1, width()), size.y() / std::max(1, height()));
+  double extent = std::max(size.x() / std::max(1, w), size.y() / std::max(1, h));
   // A single point or a degenerate box still gets a sensible zoom.
   if (!(extent > 0)) extent = std::max(1e-9, std::max(std::abs(box.min.x()), 1.0)) * 1e-3;
   hasFitted_ = width() > 1 && height() > 1;
-  setView(box.center(), extent * (1.0 + 2.0 * kFitMargin));
+  const double s = extent * (1.0 + 2.0 * kFitMargin);
+  // The box's centre goes to the middle of the area left free.
+  const double dx = 0.5 * (reserved.left() - reserved.right()) * (w < width() ? 1.0 : 0.0);
+  const double dy = 0.5 * (reserved.top() - reserved.bottom()) * (h < height() ? 1.0 : 0.0);
+  setView(box.center() - Vec2(dx * s, -dy * s), s);
 }
 
 BBox VtkView::dataBounds() const {

@@ -41,6 +41,10 @@ class VtkView : public QOpenGLWidget {
   void setTool(ViewTool* tool);
   ViewTool* tool() const { return tool_; }
 
+  // FXAA smooths lines and edges at a cost per frame (a few ms on hardware, tens on llvmpipe).
+  void setAntialiasing(bool on);
+  bool antialiasing() const;
+
   // Off for views that are not a 2D world (the histogram chart): no pan, zoom or fit.
   void setCameraInteraction(bool enabled) { cameraInteraction_ = enabled; }
 

@@ -1,0 +1,250 @@
+// The editor driven like a user: QTest mouse and key events on the real VTK view.
+#include <QAction>
+#include <QLabel>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QWheelEvent>
+#include <QtTest>
+
+#include "ui/boundary_editor.h"
+#include "ui/document.h"
+#include "ui/main_window.h"
+#include "ui/problems_panel.h"
+#include "ui/vtk_view.h"
+
+using namespace fm;
+using namespace fm::ui;
+
+class TestEditorView : public QObject {
+  Q_OBJECT
+
+  MainWindow* window_ = nullptr;
+
+  VtkView& view() { return window_->view(); }
+  Document& doc() { return window_->document(); }
+  QPoint at(const Vec2& world) { return view().toWidget(world).toPoint(); }
+  void click(const Vec2& world, Qt::KeyboardModifiers mods = {}) {
+    QTest::mouseClick(&view(), Qt::LeftButton, mods, at(world));
+  }
+  void use(const char* toolAction) { window_->action(toolAction)->trigger(); }
+  // Pixel positions round world points: compare to within a pixel or two.
+  double slack() { return 2.0 * view().worldPerPixel(); }
+
+  void drawLoop(const char* tool, const std::vector<Vec2>& points, bool closeByClickingFirst) {
+    use(tool);
+    for (size_t i = 0; i + 1 < points.size(); ++i) click(points[i]);
+    if (closeByClickingFirst) {
+      click(points.back());
+      click(points.front());
+    } else {
+      // A real double-click arrives as press, release, double-click, release.
+      click(points.back());
+      QTest::mouseDClick(&view(), Qt::LeftButton, {}, at(points.back()));
+    }
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    window_ = new MainWindow(false);
+    window_->setInteractive(false);
+    window_->resize(1280, 860);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    // Shortcuts (Ctrl+Z, F) reach an active window only.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_));
+  }
+
+  void init() {
+    doc().reset({}, nullptr, {}, {});
+    // Show [-0.5, 1.5] around the unit square.
+    view().setView(Vec2(0.5, 0.5), 2.0 / view().height());
+  }
+
+  void cleanupTestCase() { delete window_; }
+
+  void drawSquareAndHole() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    QCOMPARE(doc().domain().segments.size(), size_t(4));
+    QCOMPARE(doc().undoStack()->count(), 1);
+    QVERIFY((doc().domain().point(2) - Vec2(1, 1)).norm() < slack());
+
+    drawLoop("actionToolHole", {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}}, false);
+    const Domain& d = doc().domain();
+    QCOMPARE(d.vertices.size(), size_t(8));
+    QCOMPARE(d.segments.size(), size_t(8));
+    QCOMPARE(d.holes.size(), size_t(1));
+    QVERIFY(d.holes[0].x() > 0.3 && d.holes[0].x() < 0.7);
+    QVERIFY(d.holes[0].y() > 0.3 && d.holes[0].y() < 0.7);
+    QCOMPARE(doc().undoStack()->count(), 2);
+    window_->validateNow();
+    QCOMPARE(window_->problemsPanel().count(), 0);
+
+    // Undo both, redo both.
+    doc().undoStack()->undo();
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    QVERIFY(doc().domain().holes.empty());
+    QTest::keyClick(&view(), Qt::Key_Z, Qt::ControlModifier);
+    QVERIFY(doc().domain().empty());
+    doc().undoStack()->redo();
+    QTest::keyClick(&view(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(doc().domain().vertices.size(), size_t(8));
+    QCOMPARE(doc().domain().holes.size(), size_t(1));
+  }
+
+  void keysFinishCancelAndBackUp() {
+    use("actionToolConstraint");
+    click({0.1, 0.1});
+    click({0.5, 0.5});
+    click({0.9, 0.2});
+    QTest::keyClick(&view(), Qt::Key_Backspace);
+    QTest::keyClick(&view(), Qt::Key_Return);
+    QCOMPARE(doc().domain().vertices.size(), size_t(2));
+    QCOMPARE(doc().domain().segments.size(), size_t(1));
+    click({0.2, 0.8});
+    click({0.8, 0.8});
+    QTest::keyClick(&view(), Qt::Key_Escape);
+    QCOMPARE(doc().domain().segments.size(), size_t(1));
+    QVERIFY(!window_->editor().isDrawing());
+  }
+
+  void dragIsOneUndoStep() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    use("actionToolSelect");
+    const int before = doc().undoStack()->count();
+    const QPoint start = at({1, 1});
+    QTest::mousePress(&view(), Qt::LeftButton, {}, start);
+    for (int i = 1; i <= 10; ++i) QTest::mouseMove(&view(), start + QPoint(4 * i, 3 * i));
+    QTest::mouseRelease(&view(), Qt::LeftButton, {}, start + QPoint(40, 30));
+    QCOMPARE(doc().undoStack()->count(), before + 1);
+    const Vec2 moved = doc().domain().point(2);
+    QVERIFY((moved - view().toWorld(start + QPoint(40, 30))).norm() < slack());
+    doc().undoStack()->undo();
+    QVERIFY((doc().domain().point(2) - Vec2(1, 1)).norm() < slack());
+  }
+
+  void pickingHasAPixelTolerance() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    use("actionToolSelect");
+    const QPoint corner = at({1, 1});
+    QTest::mouseClick(&view(), Qt::LeftButton, {}, corner + QPoint(5, -4));
+    QCOMPARE(window_->editor().selection().vertices, std::set<int>{2});
+    QTest::mouseClick(&view(), Qt::LeftButton, {}, corner + QPoint(16, -16));
+    QVERIFY(window_->editor().selection().empty());
+    // On a segment, away from its ends.
+    QTest::mouseClick(&view(), Qt::LeftButton, {}, at({0.5, 0}) + QPoint(0, 6));
+    QCOMPARE(window_->editor().selection().segments, std::set<int>{0});
+    QVERIFY(window_->editor().selection().vertices.empty());
+  }
+
+  void insertThenDelete() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    use("actionToolInsert");
+    click({0.5, 0.0});
+    QCOMPARE(doc().domain().vertices.size(), size_t(5));
+    QCOMPARE(doc().domain().segments.size(), size_t(5));
+    // The new vertex is selected; Delete removes it and closes the gap.
+    window_->action("actionDelete")->trigger();
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    QCOMPARE(doc().domain().segments.size(), size_t(4));
+  }
+
+  void boxSelectThenDeleteLoop() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    drawLoop("actionToolHole", {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}}, true);
+    use("actionToolSelect");
+    const QPoint a = at({0.2, 0.2});
+    const QPoint b = at({0.8, 0.8});
+    QTest::mousePress(&view(), Qt::LeftButton, {}, a);
+    QTest::mouseMove(&view(), (a + b) / 2);
+    QTest::mouseMove(&view(), b);
+    QTest::mouseRelease(&view(), Qt::LeftButton, {}, b);
+    QCOMPARE(window_->editor().selection().vertices.size(), size_t(4));
+    QCOMPARE(window_->editor().selection().holes.size(), size_t(1));
+    window_->action("actionDeleteLoop")->trigger();
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    QVERIFY(doc().domain().holes.empty());
+  }
+
+  void liveValidationMarksCrossings() {
+    // A bow tie: segments 0 and 2 cross at (0.5, 0.5).
+    drawLoop("actionToolOuter", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}, true);
+    window_->validateNow();
+    QVERIFY(window_->problemsPanel().count() > 0);
+    bool crossing = false;
+    for (const DomainIssue& issue : window_->issues())
+      crossing = crossing || issue.kind == DomainIssue::Kind::CrossingSegments;
+    QVERIFY(crossing);
+    auto* label = window_->statusBar()->findChild<QLabel*>("problemLabel");
+    QVERIFY(label);
+    QVERIFY2(label->text().contains("cross"), qPrintable(label->text()));
+  }
+
+  void wheelZoomsAboutTheCursor() {
+    const QPointF cursor(200, 150);
+    const Vec2 before = view().toWorld(cursor);
+    const double scale = view().worldPerPixel();
+    QWheelEvent wheel(cursor, view().mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view(), &wheel);
+    QVERIFY(view().worldPerPixel() < scale * 0.75);
+    const Vec2 after = view().toWorld(cursor);
+    QVERIFY((after - before).norm() < 1e-9);
+  }
+
+  void middleDragPans() {
+    const Vec2 centre = view().viewCenter();
+    const double s = view().worldPerPixel();
+    const QPoint start(300, 300);
+    QTest::mousePress(&view(), Qt::MiddleButton, {}, start);
+    QTest::mouseMove(&view(), start + QPoint(50, 20));
+    QTest::mouseRelease(&view(), Qt::MiddleButton, {}, start + QPoint(50, 20));
+    QVERIFY((view().viewCenter() - (centre + Vec2(-50 * s, 20 * s))).norm() < 1e-9);
+  }
+
+  void fitShowsEverything() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    view().setView(Vec2(40, 40), 1e-4);
+    QTest::keyClick(&view(), Qt::Key_F);
+    const BBox visible = view().visibleBox();
+    QVERIFY(visible.contains(Vec2(0, 0)) && visible.contains(Vec2(1, 1)));
+    QVERIFY(visible.size().maxCoeff() < 2.0);
+  }
+
+  void saveAndReopen() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    drawLoop("actionToolHole", {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}}, true);
+    const Domain drawnDomain = doc().domain();
+    QTemporaryDir dir;
+    const QString path = dir.filePath("drawn.poly");
+    QVERIFY(window_->exportTo(path));
+    doc().reset({}, nullptr, {}, {});
+    QVERIFY(window_->openFile(path));
+    const Domain& d = doc().domain();
+    QCOMPARE(d.vertices.size(), drawnDomain.vertices.size());
+    QCOMPARE(d.segments.size(), drawnDomain.segments.size());
+    QCOMPARE(d.holes.size(), size_t(1));
+    for (size_t v = 0; v < d.vertices.size(); ++v)
+      QVERIFY((d.vertices[v].position - drawnDomain.vertices[v].position).norm() < 1e-9);
+    QVERIFY(!doc().isModified());
+  }
+
+  void failedOpenKeepsTheDocument() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("broken.poly");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("4 2 0 0\n1 0 0\n2 1 0\n");  // truncated
+    file.close();
+    QVERIFY(!window_->openFile(path));
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    QCOMPARE(doc().undoStack()->count(), 1);
+  }
+};
+
+QTEST_MAIN(TestEditorView)
+#include "test_editor_view.moc"

@@ -1,0 +1,207 @@
+// The Quality dock: histogram counts, bar clicks on the real chart view, the worst list, and our
+// radius ratio against VTK's own (vtkMeshQuality) as an independent check.
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkMeshQuality.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QtTest>
+#include <random>
+#include <set>
+
+#include "core/quality/triangle_quality.h"
+#include "ui/document.h"
+#include "ui/main_window.h"
+#include "ui/mesh_layer.h"
+#include "ui/quality_panel.h"
+#include "ui/quality_stats.h"
+#include "ui/vtk_view.h"
+
+using namespace fm;
+using namespace fm::ui;
+
+Q_DECLARE_METATYPE(fm::Metric)
+
+namespace {
+
+// A jittered grid: 2 * n * n triangles of varied shape, every one counter-clockwise.
+std::shared_ptr<TriMesh> jitteredGrid(int n, unsigned seed) {
+  auto mesh = std::make_shared<TriMesh>();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool inner = i > 0 && i < n && j > 0 && j < n;
+      mesh->addPoint(Vec2(i + (inner ? jitter(rng) : 0.0), j + (inner ? jitter(rng) : 0.0)) / n);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      mesh->addTriangle(a, b, d);
+      mesh->addTriangle(a, d, c);
+    }
+  mesh->buildAdjacency();
+  return mesh;
+}
+
+}  // namespace
+
+class TestQualityPanel : public QObject {
+  Q_OBJECT
+
+  MainWindow* window_ = nullptr;
+  std::shared_ptr<TriMesh> mesh_;
+
+  QualityPanel& panel() { return window_->qualityPanel(); }
+
+  // The middle of the pixel columns of the chart view that fall in a bin (its bar), found with
+  // the chart's own axis layout.
+  QPoint barPosition(int bin) {
+    VtkView& view = panel().chartView();
+    std::vector<int> columns;
+    for (int x = 0; x < view.width(); ++x)
+      if (panel().binAt(QPoint(x, view.height() / 2)) == bin) columns.push_back(x);
+    if (columns.empty()) return {-1, -1};
+    return {columns[columns.size() / 2], view.height() / 2};
+  }
+
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    window_ = new MainWindow(false);
+    window_->setInteractive(false);
+    window_->resize(1400, 900);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    mesh_ = jitteredGrid(30, 7);
+    window_->document().reset({}, mesh_, {}, {});
+    // The chart lays its axes out when it first renders.
+    panel().chartView().grabFramebuffer();
+  }
+
+  void cleanupTestCase() { delete window_; }
+
+  void countsAddUpToTheTriangles_data() {
+    QTest::addColumn<fm::Metric>("metric");
+    QTest::addColumn<int>("bins");
+    QTest::addColumn<bool>("fullRange");
+    for (Metric m : {Metric::RadiusRatio, Metric::MinAngle, Metric::MaxAngle, Metric::AspectRatio})
+      for (int bins : {2, 20, 37})
+        for (bool full : {false, true})
+          QTest::addRow("%s/%d/%s", metricName(m).data(), bins, full ? "full" : "data")
+              << m << bins << full;
+  }
+  void countsAddUpToTheTriangles() {
+    QFETCH(fm::Metric, metric);
+    QFETCH(int, bins);
+    QFETCH(bool, fullRange);
+    panel().setMetric(metric);
+    panel().setBins(bins);
+    panel().setRange(fullRange ? QualityPanel::Range::Full : QualityPanel::Range::Data);
+    const QualityHistogram& h = panel().histogram();
+    QCOMPARE(h.bins(), bins);
+    int total = 0;
+    for (int b = 0; b < h.bins(); ++b) {
+      QCOMPARE(static_cast<int>(panel().trianglesInBin(b).size()),
+               h.counts[static_cast<size_t>(b)]);
+      total += h.counts[static_cast<size_t>(b)];
+    }
+    QCOMPARE(total, mesh_->numTriangles());
+    const QualitySummary& s = panel().summary();
+    QCOMPARE(s.count, mesh_->numTriangles());
+    QVERIFY(s.min <= s.mean && s.mean <= s.max);
+  }
+
+  void clickingABarHighlightsItsTriangles() {
+    panel().setMetric(Metric::RadiusRatio);
+    panel().setBins(10);
+    panel().setRange(QualityPanel::Range::Data);
+    panel().chartView().grabFramebuffer();
+    const QualityHistogram& h = panel().histogram();
+    int bin = 0;
+    for (int b = 1; b < h.bins(); ++b)
+      if (h.counts[static_cast<size_t>(b)] > h.counts[static_cast<size_t>(bin)]) bin = b;
+    const QPoint p = barPosition(bin);
+    QVERIFY2(p.x() >= 0, "no pixel of the chart maps to the bin");
+    QTest::mouseClick(&panel().chartView(), Qt::LeftButton, {}, p);
+    QCOMPARE(panel().selectedBin(), bin);
+    const std::vector<int>& lit = window_->meshLayer().highlight();
+    QCOMPARE(static_cast<int>(lit.size()), h.counts[static_cast<size_t>(bin)]);
+    for (int t : lit) {
+      const Triangle& tri = mesh_->triangle(t);
+      const double rho =
+          radiusRatio(mesh_->point(tri[0]), mesh_->point(tri[1]), mesh_->point(tri[2]));
+      QVERIFY(rho >= h.binLow(bin) - 1e-12 && rho <= h.binHigh(bin) + 1e-12);
+    }
+    // A second click on the same bar clears the highlight.
+    QTest::mouseClick(&panel().chartView(), Qt::LeftButton, {}, p);
+    QCOMPARE(panel().selectedBin(), -1);
+    QVERIFY(window_->meshLayer().highlight().empty());
+  }
+
+  void worstListZoomsToTheTriangle() {
+    panel().setMetric(Metric::RadiusRatio);
+    const std::vector<double> rho = triangleQualities(*mesh_, Metric::RadiusRatio);
+    const int worst = static_cast<int>(std::min_element(rho.begin(), rho.end()) - rho.begin());
+    QTableWidget& table = panel().worstTable();
+    QCOMPARE(table.item(0, 0)->data(Qt::UserRole).toInt(), worst);
+    for (int row = 1; row < table.rowCount(); ++row) {
+      const int t = table.item(row, 0)->data(Qt::UserRole).toInt();
+      QVERIFY(rho[static_cast<size_t>(t)] >= rho[static_cast<size_t>(worst)]);
+    }
+    const QRect cell = table.visualItemRect(table.item(0, 0));
+    QTest::mouseClick(table.viewport(), Qt::LeftButton, {}, cell.center());
+    QCOMPARE(window_->meshLayer().highlight(), std::vector<int>{worst});
+    const BBox visible = window_->view().visibleBox();
+    for (int c : mesh_->triangle(worst)) QVERIFY(visible.contains(mesh_->point(c)));
+    QVERIFY(visible.size().maxCoeff() < 0.5);  // zoomed in on a mesh of size 1
+  }
+
+  void radiusRatioAgreesWithVtkMeshQuality() {
+    // vtkMeshQuality's radius ratio is R / (2 r) = 1 / rho.
+    auto mesh = jitteredGrid(12, 11);
+    // Add slivers and needles, where the formulas differ most.
+    const int a = mesh->addPoint(Vec2(2, 0));
+    const int b = mesh->addPoint(Vec2(3, 0));
+    const int c = mesh->addPoint(Vec2(2.5, 1e-3));
+    const int d = mesh->addPoint(Vec2(2.0001, 0.5));
+    mesh->addTriangle(a, b, c);
+    mesh->addTriangle(a, b, d);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (const Vec2& p : mesh->points) points->InsertNextPoint(p.x(), p.y(), 0.0);
+    vtkNew<vtkCellArray> cells;
+    for (const Triangle& t : mesh->triangles) {
+      const vtkIdType ids[3] = {t[0], t[1], t[2]};
+      cells->InsertNextCell(3, ids);
+    }
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetPolys(cells);
+    vtkNew<vtkMeshQuality> quality;
+    quality->SetInputData(poly);
+    quality->SetTriangleQualityMeasureToRadiusRatio();
+    quality->Update();
+    auto* values =
+        vtkDoubleArray::SafeDownCast(quality->GetOutput()->GetCellData()->GetArray("Quality"));
+    QVERIFY(values);
+    QCOMPARE(values->GetNumberOfTuples(), static_cast<vtkIdType>(mesh->numTriangles()));
+    const std::vector<double> ours = triangleQualities(*mesh, Metric::RadiusRatio);
+    for (int t = 0; t < mesh->numTriangles(); ++t) {
+      const double vtk = 1.0 / values->GetValue(t);
+      QVERIFY2(std::abs(vtk - ours[static_cast<size_t>(t)]) <= 1e-9 * std::max(1.0, vtk),
+               qPrintable(QString("triangle %1: ours %2, VTK %3")
+                              .arg(t)
+                              .arg(ours[static_cast<size_t>(t)])
+                              .arg(vtk)));
+    }
+  }
+};
+
+QTEST_MAIN(TestQualityPanel)
+#include "test_quality_panel.moc"
