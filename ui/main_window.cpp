@@ -28,6 +28,7 @@
 
 #include "core/domain/validate.h"
 #include "core/pipeline/mesh_pipeline.h"
+#include "core/quality/quality_stats.h"
 #include "ui/boundary_editor.h"
 #include "ui/boundary_layer.h"
 #include "ui/boundary_panel.h"
@@ -42,7 +43,6 @@
 #include "ui/problems_panel.h"
 #include "ui/quality_colours.h"
 #include "ui/quality_panel.h"
-#include "ui/quality_stats.h"
 #include "ui/tool_overlay_layer.h"
 #include "ui/vtk_view.h"
 
@@ -861,7 +861,8 @@ void MainWindow::updateMeshStatus() {
     return;
   }
   const TriMesh& mesh = *document_->mesh();
-  const QualitySummary rho = summarize(triangleQualities(mesh, Metric::RadiusRatio));
+  const QualitySummary rho = summarizeQuality(qualityValues(mesh, Metric::RadiusRatio),
+                                              defaultThreshold(Metric::RadiusRatio));
   const QLocale locale;
   QString text = tr("%1 triangles \u00b7 %2 points \u00b7 \u03c1 min %3, mean %4")
                      .arg(locale.toString(mesh.numTriangles()), locale.toString(mesh.numPoints()),
@@ -943,7 +944,7 @@ void MainWindow::zoomToTriangle(int triangle) {
   BBox box;
   for (int c : t) box.extend(mesh->point(c));
   // The triangle and a few rings of neighbours around it.
-  view_->fitTo(box.inflated(3.0 * box.diagonal()));
+  view_->fitTo(box.inflated(1.5 * box.diagonal()));
   meshLayer_->setHighlight({triangle});
   const double rho = radiusRatio(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
   const double angle = minAngleDegrees(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));

@@ -41,6 +41,24 @@ namespace {
 constexpr int kDefaultBins = 20;
 constexpr int kDefaultWorst = 20;
 
+// The n worst triangles: lowest values first when higher is better, highest first otherwise;
+// NaN (degenerate) first of all.
+std::vector<int> worstTriangles(const std::vector<double>& values, Metric metric, int n) {
+  std::vector<int> ids(values.size());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+  const bool higher = higherIsBetter(metric);
+  auto key = [&](int t) {
+    const double v = values[static_cast<size_t>(t)];
+    if (std::isnan(v)) return -std::numeric_limits<double>::infinity();
+    return higher ? v : -v;
+  };
+  const size_t k = std::min(values.size(), static_cast<size_t>(std::max(0, n)));
+  std::partial_sort(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), ids.end(),
+                    [&](int a, int b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+  ids.resize(k);
+  return ids;
+}
+
 QString formatValue(double v, Metric metric) {
   if (std::isnan(v)) return QStringLiteral("NaN");
   const bool angle = metric == Metric::MinAngle || metric == Metric::MaxAngle;
@@ -223,29 +241,24 @@ void QualityPanel::refresh() {
 
 void QualityPanel::recompute() {
   values_.clear();
-  if (document_.hasMesh()) values_ = triangleQualities(*document_.mesh(), metric_);
-  summary_ = summarize(values_);
-  auto [low, high] = metricRange(metric_);
+  if (document_.hasMesh()) values_ = qualityValues(*document_.mesh(), metric_);
+  summary_ = summarizeQuality(values_, defaultThreshold(metric_));
+  std::pair<double, double> range = metricRange(metric_);
   if (range_ == Range::Data && summary_.count > 0) {
-    low = summary_.min;
-    high = summary_.max;
+    range = {summary_.min, summary_.max};
     // A mesh of identical triangles still gets a bin of some width.
-    if (!(high > low)) {
-      const double pad = std::max(1e-9, 1e-6 * std::abs(low));
-      low -= pad;
-      high += pad;
+    if (!(range.second > range.first)) {
+      const double pad = std::max(1e-9, 1e-6 * std::abs(range.first));
+      range = {range.first - pad, range.second + pad};
     }
   }
-  histogram_ = makeHistogram(values_, low, high, bins(), metric_);
+  histogram_ = qualityHistogram(values_, metric_, bins(), range);
 }
 
-std::vector<int> QualityPanel::trianglesInBin(int bin) const {
-  std::vector<int> out;
-  if (bin < 0 || bin >= histogram_.bins()) return out;
-  out.reserve(static_cast<size_t>(histogram_.counts[static_cast<size_t>(bin)]));
-  for (size_t t = 0; t < values_.size(); ++t)
-    if (histogramBin(histogram_, values_[t], metric_) == bin) out.push_back(static_cast<int>(t));
-  return out;
+const std::vector<int>& QualityPanel::trianglesInBin(int bin) const {
+  static const std::vector<int> none;
+  if (bin < 0 || bin >= histogram_.bins()) return none;
+  return histogram_.triangles[static_cast<size_t>(bin)];
 }
 
 void QualityPanel::updateChart() {
@@ -255,7 +268,7 @@ void QualityPanel::updateChart() {
   barColours_->SetNumberOfValues(n);
   int maxCount = 0;
   for (int b = 0; b < n; ++b) {
-    const double centre = 0.5 * (histogram_.binLow(b) + histogram_.binHigh(b));
+    const double centre = histogram_.binStart(b) + 0.5 * histogram_.binWidth();
     binCentres_->SetValue(b, centre);
     counts_->SetValue(b, histogram_.counts[static_cast<size_t>(b)]);
     barColours_->SetValue(b, b == selectedBin_ ? std::numeric_limits<double>::quiet_NaN() : centre);
@@ -268,7 +281,7 @@ void QualityPanel::updateChart() {
   bars_->SetWidth(static_cast<float>(histogram_.binWidth() * 0.92));
   bars_->Modified();
   vtkAxis* x = chart_->GetAxis(vtkAxis::BOTTOM);
-  x->SetRange(histogram_.low, histogram_.high);
+  x->SetRange(histogram_.lo, histogram_.hi);
   vtkAxis* y = chart_->GetAxis(vtkAxis::LEFT);
   y->SetRange(0, std::max(5.0, maxCount * 1.08));
   chart_->RecalculateBounds();
@@ -281,11 +294,19 @@ void QualityPanel::updateSummary() {
     summaryLabel_->setText(tr("No mesh."));
     return;
   }
-  summaryLabel_->setText(
-      tr("min <b>%1</b> \u00b7 mean <b>%2</b> \u00b7 max <b>%3</b> \u00b7 %4 triangles")
-          .arg(formatValue(summary_.min, metric_), formatValue(summary_.mean, metric_),
-               formatValue(summary_.max, metric_),
-               locale.toString(static_cast<qlonglong>(values_.size()))));
+  QString text = tr("min <b>%1</b> \u00b7 mean <b>%2</b> \u00b7 max <b>%3</b> \u00b7 %4 triangles")
+                     .arg(formatValue(summary_.min, metric_), formatValue(summary_.mean, metric_),
+                          formatValue(summary_.max, metric_),
+                          locale.toString(static_cast<qlonglong>(values_.size())));
+  const int poor = summary_.worse(metric_);
+  text += tr("<br>%1 poor (%2 %3)")
+              .arg(locale.toString(poor), higherIsBetter(metric_) ? "<" : ">",
+                   formatValue(summary_.threshold, metric_));
+  const int outside = histogram_.below + histogram_.above;
+  if (outside > 0) text += tr(" \u00b7 %1 outside the scale").arg(locale.toString(outside));
+  if (histogram_.undefined > 0)
+    text += tr(" \u00b7 %1 degenerate").arg(locale.toString(histogram_.undefined));
+  summaryLabel_->setText(text);
 }
 
 void QualityPanel::updateWorstList() {
@@ -305,9 +326,10 @@ void QualityPanel::updateWorstList() {
 QString QualityPanel::binDescription(int bin) const {
   const QLocale locale;
   const bool last = bin + 1 == histogram_.bins();
+  const double end = last ? histogram_.hi : histogram_.binStart(bin + 1);
   return tr("%1 in [%2, %3%4: %5 triangles")
-      .arg(metricLabel(metric_), formatValue(histogram_.binLow(bin), metric_),
-           formatValue(histogram_.binHigh(bin), metric_), last ? "]" : ")",
+      .arg(metricLabel(metric_), formatValue(histogram_.binStart(bin), metric_),
+           formatValue(end, metric_), last ? "]" : ")",
            locale.toString(histogram_.counts[static_cast<size_t>(bin)]));
 }
 
@@ -343,7 +365,7 @@ int QualityPanel::binAt(const QPointF& pos) const {
       x->GetMinimum() + (sx - x1[0]) / (x2[0] - x1[0]) * (x->GetMaximum() - x->GetMinimum());
   const double width = histogram_.binWidth();
   if (!(width > 0)) return -1;
-  const int bin = static_cast<int>(std::floor((value - histogram_.low) / width));
+  const int bin = static_cast<int>(std::floor((value - histogram_.lo) / width));
   return bin >= 0 && bin < histogram_.bins() ? bin : -1;
 }
 

@@ -5,8 +5,8 @@
 #include <QWidget>
 #include <vector>
 
+#include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
-#include "ui/quality_stats.h"
 #include "ui/view_tool.h"
 
 class QComboBox;
@@ -56,8 +56,8 @@ class QualityPanel : public QWidget, private ViewTool {
   VtkView& chartView() { return *chartView_; }
   QTableWidget& worstTable() { return *worstTable_; }
 
-  // The triangles in a bin, by the histogram's rule.
-  std::vector<int> trianglesInBin(int bin) const;
+  // The triangles in a bin (empty for a bin that does not exist).
+  const std::vector<int>& trianglesInBin(int bin) const;
   // The bin under a position of the chart view (logical pixels), or -1.
   int binAt(const QPointF& chartPos) const;
 

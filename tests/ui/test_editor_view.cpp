@@ -9,6 +9,7 @@
 
 #include "ui/boundary_editor.h"
 #include "ui/document.h"
+#include "ui/document_commands.h"
 #include "ui/main_window.h"
 #include "ui/problems_panel.h"
 #include "ui/vtk_view.h"
@@ -230,6 +231,84 @@ class TestEditorView : public QObject {
     for (size_t v = 0; v < d.vertices.size(); ++v)
       QVERIFY((d.vertices[v].position - drawnDomain.vertices[v].position).norm() < 1e-9);
     QVERIFY(!doc().isModified());
+  }
+
+  void saveProjectAndReopen() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    drawLoop("actionToolHole", {{0.3, 0.3}, {0.7, 0.3}, {0.7, 0.7}, {0.3, 0.7}}, true);
+    auto mesh = std::make_shared<TriMesh>();
+    for (const DomainVertex& v : doc().domain().vertices) mesh->addPoint(v.position);
+    mesh->addTriangle(0, 1, 5);
+    mesh->addTriangle(0, 5, 4);
+    doc().undoStack()->push(new SetMeshCommand(doc(), "mesh", mesh, nullptr));
+    MeshOptions options;
+    options.size.automatic = false;
+    options.size.h = 0.125;
+    options.cleanup = false;
+    doc().setOptions(options);
+    const Domain drawnDomain = doc().domain();
+    QVERIFY(doc().isModified());
+    QTemporaryDir dir;
+    const QString path = dir.filePath("drawn.fmproj");
+    QVERIFY(window_->saveTo(path));
+    QVERIFY(!doc().isModified());
+    QVERIFY(window_->windowTitle().startsWith("drawn.fmproj"));
+
+    doc().reset({}, nullptr, {}, {});
+    QVERIFY(window_->openFile(path));
+    const Domain& d = doc().domain();
+    QCOMPARE(d.vertices.size(), drawnDomain.vertices.size());
+    QCOMPARE(d.segments.size(), drawnDomain.segments.size());
+    QCOMPARE(d.holes.size(), size_t(1));
+    for (size_t v = 0; v < d.vertices.size(); ++v)
+      QCOMPARE(d.vertices[v].position, drawnDomain.vertices[v].position);
+    QVERIFY(doc().hasMesh());
+    QCOMPARE(doc().mesh()->numTriangles(), 2);
+    QCOMPARE(doc().options().size.automatic, false);
+    QCOMPARE(doc().options().size.h, 0.125);
+    QCOMPARE(doc().options().cleanup, false);
+    QCOMPARE(doc().filePath(), QFileInfo(path).absoluteFilePath());
+  }
+
+  void exportsByExtension_data() {
+    QTest::addColumn<QString>("name");
+    QTest::newRow("svg") << "figure.svg";
+    QTest::newRow("poly") << "domain.poly";
+    QTest::newRow("ele") << "mesh.ele";
+    QTest::newRow("vtu") << "mesh.vtu";
+    QTest::newRow("png") << "view.png";
+  }
+  void exportsByExtension() {
+    QFETCH(QString, name);
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    auto mesh = std::make_shared<TriMesh>();
+    for (const DomainVertex& v : doc().domain().vertices) mesh->addPoint(v.position);
+    mesh->addTriangle(0, 1, 2);
+    mesh->addTriangle(0, 2, 3);
+    mesh->segments = doc().domain().segments;
+    mesh->buildAdjacency();
+    doc().undoStack()->push(new SetMeshCommand(doc(), "mesh", mesh, nullptr));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(name);
+    QVERIFY(window_->exportTo(path));
+    QVERIFY(QFileInfo(path).size() > 0);
+    // Nothing but the target is left behind (Triangle's mesh comes with its .node and, for
+    // the segments, a .poly).
+    QStringList expected{name};
+    if (name.endsWith(".ele"))
+      expected << "mesh.node"
+               << "mesh.poly";
+    QStringList found = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden);
+    expected.sort();
+    found.sort();
+    QCOMPARE(found, expected);
+  }
+
+  void exportWithoutMeshFails() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    QTemporaryDir dir;
+    QVERIFY(!window_->exportTo(dir.filePath("mesh.vtu")));
+    QVERIFY(!QFileInfo::exists(dir.filePath("mesh.vtu")));
   }
 
   void failedOpenKeepsTheDocument() {

@@ -14,12 +14,12 @@
 #include <random>
 #include <set>
 
+#include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/mesh_layer.h"
 #include "ui/quality_panel.h"
-#include "ui/quality_stats.h"
 #include "ui/vtk_view.h"
 
 using namespace fm;
@@ -111,7 +111,12 @@ class TestQualityPanel : public QObject {
                h.counts[static_cast<size_t>(b)]);
       total += h.counts[static_cast<size_t>(b)];
     }
-    QCOMPARE(total, mesh_->numTriangles());
+    // Nothing is lost: what falls outside the scale is counted apart.
+    if (!fullRange) {
+      QCOMPARE(h.below, 0);
+      QCOMPARE(h.above, 0);
+    }
+    QCOMPARE(total + h.below + h.above + h.undefined, mesh_->numTriangles());
     const QualitySummary& s = panel().summary();
     QCOMPARE(s.count, mesh_->numTriangles());
     QVERIFY(s.min <= s.mean && s.mean <= s.max);
@@ -136,7 +141,7 @@ class TestQualityPanel : public QObject {
       const Triangle& tri = mesh_->triangle(t);
       const double rho =
           radiusRatio(mesh_->point(tri[0]), mesh_->point(tri[1]), mesh_->point(tri[2]));
-      QVERIFY(rho >= h.binLow(bin) - 1e-12 && rho <= h.binHigh(bin) + 1e-12);
+      QVERIFY(rho >= h.binStart(bin) - 1e-12 && rho <= h.binStart(bin) + h.binWidth() + 1e-12);
     }
     // A second click on the same bar clears the highlight.
     QTest::mouseClick(&panel().chartView(), Qt::LeftButton, {}, p);
@@ -146,7 +151,7 @@ class TestQualityPanel : public QObject {
 
   void worstListZoomsToTheTriangle() {
     panel().setMetric(Metric::RadiusRatio);
-    const std::vector<double> rho = triangleQualities(*mesh_, Metric::RadiusRatio);
+    const std::vector<double> rho = qualityValues(*mesh_, Metric::RadiusRatio);
     const int worst = static_cast<int>(std::min_element(rho.begin(), rho.end()) - rho.begin());
     QTableWidget& table = panel().worstTable();
     QCOMPARE(table.item(0, 0)->data(Qt::UserRole).toInt(), worst);
@@ -191,7 +196,7 @@ class TestQualityPanel : public QObject {
         vtkDoubleArray::SafeDownCast(quality->GetOutput()->GetCellData()->GetArray("Quality"));
     QVERIFY(values);
     QCOMPARE(values->GetNumberOfTuples(), static_cast<vtkIdType>(mesh->numTriangles()));
-    const std::vector<double> ours = triangleQualities(*mesh, Metric::RadiusRatio);
+    const std::vector<double> ours = qualityValues(*mesh, Metric::RadiusRatio);
     for (int t = 0; t < mesh->numTriangles(); ++t) {
       const double vtk = 1.0 / values->GetValue(t);
       QVERIFY2(std::abs(vtk - ours[static_cast<size_t>(t)]) <= 1e-9 * std::max(1.0, vtk),
