@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  qt6-base-dev libqt6opengl6-dev libgl-dev
+  qt6-base-dev libqt6opengl6-dev libqt6svg6 libgl-dev
   libvtk9-dev libeigen3-dev libtbb-dev nlohmann-json3-dev
   libgl1-mesa-dri xvfb xauth
   libgmp-dev gmsh

@@ -17,6 +17,8 @@ namespace {
 constexpr double kHoleGlyphPixels = 6.0;
 constexpr double kRegionGlyphPixels = 5.0;
 constexpr int kCircleSides = 48;
+// Vertices closer than this on screen are not drawn: they would merge into a dark bead string.
+constexpr double kMinPixelsBetweenVertices = 9.0;
 
 // Two strokes through each point: an "x" (rotated) or a "+".
 void addCross(std::vector<Vec2>& pts, std::vector<int>& ids, const Vec2& c, double r,
@@ -61,7 +63,7 @@ BoundaryLayer::BoundaryLayer(const Document& document, QObject* parent)
                        &selectedSegments_, &selectedVertices_})
     a->setSharedPoints(points_);
   segments_.setSize(2.0);
-  vertices_.setSize(8.0);
+  vertices_.setSize(7.0);
   targetSizes_.setSize(1.0);
   holes_.setSize(2.0);
   regions_.setSize(1.5);
@@ -117,8 +119,10 @@ void BoundaryLayer::viewChanged(const VtkView& view) {
     for (PolyActor* a : actors()) a->setDevicePixelRatio(dpr);
   }
   if (wpp != worldPerPixel_) {
+    const bool readable = verticesReadable();
     worldPerPixel_ = wpp;
     rebuildGlyphs();
+    if (readable != verticesReadable()) applyVisibility();
   }
 }
 
@@ -140,11 +144,14 @@ void BoundaryLayer::rebuild() {
   updatePoints();
   std::vector<int> lines;
   lines.reserve(2 * d.segments.size());
+  double total = 0.0;
   for (const Segment& s : d.segments) {
     if (!validSegment(d, s)) continue;
     lines.push_back(s.a);
     lines.push_back(s.b);
+    total += (d.point(s.a) - d.point(s.b)).norm();
   }
+  meanSegmentLength_ = lines.empty() ? 0.0 : total / static_cast<double>(lines.size() / 2);
   segments_.setCells(lines);
   std::vector<int> verts(d.vertices.size());
   for (size_t v = 0; v < verts.size(); ++v) verts[v] = static_cast<int>(v);
@@ -288,10 +295,15 @@ void BoundaryLayer::setTargetSizesVisible(bool visible) {
   emit changed();
 }
 
+bool BoundaryLayer::verticesReadable() const {
+  return meanSegmentLength_ <= 0 ||
+         meanSegmentLength_ / worldPerPixel_ >= kMinPixelsBetweenVertices;
+}
+
 void BoundaryLayer::applyVisibility() {
   const bool on = isVisible();
   for (PolyActor* a : actors()) a->setVisible(on);
-  vertices_.setVisible(on && verticesVisible_);
+  vertices_.setVisible(on && verticesVisible_ && verticesReadable());
   targetSizes_.setVisible(on && targetSizesVisible_);
 }
 

@@ -50,6 +50,7 @@ class BoundaryLayer : public ViewLayer {
   void rebuildIssues();
   void rebuildGlyphs();
   void rebuildTargetSizes();
+  bool verticesReadable() const;
   std::vector<PolyActor*> actors() const;
 
   const Document& document_;
@@ -71,6 +72,7 @@ class BoundaryLayer : public ViewLayer {
   bool verticesVisible_ = true;
   bool targetSizesVisible_ = true;
   double worldPerPixel_ = 1.0;
+  double meanSegmentLength_ = 0.0;
   double dpr_ = 1.0;
 };
 

@@ -24,10 +24,17 @@ inline const QColor kGrid{0xd5, 0xdb, 0xe2};
 inline const QColor kGridAxis{0xb0, 0xb8, 0xc2};
 inline const QColor kText{0x26, 0x32, 0x3f};
 
-// Quality scale from bad to good (ColorBrewer RdYlBu): the bad end is the one that catches the eye.
-inline const std::array<QColor, 5> kQualityScale{QColor(0xa5, 0x00, 0x26), QColor(0xf4, 0x6d, 0x43),
-                                                 QColor(0xfe, 0xe0, 0x90), QColor(0xab, 0xd9, 0xe9),
-                                                 QColor(0x45, 0x75, 0xb4)};
+// Quality scale from bad to good (after ColorBrewer RdYlBu), as (fraction of the metric's range,
+// colour). Good meshes crowd the top of the range, so the stops are denser there and the good
+// end is light: a fine mesh reads as pale blue and its bad triangles catch the eye.
+struct ColourStop {
+  double at;
+  QColor colour;
+};
+inline const std::array<ColourStop, 5> kQualityScale{
+    ColourStop{0.0, QColor(0xa5, 0x00, 0x26)}, ColourStop{0.4, QColor(0xf4, 0x6d, 0x43)},
+    ColourStop{0.65, QColor(0xfe, 0xe0, 0x90)}, ColourStop{0.85, QColor(0xc6, 0xe4, 0xee)},
+    ColourStop{1.0, QColor(0x8c, 0xba, 0xdc)}};
 
 // Categories (tags, partitions, boundary markers): light enough for black edges on top.
 inline const std::array<QColor, 10> kCategories{QColor(0x8d, 0xd3, 0xc7), QColor(0xfd, 0xb4, 0x62),

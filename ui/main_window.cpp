@@ -18,8 +18,10 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
 #include <QToolBar>
 #include <QUndoView>
 #include <QVBoxLayout>
@@ -322,7 +324,12 @@ void MainWindow::createDocks() {
                          Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(objectName);
-    dock->setWidget(content);
+    // Scrolls rather than holding the window to its contents' height on small screens.
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    dock->setWidget(scroll);
     dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
                           Qt::BottomDockWidgetArea);
     addDockWidget(area, dock);
@@ -516,6 +523,8 @@ void MainWindow::connectDocument() {
   connect(document_, &Document::targetSizesChanged, this, &MainWindow::scheduleValidation);
   connect(document_, &Document::meshChanged, this, [this] {
     meshLayer_->setMesh(document_->mesh());
+    // The colour bar may have appeared: keep a fitted view clear of it.
+    if (view_->isFitted()) view_->fitToData();
     updateMeshStatus();
     updateActions();
   });
@@ -788,9 +797,16 @@ void MainWindow::showEvent(QShowEvent* event) {
   auto* display = findChild<QDockWidget*>("displayDock");
   auto* mesher = findChild<QDockWidget*>("mesherDock");
   auto* quality = findChild<QDockWidget*>("qualityDock");
-  resizeDocks({boundary, mesher}, {300, 340}, Qt::Horizontal);
+  // Wide enough for the panels' contents, so they do not scroll sideways.
+  const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
+  resizeDocks({boundary, mesher},
+              {std::max(300, boundaryPanel_->minimumSizeHint().width() + scrollBar),
+               std::max(340, qualityPanel_->minimumSizeHint().width() + scrollBar)},
+              Qt::Horizontal);
   resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
-  resizeDocks({mesher, quality}, {height() / 4, height() * 3 / 4}, Qt::Vertical);
+  const int mesherHeight = mesherPanel_->sizeHint().height() + 64;
+  resizeDocks({mesher, quality}, {mesherHeight, std::max(300, height() - mesherHeight)},
+              Qt::Vertical);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -823,6 +839,10 @@ bool MainWindow::meshNow() {
     reportError(tr("Cannot mesh"), tr("Cannot mesh: %1").arg(message));
     return false;
   }
+  const QLocale locale;
+  messageLabel_->setFullText(tr("Meshed: %1 triangles, %2 points")
+                                 .arg(locale.toString(result.mesh.numTriangles()),
+                                      locale.toString(result.mesh.numPoints())));
   document_->undoStack()->push(new SetMeshCommand(
       *document_, tr("Mesh"), std::make_shared<const TriMesh>(std::move(result.mesh)),
       std::make_shared<const Domain>(document_->domain())));

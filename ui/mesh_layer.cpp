@@ -14,6 +14,7 @@
 #include <vtkTypeInt32Array.h>
 
 #include <QObject>
+#include <algorithm>
 #include <cmath>
 
 #include "ui/colours.h"
@@ -27,7 +28,11 @@ namespace {
 
 // Edges closer than this on screen turn into a grey haze: they are hidden, as are the vertices
 // below the second threshold.
-constexpr double kMinPixelsForEdges = 4.0;
+constexpr double kMinPixelsForEdges = 5.0;
+// Between these two spacings the edges fade in from a light grey to their full colour, so a
+// dense mesh does not turn dark.
+constexpr double kFullEdgePixels = 18.0;
+const QColor kFaintEdge(0xa8, 0xb4, 0xc0);
 constexpr double kMinPixelsForVertices = 10.0;
 // The colour bar's place at the right of the view, in logical pixels.
 constexpr int kColourBarPixels = 96;
@@ -109,8 +114,8 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   colourBar_->GetTitleTextProperty()->SetFontSize(13);
   useUnicodeFont(colourBar_->GetTitleTextProperty());
   useUnicodeFont(colourBar_->GetLabelTextProperty());
-  colourBar_->GetTitleTextProperty()->SetJustificationToLeft();
-  colourBar_->SetVerticalTitleSeparation(6);
+  colourBar_->GetLabelTextProperty()->BoldOff();
+  colourBar_->SetVerticalTitleSeparation(14);
 
   updateLookupTable();
   updateLook();
@@ -331,7 +336,18 @@ void MeshLayer::viewChanged(const VtkView& view) {
       (pixels >= kMinPixelsForEdges) != (pixelsPerEdge_ >= kMinPixelsForEdges) ||
       (pixels >= kMinPixelsForVertices) != (pixelsPerEdge_ >= kMinPixelsForVertices);
   pixelsPerEdge_ = pixels;
+  updateEdgeColour();
   if (crossed) updateLook();
+}
+
+void MeshLayer::updateEdgeColour() {
+  const double t = std::clamp(
+      (pixelsPerEdge_ - kMinPixelsForEdges) / (kFullEdgePixels - kMinPixelsForEdges), 0.0, 1.0);
+  const QColor& full = colours::kMeshEdge;
+  const double r = kFaintEdge.redF() + t * (full.redF() - kFaintEdge.redF());
+  const double g = kFaintEdge.greenF() + t * (full.greenF() - kFaintEdge.greenF());
+  const double b = kFaintEdge.blueF() + t * (full.blueF() - kFaintEdge.blueF());
+  facesActor_->GetProperty()->SetEdgeColor(r, g, b);
 }
 
 void MeshLayer::updateLook() {

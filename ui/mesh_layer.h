@@ -73,6 +73,7 @@ class MeshLayer : public ViewLayer {
   void updateScalars(int firstTriangle);
   void updateLookupTable();
   void updateLook();
+  void updateEdgeColour();
   void rebuildHighlight();
   double meanEdgeLength() const;
 

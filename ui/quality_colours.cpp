@@ -67,13 +67,10 @@ void fillQualityLookupTable(vtkLookupTable* table, Metric metric) {
   const auto [low, high] = metricRange(metric);
   vtkNew<vtkColorTransferFunction> ramp;
   ramp->SetColorSpaceToLab();
-  const auto& scale = colours::kQualityScale;
-  const int n = static_cast<int>(scale.size());
-  for (int i = 0; i < n; ++i) {
-    const double f = static_cast<double>(i) / (n - 1);
+  for (const colours::ColourStop& stop : colours::kQualityScale) {
+    const double f = stop.at;
     const double x = higherIsBetter(metric) ? low + f * (high - low) : high - f * (high - low);
-    const QColor& c = scale[static_cast<size_t>(i)];
-    ramp->AddRGBPoint(x, c.redF(), c.greenF(), c.blueF());
+    ramp->AddRGBPoint(x, stop.colour.redF(), stop.colour.greenF(), stop.colour.blueF());
   }
   table->SetNumberOfTableValues(kTableSize);
   for (int i = 0; i < kTableSize; ++i) {

@@ -91,12 +91,13 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   binsBox_->setValue(kDefaultBins);
   binsBox_->setToolTip(tr("Number of histogram bins"));
   rangeBox_ = new QComboBox;
-  rangeBox_->addItem(tr("Data range"));
-  rangeBox_->addItem(tr("Full scale"));
+  rangeBox_->addItem(tr("Data"));
+  rangeBox_->addItem(tr("Full"));
   rangeBox_->setToolTip(tr("Bins over the values found, or over the metric's whole scale"));
 
   summaryLabel_ = new QLabel;
   summaryLabel_->setObjectName("summaryLabel");
+  summaryLabel_->setWordWrap(true);
   summaryLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
   chartView_ = new VtkView;
@@ -300,7 +301,7 @@ void QualityPanel::updateSummary() {
                           locale.toString(static_cast<qlonglong>(values_.size())));
   const int poor = summary_.worse(metric_);
   text += tr("<br>%1 poor (%2 %3)")
-              .arg(locale.toString(poor), higherIsBetter(metric_) ? "<" : ">",
+              .arg(locale.toString(poor), higherIsBetter(metric_) ? "&lt;" : "&gt;",
                    formatValue(summary_.threshold, metric_));
   const int outside = histogram_.below + histogram_.above;
   if (outside > 0) text += tr(" \u00b7 %1 outside the scale").arg(locale.toString(outside));

@@ -137,7 +137,7 @@ void VtkView::updateRenderWindowSize() {
 
 void VtkView::resizeGL(int, int) {
   updateRenderWindowSize();
-  if (!hasFitted_ && cameraInteraction_) {
+  if ((!hasFitted_ || fitted_) && cameraInteraction_) {
     fitToData();
   } else {
     applyCamera();
@@ -265,6 +265,7 @@ void VtkView::setView(const Vec2& center, double worldPerPixel) {
   if (!(worldPerPixel > 0) || !std::isfinite(worldPerPixel) || !center.allFinite()) return;
   center_ = center;
   worldPerPixel_ = worldPerPixel;
+  fitted_ = false;
   applyCamera();
   notifyViewChanged();
 }
@@ -312,6 +313,7 @@ void VtkView::fitToData() {
     box.extend(Vec2(1, 1));
   }
   fitTo(box);
+  fitted_ = true;
 }
 
 void VtkView::zoomAbout(const QPointF& widgetPos, double factor) {

@@ -60,6 +60,10 @@ class VtkView : public QOpenGLWidget {
   void zoomAbout(const QPointF& widgetPos, double factor);
   void panByPixels(const QPointF& delta);
 
+  // True from fitToData() until the view is panned or zoomed: the data is shown whole, and
+  // stays so when the widget is resized.
+  bool isFitted() const { return fitted_; }
+
   // The union of the visible layers' bounds.
   BBox dataBounds() const;
 
@@ -112,6 +116,7 @@ class VtkView : public QOpenGLWidget {
   double worldPerPixel_ = 0.0;  // 0: not set yet, fit on first show
   bool cameraInteraction_ = true;
   bool hasFitted_ = false;
+  bool fitted_ = false;
 
   bool panning_ = false;
   bool spaceHeld_ = false;

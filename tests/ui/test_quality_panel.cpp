@@ -14,11 +14,15 @@
 #include <random>
 #include <set>
 
+#include "core/mesh/verify_topology.h"
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
+#include "ui/mesh_job.h"
 #include "ui/mesh_layer.h"
+#include "ui/mesher_panel.h"
+#include "ui/quality_colours.h"
 #include "ui/quality_panel.h"
 #include "ui/vtk_view.h"
 
@@ -165,6 +169,54 @@ class TestQualityPanel : public QObject {
     const BBox visible = window_->view().visibleBox();
     for (int c : mesh_->triangle(worst)) QVERIFY(visible.contains(mesh_->point(c)));
     QVERIFY(visible.size().maxCoeff() < 0.5);  // zoomed in on a mesh of size 1
+  }
+
+  void meshSampleOnTheWorkerThread() {
+    QVERIFY(window_->openFile(FRONTMESH_SAMPLES "/plate_with_holes.poly"));
+    QVERIFY(!window_->document().hasMesh());
+    MesherPanel& mesher = window_->mesherPanel();
+    QSignalSpy finished(&mesher.job(), &MeshJob::finished);
+    QSignalSpy progress(&mesher.job(), &MeshJob::progressChanged);
+    mesher.startMeshing();
+    QVERIFY(mesher.isMeshing());
+    // The window keeps handling events while the worker runs.
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+    QVERIFY(progress.count() >= 2);
+    QVERIFY(window_->document().hasMesh());
+    const TriMesh& mesh = *window_->document().mesh();
+    const TopologyReport report = verifyTopology(mesh, window_->document().domain());
+    QVERIFY2(report.ok(), report.summary().c_str());
+    QCOMPARE(window_->document().undoStack()->undoText(), QString("Mesh"));
+
+    for (Metric m : kShownMetrics) {
+      panel().setMetric(m);
+      const QualityHistogram& h = panel().histogram();
+      int total = h.below + h.above + h.undefined;
+      for (int c : h.counts) total += c;
+      QCOMPARE(total, mesh.numTriangles());
+      QCOMPARE(panel().summary().count, mesh.numTriangles());
+    }
+    // The mesh layer draws exactly the document's mesh.
+    QCOMPARE(window_->meshLayer().mesh(), window_->document().mesh().get());
+    window_->document().undoStack()->undo();
+    QVERIFY(!window_->document().hasMesh());
+    QCOMPARE(panel().summary().count, 0);
+  }
+
+  void cancelStopsTheWorker() {
+    QVERIFY(window_->openFile(FRONTMESH_SAMPLES "/plate_with_holes.poly"));
+    MeshOptions fine = window_->document().options();
+    fine.size.automatic = false;
+    fine.size.h = 0.004;  // hundreds of thousands of triangles: long enough to cancel
+    window_->document().setOptions(fine);
+    MesherPanel& mesher = window_->mesherPanel();
+    QSignalSpy finished(&mesher.job(), &MeshJob::finished);
+    mesher.startMeshing();
+    QTest::qWait(100);
+    mesher.cancelMeshing();
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 30000);
+    QCOMPARE(mesher.job().result()->status, MeshResult::Status::Cancelled);
+    QVERIFY(!window_->document().hasMesh());
   }
 
   void radiusRatioAgreesWithVtkMeshQuality() {

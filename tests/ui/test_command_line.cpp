@@ -1,0 +1,98 @@
+// The editor's command line, run as a user would: frontmesh FILE --mesh --export / --screenshot.
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestCommandLine : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir home_;
+
+  struct Run {
+    int exitCode = -1;
+    QString err;
+  };
+
+  Run frontmesh(const QStringList& arguments) {
+    QProcess process;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    // Saved options and layouts of whoever runs the tests stay out of it.
+    env.insert("XDG_CONFIG_HOME", home_.path());
+    process.setProcessEnvironment(env);
+    process.start(QCoreApplication::applicationDirPath() + "/../app/frontmesh", arguments);
+    if (!process.waitForFinished(120000)) return {};
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+            QString::fromLocal8Bit(process.readAllStandardError())};
+  }
+
+ private slots:
+  void meshAndExportVtu() {
+    QTemporaryDir dir;
+    const QString out = dir.filePath("square.vtu");
+    const Run run =
+        frontmesh({FRONTMESH_SAMPLES "/square_circle_hole.poly", "--mesh", "--export", out});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    // VTK's own reader loads what we wrote.
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(out.toLocal8Bit().constData());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    QVERIFY(grid->GetNumberOfCells() > 100);
+    QVERIFY(grid->GetNumberOfPoints() > 50);
+    vtkDataArray* rho = grid->GetCellData()->GetArray("radius_ratio");
+    QVERIFY(rho);
+    QCOMPARE(rho->GetNumberOfTuples(), grid->GetNumberOfCells());
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+      QCOMPARE(grid->GetCellType(c), VTK_TRIANGLE);
+      QVERIFY(rho->GetTuple1(c) > 0.0 && rho->GetTuple1(c) <= 1.0 + 1e-12);
+    }
+    QVERIFY(grid->GetCellData()->GetArray("min_angle"));
+    QVERIFY(grid->GetCellData()->GetArray("tag"));
+  }
+
+  void screenshotHasTheAskedSize() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("shot.png");
+    const Run run = frontmesh(
+        {FRONTMESH_SAMPLES "/e_shape.poly", "--mesh", "--screenshot", png, "--size", "1000x640"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QImage image(png);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), QSize(1000, 640));
+  }
+
+  void failuresExitWithAMessage_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("missing file") << QStringList{"/nonexistent/x.poly", "--screenshot",
+                                                 "/tmp/x.png"}
+                                  << 1 << "no such file";
+    QTest::newRow("no mesh to export")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--export", "/tmp/fm_nothing.vtu"} << 1
+        << "mesh the domain first";
+    QTest::newRow("bad size") << QStringList{"--size", "big", "--screenshot", "/tmp/x.png"} << 2
+                              << "--size takes WxH";
+    QTest::newRow("mesh without file")
+        << QStringList{"--mesh", "--screenshot", "/tmp/x.png"} << 2 << "--mesh needs a FILE";
+    QTest::newRow("two files") << QStringList{"a.poly", "b.poly"} << 2 << "only one FILE";
+  }
+  void failuresExitWithAMessage() {
+    QFETCH(QStringList, arguments);
+    QFETCH(int, exitCode);
+    QFETCH(QString, message);
+    const Run run = frontmesh(arguments);
+    QCOMPARE(run.exitCode, exitCode);
+    QVERIFY2(run.err.contains(message), qPrintable(run.err));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCommandLine)
+#include "test_command_line.moc"
