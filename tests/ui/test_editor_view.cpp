@@ -1,6 +1,8 @@
 // The editor driven like a user: QTest mouse and key events on the real VTK view.
 #include <QAction>
 #include <QLabel>
+#include <QMimeData>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -10,8 +12,10 @@
 #include "ui/boundary_editor.h"
 #include "ui/document.h"
 #include "ui/document_commands.h"
+#include "ui/document_io.h"
 #include "ui/main_window.h"
 #include "ui/problems_panel.h"
+#include "ui/quality_panel.h"
 #include "ui/vtk_view.h"
 
 using namespace fm;
@@ -309,6 +313,59 @@ class TestEditorView : public QObject {
     QTemporaryDir dir;
     QVERIFY(!window_->exportTo(dir.filePath("mesh.vtu")));
     QVERIFY(!QFileInfo::exists(dir.filePath("mesh.vtu")));
+  }
+
+  void dropOpensTheFile() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("dropped.poly");
+    {
+      Domain d;
+      d.addLoop({{0, 0}, {2, 0}, {2, 1}, {0, 1}, {-1, 0.5}});
+      Document source;
+      source.reset(d, nullptr, {}, {});
+      QVERIFY(exportFile(source, path).isEmpty());
+    }
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(path)});
+    const QPoint centre = window_->rect().center();
+    QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(window_, &drop);
+    QTRY_COMPARE(doc().domain().vertices.size(), size_t(5));
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("dropped.poly"));
+    // A file the editor cannot open is not accepted.
+    QMimeData other;
+    other.setUrls({QUrl::fromLocalFile(dir.filePath("notes.txt"))});
+    QDragEnterEvent refused(centre, Qt::CopyAction, &other, Qt::LeftButton, Qt::NoModifier);
+    refused.setAccepted(false);
+    QApplication::sendEvent(window_, &refused);
+    QVERIFY(!refused.isAccepted());
+  }
+
+  void settingsSurviveARestart() {
+    QSettings().clear();
+    {
+      MainWindow first(true);
+      first.setInteractive(false);
+      first.action("actionShowEdges")->setChecked(false);
+      first.action("actionShowMarkers")->setChecked(true);
+      first.qualityPanel().setBins(33);
+      MeshOptions options;
+      options.size.automatic = false;
+      options.size.h = 0.0625;
+      first.document().setOptions(options);
+      first.close();
+    }
+    MainWindow second(true);
+    QVERIFY(!second.action("actionShowEdges")->isChecked());
+    QVERIFY(second.action("actionShowMarkers")->isChecked());
+    QCOMPARE(second.qualityPanel().bins(), 33);
+    QCOMPARE(second.document().options().size.automatic, false);
+    QCOMPARE(second.document().options().size.h, 0.0625);
+    QVERIFY(!second.document().isModified());
+    QSettings().clear();
   }
 
   void failedOpenKeepsTheDocument() {
