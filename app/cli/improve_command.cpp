@@ -1,9 +1,13 @@
 // frontmesh-cli improve: smoothing, flips and local cleanup of an existing mesh.
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/cli/commands.h"
+#include "app/cli/improve_report_json.h"
 #include "core/improve/improvement.h"
 #include "core/improve/light_cleanup.h"
 #include "core/io/file_io.h"
@@ -11,17 +15,6 @@
 namespace fm::cli {
 
 namespace {
-
-nlohmann::ordered_json qualityJson(const QualitySnapshot& q) {
-  return {{"triangles", q.triangles},
-          {"min_radius_ratio", q.minRadiusRatio},
-          {"mean_radius_ratio", q.meanRadiusRatio},
-          {"min_angle", q.minAngle},
-          {"max_angle", q.maxAngle},
-          {"threshold", q.threshold},
-          {"below_threshold", q.belowThreshold},
-          {"inverted", q.inverted}};
-}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -33,6 +26,9 @@ ImproveOptions planFrom(const Arguments& args) {
   const bool any = args.has("--smooth") || args.has("--flips") || args.has("--cleanup");
   const int iterations = args.integer("--iterations", SmoothingOptions{}.iterations);
   if (iterations < 0) throw UsageError("--iterations must be 0 or more");
+  const double threshold = args.number("--threshold", kPoorRadiusRatio);
+  if (!(threshold >= 0.0 && threshold <= 1.0))
+    throw UsageError("--threshold must be a radius ratio between 0 and 1");
   const std::string boundaryName = args.value("--boundary", "fixed");
   const auto boundary = parseBoundaryMode(boundaryName);
   if (!boundary) throw UsageError("--boundary must be fixed or slide, not '" + boundaryName + "'");
@@ -41,9 +37,11 @@ ImproveOptions planFrom(const Arguments& args) {
     LightCleanupOptions light;
     light.sweeps = args.has("--iterations") ? iterations : light.sweeps;
     light.boundary = *boundary;
+    light.reportThreshold = threshold;
     return lightCleanupPlan(light);
   }
   ImproveOptions plan;
+  plan.reportThreshold = threshold;
   if (args.has("--cleanup")) plan.stages.push_back(CleanupOptions{});
   if (args.has("--flips")) {
     const std::string name = args.value("--flips");
@@ -69,6 +67,33 @@ ImproveOptions planFrom(const Arguments& args) {
   return plan;
 }
 
+std::string qualityRow(const std::string& label, const QualitySnapshot& q) {
+  char row[160];
+  std::snprintf(row, sizeof row, "  %-26s %8.4f %9.4f %9.2f %9.2f %9d %9d\n", label.c_str(),
+                q.minRadiusRatio, q.meanRadiusRatio, q.minAngle, q.maxAngle, q.belowThreshold,
+                q.inverted);
+  return row;
+}
+
+// The report for a reader: one row before, one after each stage, then what the run did.
+void printSummary(std::ostream& out, const std::string& input, const std::string& output,
+                  const TriMesh& mesh, const ImproveReport& report) {
+  char threshold[32];
+  std::snprintf(threshold, sizeof threshold, "rho<%g", report.before.threshold);
+  char header[160];
+  std::snprintf(header, sizeof header, "  %-26s %8s %9s %9s %9s %9s %9s\n", "", "min rho",
+                "mean rho", "min angle", "max angle", threshold, "inverted");
+  out << input << " -> " << output << ": " << mesh.numTriangles() << " triangles, "
+      << mesh.numPoints() << " vertices\n"
+      << header << qualityRow("before", report.before);
+  for (const StageReport& stage : report.stages)
+    out << qualityRow("after " + stage.name, stage.after);
+  const ImproveCounts& c = report.counts;
+  out << "  " << c.moves << " moves (" << c.rejectedMoves << " refused), " << c.flips << " flips, "
+      << c.collapses << " edge collapses, " << c.vertexRemovals << " vertex removals in "
+      << report.steps << " steps\n";
+}
+
 int runImprove(const Arguments& args) {
   const std::string input = args.positionals().at(0);
   const std::string output = args.value("--output");
@@ -91,23 +116,17 @@ int runImprove(const Arguments& args) {
   const double writeSeconds = secondsSince(start);
 
   if (args.has("--stats")) {
-    const ImproveCounts& c = report.counts;
-    const nlohmann::ordered_json stats = {
-        {"input", input},
-        {"output", output},
-        {"vertices", mesh.numPoints()},
-        {"triangles", mesh.numTriangles()},
-        {"before", qualityJson(report.before)},
-        {"after", qualityJson(report.after)},
-        {"moves", c.moves},
-        {"rejected_moves", c.rejectedMoves},
-        {"sweeps", c.sweeps},
-        {"flips", c.flips},
-        {"collapses", c.collapses},
-        {"vertex_removals", c.vertexRemovals},
-        {"steps", report.steps},
-        {"seconds", {{"read", readSeconds}, {"improve", report.seconds}, {"write", writeSeconds}}}};
+    nlohmann::ordered_json stats = {{"input", input},
+                                    {"output", output},
+                                    {"vertices", mesh.numPoints()},
+                                    {"triangles", mesh.numTriangles()}};
+    const nlohmann::ordered_json reportJson = improveReportJson(report);
+    for (const auto& [key, value] : reportJson.items()) stats[key] = value;
+    stats["seconds"] = {
+        {"read", readSeconds}, {"improve", report.seconds}, {"write", writeSeconds}};
     std::cout << stats.dump() << "\n";
+  } else {
+    printSummary(std::cout, input, output, mesh, report);
   }
   return kExitOk;
 }
@@ -115,6 +134,8 @@ int runImprove(const Arguments& args) {
 }  // namespace
 
 Command improveCommand() {
+  char defaultThreshold[32];
+  std::snprintf(defaultThreshold, sizeof defaultThreshold, "%g", kPoorRadiusRatio);
   CommandSpec spec;
   spec.name = "improve";
   spec.positionals = "MESH";
@@ -129,7 +150,9 @@ Command improveCommand() {
       {"--flips", "CRITERION", "delaunay, maxmin or minmax"},
       {"--cleanup", "", "collapse tiny edges, remove valence-3 nodes, balance valences"},
       {"--boundary", "fixed|slide", "boundary vertices stay, or slide along straight segments"},
-      {"--stats", "", "print one JSON object: quality before/after, counts, seconds"},
+      {"--threshold", "T",
+       std::string("the report counts radius ratios below T (default ") + defaultThreshold + ")"},
+      {"--stats", "", "print one JSON object (quality before, after each stage, counts, seconds)"},
   };
   spec.details =
       "Stages run in the order cleanup, flips, smoothing. With none of --smooth, --flips and\n"

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/cli/commands.h"
+#include "app/cli/improve_report_json.h"
 #include "core/domain/domain_topology.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
@@ -113,7 +114,7 @@ int runMesh(const Arguments& args) {
   if (args.has("--stats")) {
     const TriMesh& mesh = *out.mesh;
     const PhaseTimes& s = result.seconds;
-    const nlohmann::json stats = {
+    nlohmann::json stats = {
         {"input", input},
         {"output", output},
         {"algorithm", algorithmName(options.algorithm)},
@@ -132,6 +133,7 @@ int runMesh(const Arguments& args) {
           {"write", writeSeconds},
           {"total", readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + writeSeconds}}},
         {"quality", qualitySummary(mesh)}};
+    if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     std::cout << stats.dump() << "\n";
   }
   return kExitOk;
@@ -150,7 +152,7 @@ Command meshCommand() {
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
-            {"--stats", "", "print one JSON object: counts, seconds per phase, quality"}},
+            {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
            "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
            "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain."},
           runMesh};

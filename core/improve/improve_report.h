@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 #include "core/mesh/tri_mesh.h"
 
@@ -36,12 +38,22 @@ struct ImproveCounts {
   ImproveCounts& operator+=(const ImproveCounts& other);
 };
 
+// One stage of a run (a smoothing, a flip pass, the cleanup): the quality before and after it.
+struct StageReport {
+  std::string name;  // "smart smoothing", "delaunay flips", "cleanup"
+  QualitySnapshot before;
+  QualitySnapshot after;
+  ImproveCounts counts;
+  std::int64_t steps = 0;
+};
+
 struct ImproveReport {
   QualitySnapshot before;
   QualitySnapshot after;
   ImproveCounts counts;
   std::int64_t steps = 0;
   double seconds = 0.0;
+  std::vector<StageReport> stages;  // in the order they ran; the last may still be running
 };
 
 }  // namespace fm

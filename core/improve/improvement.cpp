@@ -4,6 +4,14 @@
 
 namespace fm {
 
+std::string stageName(const ImproveStage& stage) {
+  if (const auto* smoothing = std::get_if<SmoothingOptions>(&stage))
+    return std::string(smoothingMethodName(smoothing->method)) + " smoothing";
+  if (const auto* flips = std::get_if<FlipOptions>(&stage))
+    return std::string(flipCriterionName(flips->criterion)) + " flips";
+  return "cleanup";
+}
+
 Improvement::Improvement(TriMesh& mesh, ImproveOptions options)
     : mesh_(mesh), options_(std::move(options)) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
@@ -15,6 +23,9 @@ void Improvement::startNextStage() {
   current_.reset();
   while (started_ < options_.stages.size()) {
     const ImproveStage& stage = options_.stages[started_++];
+    // A stage starts from the quality the previous one left.
+    stages_.push_back({stageName(stage), stages_.empty() ? before_ : stages_.back().after, {}, 0});
+    stageFirstStep_ = steps_;
     if (const auto* smoothing = std::get_if<SmoothingOptions>(&stage))
       current_ = std::make_unique<Smoothing>(mesh_, *smoothing);
     else if (const auto* flips = std::get_if<FlipOptions>(&stage))
@@ -22,16 +33,25 @@ void Improvement::startNextStage() {
     else
       current_ = std::make_unique<MeshCleanup>(mesh_, std::get<CleanupOptions>(stage));
     if (!current_->done()) return;
-    finished_ += current_->counts();
-    current_.reset();
+    finishStage();
   }
+}
+
+void Improvement::finishStage() {
+  StageReport& stage = stages_.back();
+  stage.counts = current_->counts();
+  stage.steps = steps_ - stageFirstStep_;
+  // Nothing changed in a stage without steps: its quality is the one it started from.
+  stage.after = stage.steps > 0 ? measureQuality(mesh_, options_.reportThreshold) : stage.before;
+  finished_ += stage.counts;
+  current_.reset();
 }
 
 StepEvent Improvement::step() {
   StepEvent event = current_->step();
   ++steps_;
   if (current_->done()) {
-    finished_ += current_->counts();
+    finishStage();
     startNextStage();
   }
   return event;
@@ -48,8 +68,15 @@ ImproveReport Improvement::report() const {
   report.before = before_;
   report.after = measureQuality(mesh_, options_.reportThreshold);
   report.counts = finished_;
-  if (current_) report.counts += current_->counts();
   report.steps = steps_;
+  report.stages = stages_;
+  if (current_) {
+    report.counts += current_->counts();
+    StageReport& running = report.stages.back();
+    running.after = report.after;
+    running.counts = current_->counts();
+    running.steps = steps_ - stageFirstStep_;
+  }
   return report;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace fm {
 
 // One stage of an improvement run: a smoothing, a flip pass or the local cleanup.
 using ImproveStage = std::variant<SmoothingOptions, FlipOptions, CleanupOptions>;
+
+// "smart smoothing", "delaunay flips", "cleanup".
+std::string stageName(const ImproveStage& stage);
 
 struct ImproveOptions {
   std::vector<ImproveStage> stages;  // run in order
@@ -32,11 +36,13 @@ class Improvement : public Operation {
 
   // The stage being run (the number of stages once done).
   int stageIndex() const { return static_cast<int>(current_ ? started_ - 1 : started_); }
-  // Quality at construction, quality now, and the counts of all stages so far.
+  // Quality at construction, quality now, and the counts of all stages so far, with the
+  // quality before and after each stage started so far.
   ImproveReport report() const;
 
  private:
   void startNextStage();
+  void finishStage();
 
   TriMesh& mesh_;
   ImproveOptions options_;
@@ -45,6 +51,8 @@ class Improvement : public Operation {
   ImproveCounts finished_;
   QualitySnapshot before_;
   std::int64_t steps_ = 0;
+  std::int64_t stageFirstStep_ = 0;
+  std::vector<StageReport> stages_;  // `after` and `counts` are filled when a stage finishes
 };
 
 // Runs every stage to the end and reports, with the wall-clock time.

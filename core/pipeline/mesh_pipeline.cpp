@@ -84,7 +84,7 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
   }
 
   if (options.cleanup) {
-    lightCleanup(result.mesh);
+    result.cleanupReport = lightCleanup(result.mesh);
     result.seconds.cleanup = clock.lap();
   }
   return result;

@@ -5,6 +5,7 @@
 
 #include "core/domain/domain.h"
 #include "core/domain/domain_issue.h"
+#include "core/improve/improve_report.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/operation.h"
 #include "core/pipeline/mesh_options.h"
@@ -28,6 +29,7 @@ struct MeshResult {
   PhaseTimes seconds;
   std::int64_t steps = 0;  // mesher steps (triangles, for the advancing front)
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
+  std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
   bool ok() const { return status == Status::Ok; }
 };
 

@@ -1,3 +1,4 @@
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -5,7 +6,9 @@
 #include <QTextStream>
 #include <QtTest>
 
+#include "core/improve/improve_report.h"
 #include "core/io/file_io.h"
+#include "core/quality/triangle_quality.h"
 #include "support/cli_run.h"
 #include "support/test_meshes.h"
 
@@ -78,6 +81,53 @@ class TestImproveCommand : public QObject {
     QVERIFY2(topology.ok(), topology.summary().c_str());
     QVERIFY2(test::meshProblem(mesh).empty(), test::meshProblem(mesh).c_str());
     QVERIFY(boundaryPoints(mesh) == boundaryPoints(original_));
+  }
+
+  void reportsEachStageAndTheThreshold() {
+    const CliRun run =
+        runCli({"improve", input_, "-o", path("staged.ele"), "--flips", "delaunay", "--smooth",
+                "optimize", "--iterations", "2", "--threshold", "0.8", "--stats"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
+    const QJsonArray stages = stats["stages"].toArray();
+    QCOMPARE(stages.size(), 2);
+    const QJsonObject flips = stages[0].toObject(), smoothing = stages[1].toObject();
+    QCOMPARE(flips["name"].toString(), QString("delaunay flips"));
+    QCOMPARE(smoothing["name"].toString(), QString("optimize smoothing"));
+    QCOMPARE(flips["before"].toObject(), stats["before"].toObject());
+    QCOMPARE(smoothing["after"].toObject(), stats["after"].toObject());
+    QCOMPARE(smoothing["before"].toObject(), flips["after"].toObject());
+    QVERIFY(flips["flips"].toInt() > 0);
+    QCOMPARE(flips["moves"].toInt(), 0);
+    QCOMPARE(smoothing["moves"].toInt(), stats["moves"].toInt());
+    QCOMPARE(smoothing["sweeps"].toInt(), 2);
+
+    // The count below the threshold is the input's own, counted here.
+    const QJsonObject before = stats["before"].toObject();
+    QCOMPARE(before["threshold"].toDouble(), 0.8);
+    int below = 0;
+    for (int t = 0; t < original_.numTriangles(); ++t) {
+      const Triangle& tri = original_.triangle(t);
+      below += radiusRatio(original_.point(tri[0]), original_.point(tri[1]),
+                           original_.point(tri[2])) < 0.8;
+    }
+    QCOMPARE(before["below_threshold"].toInt(), below);
+  }
+
+  void printsATableWithoutStats() {
+    const CliRun run = runCli({"improve", input_, "-o", path("table.ele"), "--smooth", "smart"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QStringList lines = run.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 5);
+    QVERIFY(lines[0].contains(QString::number(original_.numTriangles()) + " triangles"));
+    QVERIFY(lines[1].contains("min rho") && lines[1].contains("rho<0.5"));
+    QVERIFY(lines[2].trimmed().startsWith("before"));
+    QVERIFY(lines[3].trimmed().startsWith("after smart smoothing"));
+    QVERIFY(lines[4].contains("moves"));
+    const QStringList before = lines[2].split(' ', Qt::SkipEmptyParts);
+    const QualitySnapshot q = measureQuality(original_);
+    QCOMPARE(before[1].toDouble(), std::round(q.minRadiusRatio * 1e4) / 1e4);
+    QCOMPARE(before[5].toInt(), q.belowThreshold);
   }
 
   void keepsTheBoundaryOfATrianglesOnlyGmshFile() {
@@ -175,6 +225,8 @@ class TestImproveCommand : public QObject {
                                               "o.ele",   "--flips", "valence"};
     QTest::newRow("bad iterations")
         << QStringList{"improve", "in.ele", "-o", "o.ele", "--iterations", "-2"};
+    QTest::newRow("bad threshold")
+        << QStringList{"improve", "in.ele", "-o", "o.ele", "--threshold", "1.5"};
     QTest::newRow("bad boundary") << QStringList{"improve", "in.ele",     "-o",
                                                  "o.ele",   "--boundary", "free"};
   }

@@ -89,6 +89,58 @@ class TestLightCleanup : public QObject {
     QCOMPARE(improvement.stageIndex(), 3);
     VERIFY_IMPROVED(mesh, domain);
   }
+
+  void reportsEachStage() {
+    TriMesh mesh = test::structuredRectangle(12, 12);
+    test::jitterInterior(mesh, 0.45, 8);
+    const Domain domain = test::domainOf(mesh);
+    ImproveOptions plan = lightCleanupPlan();
+    plan.reportThreshold = 0.7;
+    SmoothingOptions none;
+    none.iterations = 0;  // a stage with nothing to do still reports, unchanged
+    plan.stages.push_back(none);
+    const ImproveReport report = improveMesh(mesh, plan);
+    QCOMPARE(report.stages.size(), size_t(4));
+    QCOMPARE(report.stages[0].name, std::string("maxmin flips"));
+    QCOMPARE(report.stages[1].name, std::string("smart smoothing"));
+    QCOMPARE(report.stages[2].name, std::string("maxmin flips"));
+    QCOMPARE(report.stages[0].before.meanRadiusRatio, report.before.meanRadiusRatio);
+    ImproveCounts sum;
+    std::int64_t steps = 0;
+    for (size_t i = 0; i < report.stages.size(); ++i) {
+      const StageReport& s = report.stages[i];
+      if (i > 0) QCOMPARE(s.before.meanRadiusRatio, report.stages[i - 1].after.meanRadiusRatio);
+      QCOMPARE(s.after.threshold, 0.7);
+      sum += s.counts;
+      steps += s.steps;
+    }
+    QVERIFY(report.stages[0].counts.flips > 0 && report.stages[0].counts.moves == 0);
+    QVERIFY(report.stages[1].counts.moves > 0 && report.stages[1].counts.flips == 0);
+    QVERIFY(report.stages[1].after.meanRadiusRatio > report.stages[1].before.meanRadiusRatio);
+    QCOMPARE(report.stages[3].steps, std::int64_t(0));
+    QCOMPARE(report.stages[3].after.meanRadiusRatio, report.stages[3].before.meanRadiusRatio);
+    QCOMPARE(sum.moves, report.counts.moves);
+    QCOMPARE(sum.flips, report.counts.flips);
+    QCOMPARE(steps, report.steps);
+    // The last stage's quality is the run's, and it is the mesh's as it is now.
+    const QualitySnapshot now = measureQuality(mesh, 0.7);
+    QCOMPARE(report.stages.back().after.meanRadiusRatio, now.meanRadiusRatio);
+    QCOMPARE(report.after.belowThreshold, now.belowThreshold);
+    QCOMPARE(report.after.minAngle, now.minAngle);
+    VERIFY_IMPROVED(mesh, domain);
+  }
+
+  void reportsTheRunningStage() {
+    TriMesh mesh = test::structuredRectangle(10, 10);
+    test::jitterInterior(mesh, 0.45, 9);
+    Improvement improvement(mesh, lightCleanupPlan());
+    while (improvement.stageIndex() < 1) improvement.step();
+    improvement.step();
+    const ImproveReport partial = improvement.report();
+    QCOMPARE(partial.stages.size(), size_t(2));
+    QCOMPARE(partial.stages[1].steps, std::int64_t(1));
+    QCOMPARE(partial.stages[1].after.meanRadiusRatio, measureQuality(mesh).meanRadiusRatio);
+  }
 };
 
 QTEST_APPLESS_MAIN(TestLightCleanup)

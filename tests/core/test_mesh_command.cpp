@@ -51,6 +51,31 @@ class TestMeshCommand : public QObject {
     QCOMPARE(lines.size(), o["triangles"].toInt() + 1);  // the header, then one line per step
   }
 
+  void statsReportTheCleanup() {
+    // A sample with a resampled boundary: the light cleanup has a sensible mesh to work on.
+    const QString in = FRONTMESH_SAMPLES "/square_circle_hole.poly";
+    const QString out = QDir::tempPath() + "/fm_cli_square3_mesh.ele";
+    const CliRun r = runCli({"mesh", in, "-o", out, "--stats"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const QJsonObject cleanup = o["cleanup_report"].toObject();
+    const QJsonObject before = cleanup["before"].toObject(), after = cleanup["after"].toObject();
+    QCOMPARE(before["triangles"].toInt(), o["triangles"].toInt());
+    QCOMPARE(after["min_radius_ratio"].toDouble(),
+             o["quality"].toObject()["radius_ratio"].toObject()["min"].toDouble());
+    QVERIFY(after["mean_radius_ratio"].toDouble() > before["mean_radius_ratio"].toDouble());
+    QCOMPARE(cleanup["stages"].toArray().size(), 3);
+    QVERIFY(cleanup["moves"].toInt() > 0);
+
+    const CliRun raw = runCli({"mesh", in, "-o", out, "--stats", "--no-cleanup"});
+    QVERIFY2(raw.exitCode == 0, qPrintable(raw.err));
+    const QJsonObject rawStats = QJsonDocument::fromJson(raw.out.toUtf8()).object();
+    QVERIFY(!rawStats.contains("cleanup_report"));
+    // The cleanup started from the raw mesh.
+    QCOMPARE(before["min_radius_ratio"].toDouble(),
+             rawStats["quality"].toObject()["radius_ratio"].toObject()["min"].toDouble());
+  }
+
   void invalidDomainExitsOneWithTheIssues() {
     // Two crossing segments inside a square.
     const QString in = writePoly("fm_cli_bad.poly",
