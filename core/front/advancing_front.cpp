@@ -73,13 +73,13 @@ AdvancingFront::AdvancingFront(const Domain& domain, const DomainTopology& topol
   for (size_t s = 0; s < domain.segments.size(); ++s)
     if (bordersRegion[s]) mesh_.segments.push_back(domain.segments[s]);
   index_ = std::make_unique<BucketGrid>(domain.bounds(), *size_);
-  initialise(seeds, topology.isolatedVertices);
+  initialise(seeds, topology.isolatedVertices, {});
 }
 
 AdvancingFront::AdvancingFront(std::vector<Vec2> points, const std::vector<SeedEdge>& edges,
                                const std::vector<int>& freeVertices, std::vector<Segment> segments,
                                std::shared_ptr<const SizeField> size, const FrontOptions& options,
-                               std::unique_ptr<FrontIndex> index)
+                               std::unique_ptr<FrontIndex> index, std::optional<Wall> wall)
     : index_(std::move(index)), size_(std::move(size)), options_(options) {
   mesh_.points = std::move(points);
   mesh_.segments = std::move(segments);
@@ -88,11 +88,19 @@ AdvancingFront::AdvancingFront(std::vector<Vec2> points, const std::vector<SeedE
     for (const Vec2& p : mesh_.points) bounds.extend(p);
     index_ = std::make_unique<BucketGrid>(bounds, *size_);
   }
-  initialise(edges, freeVertices);
+  if (wall) {
+    walled_ = true;
+    wallBox_ = wall->box;
+    wallZone_ = wall->zone;
+    initialise(edges, freeVertices, wall->obstacles);
+  } else {
+    initialise(edges, freeVertices, {});
+  }
 }
 
 void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
-                                const std::vector<int>& freeVertices) {
+                                const std::vector<int>& freeVertices,
+                                const std::vector<DirectedEdge>& obstacles) {
   const int n = mesh_.numPoints();
   front_.reserveVertices(n);
   gatherStamp_.assign(static_cast<size_t>(n), 0);
@@ -113,7 +121,23 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   // The front must be closed loops: every node as many edges out as in, no edge twice.
   std::vector<int> balance(static_cast<size_t>(n), 0);
   std::vector<std::uint64_t> keys;
-  keys.reserve(edges.size());
+  keys.reserve(edges.size() + obstacles.size());
+  // Obstacles first, so that they hold the front ids 0 .. obstacles_ - 1.
+  for (const auto& [a, b] : obstacles) {
+    if (a < 0 || b < 0 || a >= n || b >= n || a == b) {
+      if (!pendingError_)
+        pendingError_ = OperationError{
+            "obstacle " + edgeName(a, b) + " names no valid vertex pair", Vec2(0, 0), {a, b}};
+      continue;
+    }
+    if (insideWall(mesh_.point(a)) && insideWall(mesh_.point(b)) && !pendingError_)
+      pendingError_ = OperationError{"obstacle " + edgeName(a, b) + " lies inside the wall",
+                                     0.5 * (mesh_.point(a) + mesh_.point(b)),
+                                     {a, b}};
+    keys.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
+    front_.park(addFrontEdge(a, b, 0));
+    ++obstacles_;
+  }
   double shortest = std::numeric_limits<double>::infinity();
   for (const SeedEdge& seed : edges) {
     const auto [a, b] = seed.edge;
@@ -142,7 +166,7 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
                                      0.5 * (mesh_.point(a) + mesh_.point(b)),
                                      {a, b}};
     }
-  for (int v = 0; v < n && !pendingError_; ++v)
+  for (int v = 0; v < n && !pendingError_ && !walled_; ++v)
     if (balance[static_cast<size_t>(v)] != 0)
       pendingError_ = OperationError{"the front is not closed at vertex " + std::to_string(v) +
                                          ": " + std::to_string(balance[static_cast<size_t>(v)]) +
@@ -151,7 +175,14 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
                                      {v}};
   if (const std::string problem = frontOptionsProblem(options_); !problem.empty())
     pendingError_ = OperationError{"invalid front options: " + problem, reference, {}};
-  if (!pendingError_ && !edges.empty() && !(totalArea_ > 0))
+  if (walled_) {
+    // What a walled run can mesh lies in the wall box, near the front.
+    const double w =
+        std::min(wallBox_.max.x(), bounds.max.x()) - std::max(wallBox_.min.x(), bounds.min.x());
+    const double h =
+        std::min(wallBox_.max.y(), bounds.max.y()) - std::max(wallBox_.min.y(), bounds.min.y());
+    totalArea_ = std::max(w, 0.0) * std::max(h, 0.0);
+  } else if (!pendingError_ && !edges.empty() && !(totalArea_ > 0))
     pendingError_ = OperationError{
         "the front encloses no area (its loops must run with the region on their left)",
         reference,
@@ -178,7 +209,7 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   // Reserve the whole mesh up front when the size is (nearly) uniform, so that the arrays do not
   // grow by doubling (peak memory per triangle).
   const double hLow = size_->minSize(bounds), hHigh = size_->maxSize();
-  if (hLow > 0 && hHigh <= 1.1 * hLow && totalArea_ > 0) {
+  if (!walled_ && hLow > 0 && hHigh <= 1.1 * hLow && totalArea_ > 0) {
     const double expected = totalArea_ / (kEquilateralAreaFactor * hLow * hLow);
     if (expected < 1e9) {
       const auto triangles = static_cast<size_t>(1.05 * expected) + edges.size();
@@ -232,6 +263,13 @@ std::vector<int> AdvancingFront::freeVertices() const {
   std::vector<int> out;
   for (int v : freeVertices_)
     if (v >= 0) out.push_back(v);
+  return out;
+}
+
+std::vector<DirectedEdge> AdvancingFront::exposedEdges() const {
+  std::vector<DirectedEdge> out;
+  for (int e = obstacles_; e < front_.idLimit(); ++e)
+    if (const Front::Edge& edge = front_.edge(e); edge.alive) out.emplace_back(edge.a, edge.b);
   return out;
 }
 
@@ -348,6 +386,18 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
   const double hAtOpt = size_->size(opt);
   if (std::abs(hAtOpt - h) > 1e-3 * h) opt = place(0.5 * (h + hAtOpt));
   if (record) record->opt = opt;
+  // Walled: the box less its empty zones at this step's size. If the ideal triangle leaves it,
+  // the edge is exposed.
+  BBox zoneBox = wallBox_;
+  if (walled_) {
+    zoneBox.min += Vec2(wallZone_[0], wallZone_[2]) * s;
+    zoneBox.max -= Vec2(wallZone_[1], wallZone_[3]) * s;
+    if (!strictlyInside(zoneBox, A) || !strictlyInside(zoneBox, B) ||
+        !strictlyInside(zoneBox, opt)) {
+      if (record) record->candidates.push_back({-1, opt, Verdict::OutsideWall, 0.0});
+      return std::nullopt;
+    }
+  }
 
   double radius = options_.ballRadius * s;
   const BBox baseBox{A.cwiseMin(B), A.cwiseMax(B)};
@@ -382,6 +432,10 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
         if (record) record->candidates.push_back({v, p, Verdict::IsBaseVertex, 0.0});
         continue;
       }
+      if (walled_ && !strictlyInside(zoneBox, p)) {
+        if (record) record->candidates.push_back({v, p, Verdict::OutsideWall, 0.0});
+        continue;
+      }
       if (orientSign(A, B, p) <= 0) {
         if (record) record->candidates.push_back({v, p, Verdict::Inverted, 0.0});
         continue;
@@ -410,6 +464,7 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
     }
     if (chosen) return chosen;
   }
+  if (walled_) return std::nullopt;
   return fallbackApex(base, a, b, record);
 }
 
@@ -469,19 +524,33 @@ StepEvent AdvancingFront::step() {
     return fail("the front stalled after " + std::to_string(steps_) + " steps", edge.a, edge.b);
   }
 
-  const int base = front_.popShortest();
+  // A walled run parks the edges it cannot advance and goes on with the next one.
+  int base = -1;
+  FrontStep record;
+  std::optional<Apex> apex;
+  for (;;) {
+    base = front_.popShortest();
+    if (base < 0) return std::monostate{};  // only exposed edges were left
+    const Front::Edge& edge = front_.edge(base);
+    if (walled_ && !(insideWall(mesh_.point(edge.a)) && insideWall(mesh_.point(edge.b)))) {
+      front_.park(base);
+      continue;
+    }
+    record.step = steps_;
+    record.base = {edge.a, edge.b};
+    apex = chooseApex(base, edge.a, edge.b, recording_ ? &record : nullptr);
+    if (apex) break;
+    if (!walled_) {
+      front_.requeue(base, (mesh_.point(edge.b) - mesh_.point(edge.a)).squaredNorm());
+      return fail("no valid triangle on front edge " + edgeName(edge.a, edge.b) +
+                      ": the front is broken (crossing edges, or a node on an edge)",
+                  edge.a, edge.b);
+    }
+    front_.park(base);
+    if (recording_) record = FrontStep{};
+  }
   const Front::Edge baseEdge = front_.edge(base);
   const int a = baseEdge.a, b = baseEdge.b;
-  FrontStep record;
-  record.step = steps_;
-  record.base = {a, b};
-  const std::optional<Apex> apex = chooseApex(base, a, b, recording_ ? &record : nullptr);
-  if (!apex) {
-    front_.requeue(base, (mesh_.point(b) - mesh_.point(a)).squaredNorm());
-    return fail("no valid triangle on front edge " + edgeName(a, b) +
-                    ": the front is broken (crossing edges, or a node on an edge)",
-                a, b);
-  }
 
   int c = apex->vertex;
   const bool isNew = c < 0;
@@ -525,6 +594,7 @@ StepEvent AdvancingFront::step() {
   record.triangleId = triangle;
   record.frontSize = front_.size();
 
+  if (walled_) return record;
   if (meshedArea_ > totalArea_ * (1.0 + 1e-9) + std::numeric_limits<double>::min())
     return fail("the mesh covers more area than the front enclosed: the front is broken", a, b);
   if (front_.empty()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -31,6 +32,21 @@ class AdvancingFront final : public Operation {
     int tag = 0;
   };
 
+  // A box the mesher may not leave, for meshing one part of a domain (divide and conquer): every
+  // vertex of a new triangle lies strictly inside `box`, and farther than zone[i] * s from side i
+  // (x min, x max, y min, y max), s being the step's local size: an empty zone left beside the
+  // box's walls. A front edge that cannot advance there (its ends or its Opt outside, or no valid
+  // apex inside) is exposed: it stays on the front but leaves the queue, and the run is done when
+  // only exposed edges are left. The front may then be open (pieces of loops). Obstacles are
+  // edges of other parts that pass through the box (each with an end not strictly inside it):
+  // never crossed, never advanced, never exposed. A walled run has no constrained-Delaunay
+  // fallback: what it cannot do, it exposes.
+  struct Wall {
+    BBox box;
+    std::array<double, 4> zone{0.0, 0.0, 0.0, 0.0};
+    std::vector<DirectedEdge> obstacles;
+  };
+
   // Meshes a domain validate() accepted: the mesh's vertices 0..n-1 are the domain's vertices,
   // its segments the domain segments that border the meshed region (with their markers), and the
   // isolated vertices inside the region become mesh vertices. Triangles are tagged with the
@@ -42,10 +58,11 @@ class AdvancingFront final : public Operation {
   // to mesh on their left, the free vertices to embed, and the segments to keep as constrained
   // mesh edges. index: the spatial index to use (empty: the default BucketGrid). The mesh's
   // neighbour table is kept up to date step by step (it covers the triangles made here).
+  // wall: restrict the run to a box (see Wall); without one the front must be closed loops.
   AdvancingFront(std::vector<Vec2> points, const std::vector<SeedEdge>& edges,
                  const std::vector<int>& freeVertices, std::vector<Segment> segments,
                  std::shared_ptr<const SizeField> size, const FrontOptions& options = {},
-                 std::unique_ptr<FrontIndex> index = nullptr);
+                 std::unique_ptr<FrontIndex> index = nullptr, std::optional<Wall> wall = {});
 
   // Fill the FrontStep records (radii, candidates, front edges removed and added). Off by
   // default: batch runs do not pay for them.
@@ -53,7 +70,7 @@ class AdvancingFront final : public Operation {
   bool recording() const { return recording_; }
 
   StepEvent step() override;
-  bool done() const override { return failed_ || (front_.empty() && !pendingError_); }
+  bool done() const override { return failed_ || (front_.queuedCount() == 0 && !pendingError_); }
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
   // Moves the mesh out (after the run); the operation is then spent.
@@ -65,6 +82,9 @@ class AdvancingFront final : public Operation {
   int fallbackSteps() const { return fallbackSteps_; }
   // The vertices not yet reached by the front (isolated domain vertices).
   std::vector<int> freeVertices() const;
+  // The front edges a walled run could not advance (after the run: the whole front but the
+  // obstacles), in front-id order.
+  std::vector<DirectedEdge> exposedEdges() const;
 
  private:
   struct Apex {
@@ -78,7 +98,8 @@ class AdvancingFront final : public Operation {
     int recordIndex;  // its entry in the step record, when recording
   };
 
-  void initialise(const std::vector<SeedEdge>& edges, const std::vector<int>& freeVertices);
+  void initialise(const std::vector<SeedEdge>& edges, const std::vector<int>& freeVertices,
+                  const std::vector<DirectedEdge>& obstacles);
   int addFrontEdge(int a, int b, int tag);
   void attach(int t, int k, int e);
   void removeFrontEdge(int e);
@@ -90,6 +111,10 @@ class AdvancingFront final : public Operation {
   std::optional<Apex> fallbackApex(int base, int a, int b, FrontStep* record);
   OperationError fail(std::string message, int a, int b);
   void growVertexArrays();
+  static bool strictlyInside(const BBox& box, const Vec2& p) {
+    return p.x() > box.min.x() && p.x() < box.max.x() && p.y() > box.min.y() && p.y() < box.max.y();
+  }
+  bool insideWall(const Vec2& p) const { return strictlyInside(wallBox_, p); }
 
   TriMesh mesh_;
   Front front_;
@@ -97,6 +122,10 @@ class AdvancingFront final : public Operation {
   std::shared_ptr<const SizeField> size_;
   FrontOptions options_;
   bool recording_ = false;
+  bool walled_ = false;
+  BBox wallBox_;
+  std::array<double, 4> wallZone_{0.0, 0.0, 0.0, 0.0};
+  int obstacles_ = 0;  // front ids 0 .. obstacles_ - 1, parked from the start
 
   std::vector<int> freeSlot_;      // per vertex: its slot in freeVertices_, or -1
   std::vector<int> freeVertices_;  // per slot: the vertex, or -1 once it joined the front
@@ -116,7 +145,7 @@ class AdvancingFront final : public Operation {
   std::int64_t steps_ = 0;
   std::int64_t maxSteps_ = 0;
   int fallbackSteps_ = 0;
-  double totalArea_ = 0.0;
+  double totalArea_ = 0.0;  // enclosed by the starting front (walled: the wall box's useful part)
   double meshedArea_ = 0.0;
   bool failed_ = false;
   std::optional<OperationError> pendingError_;  // found while starting, reported by step()

@@ -33,6 +33,7 @@ int Front::add(int a, int b, int tag, double length2) {
   edge.triangleEdge = -1;
   edge.constrained = false;
   edge.alive = true;
+  edge.parked = false;
   edge.nextOut = outHead_[static_cast<size_t>(a)];
   outHead_[static_cast<size_t>(a)] = e;
   ++alive_;
@@ -57,6 +58,18 @@ void Front::remove(int e) {
   ++edge.stamp;
   freeIds_.push_back(e);
   --alive_;
+  if (edge.parked) {
+    edge.parked = false;
+    --parked_;
+  }
+}
+
+void Front::park(int e) {
+  Edge& edge = edges_[static_cast<size_t>(e)];
+  if (edge.parked) return;
+  edge.parked = true;
+  ++edge.stamp;  // its queue entry goes stale
+  ++parked_;
 }
 
 int Front::find(int a, int b) const {

@@ -24,6 +24,7 @@ class Front {
     int nextOut = -1;          // the next front edge leaving a
     std::uint32_t stamp = 0;   // bumped when the id is freed: tells stale heap entries apart
     bool alive = false;
+    bool parked = false;  // on the front but off the queue for good (see park)
   };
 
   // Makes room for vertex ids below n (ids grow as the mesher adds points).
@@ -36,6 +37,9 @@ class Front {
   // segment.
   void setSides(int e, int t, int k, bool constrained);
   void remove(int e);
+  // Takes a queued or popped edge off the queue for good; it stays on the front (a mesher
+  // restricted to a box parks the edges it cannot advance there).
+  void park(int e);
   // The edge a -> b, or -1.
   int find(int a, int b) const;
 
@@ -46,6 +50,8 @@ class Front {
 
   bool empty() const { return alive_ == 0; }
   int size() const { return alive_; }
+  int parkedCount() const { return parked_; }
+  int queuedCount() const { return alive_ - parked_; }  // alive edges not parked
   const Edge& edge(int e) const { return edges_[static_cast<size_t>(e)]; }
   int idLimit() const { return static_cast<int>(edges_.size()); }  // every id is below this
   int firstOut(int v) const {
@@ -76,6 +82,7 @@ class Front {
   std::vector<QueueEntry> queue_;
   std::uint64_t sequence_ = 0;
   int alive_ = 0;
+  int parked_ = 0;
 };
 
 }  // namespace fm

@@ -30,7 +30,7 @@ constexpr int kVersion = 1;
 std::optional<Verdict> parseVerdict(std::string_view name) {
   for (Verdict v : {Verdict::Accepted, Verdict::CrossesFront, Verdict::Inverted,
                     Verdict::ContainsNode, Verdict::TooCloseToFront, Verdict::TooCloseToNode,
-                    Verdict::LowerScore, Verdict::IsBaseVertex})
+                    Verdict::LowerScore, Verdict::IsBaseVertex, Verdict::OutsideWall})
     if (name == verdictName(v)) return v;
   return std::nullopt;
 }

@@ -20,6 +20,8 @@ const char* verdictName(Verdict v) {
       return "lower_score";
     case Verdict::IsBaseVertex:
       return "is_base_vertex";
+    case Verdict::OutsideWall:
+      return "outside_wall";
   }
   return "unknown";
 }

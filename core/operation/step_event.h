@@ -26,6 +26,7 @@ enum class Verdict {
   TooCloseToNode,   // a new point too close to a front node for the local size
   LowerScore,       // valid, but another candidate scored higher
   IsBaseVertex,     // the candidate is A or B itself
+  OutsideWall,      // the triangle would leave the box the mesher is restricted to
 };
 const char* verdictName(Verdict v);
 
