@@ -176,12 +176,9 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   if (const std::string problem = frontOptionsProblem(options_); !problem.empty())
     pendingError_ = OperationError{"invalid front options: " + problem, reference, {}};
   if (walled_) {
-    // What a walled run can mesh lies in the wall box, near the front.
-    const double w =
-        std::min(wallBox_.max.x(), bounds.max.x()) - std::max(wallBox_.min.x(), bounds.min.x());
-    const double h =
-        std::min(wallBox_.max.y(), bounds.max.y()) - std::max(wallBox_.min.y(), bounds.min.y());
-    totalArea_ = std::max(w, 0.0) * std::max(h, 0.0);
+    // What a walled run can mesh lies in the wall box, wherever the front starts in it (a seed
+    // triangle grows out to fill the box).
+    totalArea_ = wallBox_.empty() ? 0.0 : wallBox_.size().x() * wallBox_.size().y();
   } else if (!pendingError_ && !edges.empty() && !(totalArea_ > 0))
     pendingError_ = OperationError{
         "the front encloses no area (its loops must run with the region on their left)",
@@ -200,7 +197,8 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
 
   // A safety net against bugs only: the apex clamp keeps new edges above a fixed fraction of
   // min(size, shortest edge), which bounds the number of triangles the region can hold.
-  double hMin = std::min(size_->minSize(bounds), shortest) * options_.minApexRatio;
+  double hMin =
+      std::min(size_->minSize(walled_ ? wallBox_ : bounds), shortest) * options_.minApexRatio;
   if (!(hMin > 0)) hMin = std::numeric_limits<double>::min();
   const double bound = 16.0 * totalArea_ / (kEquilateralAreaFactor * hMin * hMin) +
                        4.0 * static_cast<double>(edges.size() + freeVertices_.size()) + 1024.0;

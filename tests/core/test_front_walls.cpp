@@ -334,6 +334,29 @@ class TestFrontWalls : public QObject {
     QCOMPARE(asChain(af.exposedEdges()), asChain(s.edges));
     QCOMPARE(af.progress(), 1.0);
   }
+
+  void aSeedTriangleFillsItsBox() {
+    // One small triangle's outward front in a box that holds about 4600 triangles: the run's
+    // step bound must count the whole box, not the few points it starts from.
+    const double h = 0.02;
+    const double r = h / std::sqrt(3.0);
+    std::vector<Vec2> points;
+    for (int i = 0; i < 3; ++i) {
+      const double angle = std::numbers::pi / 2 + 2 * std::numbers::pi * i / 3;
+      points.push_back(Vec2(0.5, 0.5) + r * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    const std::vector<AdvancingFront::SeedEdge> seeds{{{0, 2}, 1}, {{2, 1}, 1}, {{1, 0}, 1}};
+    const BBox box{Vec2(0, 0), Vec2(1, 1)};
+    AdvancingFront af(points, seeds, {}, {}, std::make_shared<UniformSizeField>(h), {},
+                      std::make_unique<BucketGrid>(box, UniformSizeField(h)),
+                      AdvancingFront::Wall{box, {}, {}});
+    const RunOutcome outcome = runToEnd(af);
+    QVERIFY2(outcome.ok(), outcome.error ? outcome.error->message.c_str() : "cancelled");
+    QVERIFY2(af.mesh().numTriangles() > 4000,
+             qPrintable(QString::number(af.mesh().numTriangles())));
+    for (const Triangle& t : af.mesh().triangles)
+      for (int v : t) QVERIFY(strictlyInside(box, af.mesh().point(v)));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestFrontWalls)
