@@ -1,5 +1,7 @@
 #include "core/operation/operation.h"
 
+#include <algorithm>
+
 namespace fm {
 
 const char* verdictName(Verdict v) {
@@ -29,9 +31,9 @@ const char* verdictName(Verdict v) {
 RunOutcome runToEnd(Operation& operation, const CancelToken& cancel, const ProgressSink& progress,
                     const StepObserver& observer) {
   RunOutcome outcome;
-  constexpr std::int64_t kCheckEvery = 1024;
+  const std::int64_t checkEvery = std::max<std::int64_t>(1, operation.stepsPerCheck());
   while (!operation.done()) {
-    if (outcome.steps % kCheckEvery == 0) {
+    if (outcome.steps % checkEvery == 0) {
       if (cancel.cancelled()) {
         outcome.status = RunOutcome::Status::Cancelled;
         return outcome;

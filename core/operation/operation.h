@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -18,6 +19,9 @@ class Operation {
   virtual bool done() const = 0;
   virtual double progress() const = 0;  // 0..1
   virtual const TriMesh& mesh() const = 0;
+  // How often runToEnd checks for cancellation and reports progress, in steps: often enough for
+  // an operation whose steps are long.
+  virtual std::int64_t stepsPerCheck() const { return 1024; }
 };
 
 class CancelToken {

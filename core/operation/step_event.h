@@ -56,17 +56,26 @@ struct FrontStep {
   std::int64_t frontSize = 0;         // front edges after the step
 };
 
-// One event of the divide-and-conquer mesher.
+// One event of the divide-and-conquer mesher, in this order: the cuts breadth first; each leaf's
+// start and end, leaves from the low side to the high side of every cut; each merge's start and
+// end, lower merges first. Triangles join the mesh at the End events.
 struct PartitionEvent {
   enum class Kind { Cut, LeafStart, LeafEnd, MergeStart, MergeEnd };
   Kind kind = Kind::Cut;
-  int node = -1;  // partition-tree node id; also the tag of the triangles it makes
+  int node = -1;  // partition-tree node id (1 = the root); also the tag of the triangles it makes
   int parent = -1;
-  BBox box;
-  int axis = -1;                 // Cut: 0 = x, 1 = y
+  int depth = 0;
+  BBox box;   // the node's box: its triangles' vertices lie strictly inside (but the root's)
+  BBox wall;  // its box less the empty zones: where its triangles go
+  bool seeded = false;           // a leaf that starts from one triangle (no front inside it)
+  int axis = -1;                 // Cut: 0 = the line x = position, 1 = y = position
   double position = 0.0;         // Cut: the cut line's coordinate
+  double zoneWidth = 0.0;        // Cut: the empty zone's width on each side of the line
   int trianglesMade = 0;         // LeafEnd / MergeEnd
   std::vector<int> triangleIds;  // LeafEnd / MergeEnd: the triangles this node made
+  // LeafStart / MergeStart: the front it starts from (MergeStart: what its children exposed,
+  // and its own domain edges); LeafEnd / MergeEnd: what it exposed to its parent.
+  std::vector<DirectedEdge> front;
 };
 
 // One smoothing move of a vertex.

@@ -54,12 +54,26 @@ struct FrontOptions {
 // Empty when the options make sense; otherwise what is wrong with them, naming the field.
 std::string frontOptionsProblem(const FrontOptions& options);
 
+// Divide and conquer's knobs (seed 000 slides 21-35).
+struct PartitionOptions {
+  // A box is cut again while it should hold more than this many triangles (its area inside the
+  // domain over sqrt(3)/4 h^2). Bigger leaves: fewer merge zones and less parallelism.
+  double leafTriangles = 20000;
+  // The empty zone beside each cut, in local sizes: leaves stop this far from the cut, and the
+  // merge meshes the strip between them. Wider: better merge-zone triangles, more merge work.
+  double emptyZone = 1.0;
+};
+
+// Empty when the options make sense; otherwise what is wrong with them, naming the field.
+std::string partitionOptionsProblem(const PartitionOptions& options);
+
 struct MeshOptions {
   Algorithm algorithm = Algorithm::AdvancingFront;
   SizeOptions size;
   FrontOptions front;
+  PartitionOptions partition;
   bool cleanup = true;  // the light smoothing-and-flips pass after meshing
-  int threads = 0;      // 0: all hardware threads
+  int threads = 0;      // 0: all hardware threads (divide and conquer)
 };
 
 }  // namespace fm

@@ -8,6 +8,7 @@
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/improve/light_cleanup.h"
+#include "core/partition/divide_and_conquer.h"
 #include "core/sizing/domain_size_field.h"
 
 namespace fm {
@@ -55,23 +56,41 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     result.error = OperationError{"invalid front options: " + problem, Vec2(0, 0), {}};
     return result;
   }
-  if (options.algorithm != Algorithm::AdvancingFront) {
-    result.status = MeshResult::Status::Failed;
-    result.error = OperationError{
-        "the '" + std::string(algorithmName(options.algorithm)) + "' mesher is not available",
-        Vec2(0, 0),
-        {}};
-    return result;
+  if (options.algorithm == Algorithm::DivideAndConquer) {
+    if (const std::string problem = partitionOptionsProblem(options.partition); !problem.empty()) {
+      result.status = MeshResult::Status::Failed;
+      result.error = OperationError{"invalid partition options: " + problem, Vec2(0, 0), {}};
+      return result;
+    }
+    if (options.threads < 0) {
+      result.status = MeshResult::Status::Failed;
+      result.error = OperationError{
+          "the thread count must be 0 (all) or positive, not " + std::to_string(options.threads),
+          Vec2(0, 0),
+          {}};
+      return result;
+    }
   }
   const std::shared_ptr<const SizeField> size = makeSizeField(domain, topology, options.size);
   result.seconds.sizing = clock.lap();
 
-  AdvancingFront mesher(domain, topology, size, options.front);
-  mesher.setRecording(static_cast<bool>(observer));
-  const RunOutcome outcome = runToEnd(mesher, cancel, progress, observer);
-  result.steps = outcome.steps;
-  result.fallbackSteps = mesher.fallbackSteps();
-  result.mesh = mesher.takeMesh();
+  RunOutcome outcome;
+  if (options.algorithm == Algorithm::DivideAndConquer) {
+    DivideAndConquer mesher(domain, topology, size, options.front, options.partition,
+                            options.threads);
+    outcome = runToEnd(mesher, cancel, progress, observer);
+    result.steps = mesher.frontSteps();
+    result.fallbackSteps = mesher.fallbackSteps();
+    result.partition = mesher.tree();
+    result.mesh = mesher.takeMesh();
+  } else {
+    AdvancingFront mesher(domain, topology, size, options.front);
+    mesher.setRecording(static_cast<bool>(observer));
+    outcome = runToEnd(mesher, cancel, progress, observer);
+    result.steps = outcome.steps;
+    result.fallbackSteps = mesher.fallbackSteps();
+    result.mesh = mesher.takeMesh();
+  }
   result.seconds.mesh = clock.lap();
   if (outcome.status == RunOutcome::Status::Cancelled) {
     result.status = MeshResult::Status::Cancelled;

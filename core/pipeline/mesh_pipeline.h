@@ -8,6 +8,7 @@
 #include "core/improve/improve_report.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/operation.h"
+#include "core/partition/partition_tree.h"
 #include "core/pipeline/mesh_options.h"
 
 namespace fm {
@@ -27,9 +28,10 @@ struct MeshResult {
   std::vector<DomainIssue> issues;      // validation findings (errors make InvalidDomain)
   std::optional<OperationError> error;  // set when Failed
   PhaseTimes seconds;
-  std::int64_t steps = 0;  // mesher steps (triangles, for the advancing front)
+  std::int64_t steps = 0;  // triangles the advancing front made (all fronts, divide and conquer)
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
   std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
+  std::optional<PartitionTree> partition;  // divide and conquer: the cut tree (triangle tags)
   bool ok() const { return status == Status::Ok; }
 };
 

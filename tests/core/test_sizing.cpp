@@ -4,6 +4,7 @@
 #include "core/domain/domain_topology.h"
 #include "core/sizing/background_size_field.h"
 #include "core/sizing/domain_size_field.h"
+#include "core/sizing/raster_min_size_field.h"
 #include "support/random_domains.h"
 
 using namespace fm;
@@ -82,6 +83,34 @@ class TestSizing : public QObject {
       }
     }
     QVERIFY(field->maxSize() <= 0.25 + 1e-12);
+  }
+
+  void rasterMinSizeIsALowerBoundAndForwardsTheRest() {
+    const Domain domain = gradedSquare(0.01, 0.25);
+    const auto field = makeSizeField(domain, analyseTopology(domain), SizeOptions{});
+    const RasterMinSizeField raster(field, BBox{Vec2(0, 0), Vec2(1, 1)}, 0.05);
+    QCOMPARE(raster.maxSize(), field->maxSize());
+    testing::SplitMix64 rng(5);
+    int fromRaster = 0;
+    for (int k = 0; k < 300; ++k) {
+      const Vec2 p(rng.uniform(0, 0.9), rng.uniform(0, 0.9));
+      const BBox box{p, (p + Vec2(rng.uniform(0, 0.3), rng.uniform(0, 0.3))).cwiseMin(Vec2(1, 1))};
+      QCOMPARE(raster.size(p), field->size(p));
+      const double bound = raster.minSize(box);
+      // Never above the wrapped field's bound (the minimum over the cells the box touches) ...
+      QVERIFY(bound <= field->minSize(box) + 1e-15);
+      if (box.size().x() < 0.05 || box.size().y() < 0.05) {
+        QCOMPARE(bound, field->minSize(box));  // ... and exact below one cell
+      } else {
+        ++fromRaster;
+        // ... and no lower than the wrapped bound over the box grown by one cell.
+        QVERIFY(bound >= field->minSize(box.inflated(0.05)) - 1e-15);
+      }
+    }
+    QVERIFY(fromRaster > 50);
+    // Outside the raster the wrapped field answers.
+    const BBox outside{Vec2(0.5, 0.5), Vec2(1.5, 1.5)};
+    QCOMPARE(raster.minSize(outside), field->minSize(outside));
   }
 
   void uniformBoundaryGivesAUniformField() {

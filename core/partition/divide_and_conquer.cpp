@@ -1,0 +1,391 @@
+#include "core/partition/divide_and_conquer.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_invoke.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <string>
+
+#include "core/front/advancing_front.h"
+#include "core/front/bucket_grid.h"
+#include "core/sizing/raster_min_size_field.h"
+
+namespace fm {
+
+namespace {
+
+// The subtrees computed in one step hold about this share of the domain's expected triangles:
+// big enough that the threads stay busy, small enough to cancel a long run between steps.
+constexpr double kUnitShare = 1.0 / 8.0;
+
+std::uint64_t directedKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+}  // namespace
+
+struct DivideAndConquer::NodeResult {
+  bool computed = false;
+  std::optional<OperationError> error;
+  std::vector<VertexKey> errorVertices;
+  std::vector<VertexKey> inputs;               // its local vertices 0 .. k-1, sorted
+  std::vector<Vec2> added;                     // its local vertices k .. (a seed triangle's first)
+  std::vector<Triangle> triangles;             // in local ids
+  std::vector<std::array<int, 3>> neighbours;  // per triangle, in its local triangle ids or -1
+  std::vector<std::pair<VertexKey, VertexKey>> start;    // the front it started from
+  std::vector<std::pair<VertexKey, VertexKey>> exposed;  // handed to its parent
+  std::vector<VertexKey> freeLeft;  // isolated vertices it did not reach, handed to its parent
+  std::int64_t steps = 0;
+  int fallbackSteps = 0;
+  int pointOffset = -1;  // its first added vertex in the mesh, once finished
+};
+
+DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& topology,
+                                   std::shared_ptr<const SizeField> size, const FrontOptions& front,
+                                   const PartitionOptions& partition, int threads)
+    : size_(std::move(size)), frontOptions_(front), threads_(threads) {
+  domainPoints_.reserve(domain.vertices.size());
+  for (const DomainVertex& v : domain.vertices) domainPoints_.push_back(v.position);
+  mesh_.points = domainPoints_;
+  std::vector<bool> bordersRegion(domain.segments.size(), false);
+  for (const DomainTopology::BoundaryEdge& be : topology.boundaryEdges)
+    if (be.segment >= 0 && be.segment < static_cast<int>(bordersRegion.size()))
+      bordersRegion[static_cast<size_t>(be.segment)] = true;
+  for (size_t s = 0; s < domain.segments.size(); ++s)
+    if (bordersRegion[s]) mesh_.segments.push_back(domain.segments[s]);
+  domainVertices_ = static_cast<int>(domain.vertices.size());
+  for (const Segment& seg : mesh_.segments)
+    segmentKeys_.push_back(directedKey(std::min(seg.a, seg.b), std::max(seg.a, seg.b)));
+  std::sort(segmentKeys_.begin(), segmentKeys_.end());
+
+  if (const std::string problem = partitionOptionsProblem(partition); !problem.empty()) {
+    pendingError_ = OperationError{"invalid partition options: " + problem, Vec2(0, 0), {}};
+    return;
+  }
+  if (threads < 0) {
+    pendingError_ = OperationError{
+        "the thread count must be 0 (all) or positive, not " + std::to_string(threads),
+        Vec2(0, 0),
+        {}};
+    return;
+  }
+  tree_ = buildPartitionTree(domain, topology, *size_, partition);
+  const int n = tree_.size();
+  // Every node builds a front index over its box, asking minSize once per index cell: through a
+  // raster made once, that costs a few look-ups, not a descent of the size field each (the boxes
+  // of all the levels together cover the domain once per level). One node needs no raster.
+  indexSize_ =
+      n > 1 ? std::make_shared<RasterMinSizeField>(size_, tree_.root().box, 0.5 * size_->maxSize())
+            : size_;
+  if (tree_.expectedTriangles > 0 && tree_.expectedTriangles < 1e9) {
+    // The arrays grow once, not by doubling at every node's end.
+    const auto triangles = static_cast<size_t>(1.05 * tree_.expectedTriangles);
+    mesh_.triangles.reserve(triangles);
+    mesh_.tags.reserve(triangles);
+    mesh_.neighbours.reserve(triangles);
+    mesh_.constrainedEdges.reserve(triangles);
+    mesh_.points.reserve(mesh_.points.size() + triangles / 2);
+  }
+  results_.reserve(static_cast<size_t>(n));
+  for (int id = 1; id <= n; ++id) results_.push_back(std::make_unique<NodeResult>());
+
+  // Parents come before children (breadth-first ids).
+  const double unitLimit = std::max(kUnitShare * tree_.expectedTriangles, partition.leafTriangles);
+  unitRoot_.assign(static_cast<size_t>(n), 0);
+  for (int id = 1; id <= n; ++id) {
+    const int parent = tree_.node(id).parent;
+    const int inherited = parent > 0 ? unitRoot_[static_cast<size_t>(parent - 1)] : 0;
+    unitRoot_[static_cast<size_t>(id - 1)] =
+        inherited > 0 && tree_.node(inherited).expectedTriangles <= unitLimit ? inherited : id;
+  }
+
+  using Kind = PartitionEvent::Kind;
+  for (int id = 1; id <= n; ++id)
+    if (!tree_.node(id).leaf()) plan_.push_back({Kind::Cut, id});
+  const std::vector<int> leaves = tree_.leavesInOrder();
+  for (int id : leaves) {
+    plan_.push_back({Kind::LeafStart, id});
+    plan_.push_back({Kind::LeafEnd, id});
+  }
+  // Merges from the lowest up; among equals, in depth-first order.
+  std::vector<int> order(static_cast<size_t>(n), 0), stack{1};
+  for (int rank = 0; !stack.empty(); ++rank) {
+    const int id = stack.back();
+    stack.pop_back();
+    order[static_cast<size_t>(id - 1)] = rank;
+    const PartitionNode& node = tree_.node(id);
+    if (!node.leaf()) {
+      stack.push_back(node.children[1]);
+      stack.push_back(node.children[0]);
+    }
+  }
+  std::vector<int> merges;
+  for (int id = 1; id <= n; ++id)
+    if (!tree_.node(id).leaf()) merges.push_back(id);
+  std::sort(merges.begin(), merges.end(), [&](int a, int b) {
+    const int ha = tree_.node(a).height, hb = tree_.node(b).height;
+    return ha != hb ? ha < hb
+                    : order[static_cast<size_t>(a - 1)] < order[static_cast<size_t>(b - 1)];
+  });
+  for (int id : merges) {
+    plan_.push_back({Kind::MergeStart, id});
+    plan_.push_back({Kind::MergeEnd, id});
+  }
+}
+
+DivideAndConquer::~DivideAndConquer() = default;
+
+DivideAndConquer::VertexKey DivideAndConquer::keyOf(int node, int index) const {
+  return (static_cast<VertexKey>(node) << 32) | static_cast<std::uint32_t>(index);
+}
+
+Vec2 DivideAndConquer::position(VertexKey key) const {
+  const auto node = static_cast<size_t>(key >> 32);
+  const auto index = static_cast<size_t>(key & 0xffffffffu);
+  return node == 0 ? domainPoints_[index] : results_[node - 1]->added[index];
+}
+
+int DivideAndConquer::globalId(VertexKey key) const {
+  const auto node = static_cast<size_t>(key >> 32);
+  const int index = static_cast<int>(key & 0xffffffffu);
+  return node == 0 ? index : results_[node - 1]->pointOffset + index;
+}
+
+double DivideAndConquer::progress() const {
+  if (done()) return 1.0;
+  if (!(tree_.expectedTriangles > 0)) return 0.0;
+  return std::clamp(mesh_.numTriangles() / tree_.expectedTriangles, 0.0, 0.99);
+}
+
+void DivideAndConquer::ensureComputed(int node) {
+  if (results_[static_cast<size_t>(node - 1)]->computed) return;
+  std::optional<tbb::global_control> control;
+  if (threads_ > 0)
+    control.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads_));
+  computeSubtree(unitRoot_[static_cast<size_t>(node - 1)]);
+}
+
+void DivideAndConquer::computeSubtree(int node) {
+  if (results_[static_cast<size_t>(node - 1)]->computed) return;
+  const PartitionNode& n = tree_.node(node);
+  if (!n.leaf())
+    tbb::parallel_invoke([&] { computeSubtree(n.children[0]); },
+                         [&] { computeSubtree(n.children[1]); });
+  compute(node);
+}
+
+void DivideAndConquer::compute(int id) {
+  const PartitionNode& node = tree_.node(id);
+  NodeResult& r = *results_[static_cast<size_t>(id - 1)];
+  r.computed = true;
+  std::vector<VertexKey> free;
+  if (!node.leaf())
+    for (int c : node.children) {
+      NodeResult& child = *results_[static_cast<size_t>(c - 1)];
+      if (child.error) {  // reported at the child's end; nothing to merge
+        r.error = child.error;
+        return;
+      }
+      r.start.insert(r.start.end(), child.exposed.begin(), child.exposed.end());
+      free.insert(free.end(), child.freeLeft.begin(), child.freeLeft.end());
+    }
+  for (const auto& [a, b] : node.edges)
+    r.start.emplace_back(static_cast<VertexKey>(a), static_cast<VertexKey>(b));
+  for (int v : node.freeVertices) free.push_back(static_cast<VertexKey>(v));
+
+  // Local ids: the keys in order, then what the front adds.
+  std::vector<VertexKey>& inputs = r.inputs;
+  for (const auto& [a, b] : r.start) inputs.insert(inputs.end(), {a, b});
+  for (const auto& [a, b] : node.obstacles)
+    inputs.insert(inputs.end(), {static_cast<VertexKey>(a), static_cast<VertexKey>(b)});
+  inputs.insert(inputs.end(), free.begin(), free.end());
+  std::sort(inputs.begin(), inputs.end());
+  inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
+  auto local = [&inputs](VertexKey key) {
+    return static_cast<int>(std::lower_bound(inputs.begin(), inputs.end(), key) - inputs.begin());
+  };
+  const int k = static_cast<int>(inputs.size());
+  std::vector<Vec2> points;
+  points.reserve(inputs.size() + 3);
+  for (VertexKey key : inputs) points.push_back(position(key));
+  std::vector<AdvancingFront::SeedEdge> seeds;
+  seeds.reserve(r.start.size() + 3);
+  for (const auto& [a, b] : r.start) seeds.push_back({{local(a), local(b)}, id});
+  std::vector<int> freeLocal;
+  for (VertexKey v : free) freeLocal.push_back(local(v));
+
+  if (node.seeded) {
+    // An equilateral triangle at the wall's centre; its sides, reversed, are the front.
+    const Vec2 centre = node.wall.center();
+    const double radius = size_->size(centre) / std::sqrt(3.0);
+    for (int i = 0; i < 3; ++i) {
+      const double angle = std::numbers::pi / 2 + 2 * std::numbers::pi * i / 3;
+      points.push_back(centre + radius * Vec2(std::cos(angle), std::sin(angle)));
+    }
+    r.triangles.push_back({k, k + 1, k + 2});
+    seeds.push_back({{k, k + 2}, id});
+    seeds.push_back({{k + 2, k + 1}, id});
+    seeds.push_back({{k + 1, k}, id});
+  }
+
+  std::optional<AdvancingFront::Wall> wall;
+  if (node.walled) {
+    AdvancingFront::Wall w{node.box, node.zone, {}};
+    for (const auto& [a, b] : node.obstacles)
+      w.obstacles.emplace_back(local(static_cast<VertexKey>(a)), local(static_cast<VertexKey>(b)));
+    wall = std::move(w);
+  }
+  AdvancingFront af(std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
+                    std::make_unique<BucketGrid>(node.box, *indexSize_), std::move(wall));
+  const RunOutcome outcome = runToEnd(af);
+  r.steps = af.stepsTaken();
+  r.fallbackSteps = af.fallbackSteps();
+  auto keyOfLocal = [&](int v) {
+    return v < k ? inputs[static_cast<size_t>(v)] : keyOf(id, v - k);
+  };
+  if (!outcome.ok()) {
+    r.error = outcome.error;
+    if (r.error)
+      for (int v : r.error->vertices)
+        if (v >= 0 && v < af.mesh().numPoints()) r.errorVertices.push_back(keyOfLocal(v));
+  }
+  for (const auto& [a, b] : af.exposedEdges()) r.exposed.emplace_back(keyOfLocal(a), keyOfLocal(b));
+  for (int v : af.freeVertices()) r.freeLeft.push_back(keyOfLocal(v));
+  TriMesh made = af.takeMesh();
+  r.added.assign(made.points.begin() + k, made.points.end());
+  // The front kept its neighbour table; a seed triangle comes first, so the front's ids shift.
+  const int shift = static_cast<int>(r.triangles.size());
+  r.neighbours.assign(r.triangles.size(), {-1, -1, -1});
+  r.triangles.insert(r.triangles.end(), made.triangles.begin(), made.triangles.end());
+  r.neighbours.reserve(r.triangles.size());
+  for (const std::array<int, 3>& across : made.neighbours)
+    r.neighbours.push_back({across[0] < 0 ? -1 : across[0] + shift,
+                            across[1] < 0 ? -1 : across[1] + shift,
+                            across[2] < 0 ? -1 : across[2] + shift});
+}
+
+PartitionEvent DivideAndConquer::describe(const PlannedEvent& planned) const {
+  const PartitionNode& node = tree_.node(planned.node);
+  PartitionEvent event;
+  event.kind = planned.kind;
+  event.node = node.id;
+  event.parent = node.parent;
+  event.depth = node.depth;
+  event.box = node.box;
+  event.wall = node.wall;
+  event.seeded = node.seeded;
+  if (planned.kind == PartitionEvent::Kind::Cut) {
+    event.axis = node.axis;
+    event.position = node.cut;
+    event.zoneWidth = node.zoneWidth;
+  }
+  return event;
+}
+
+StepEvent DivideAndConquer::step() {
+  if (pendingError_) {
+    failed_ = true;
+    OperationError error = std::move(*pendingError_);
+    pendingError_.reset();
+    return error;
+  }
+  if (done()) return std::monostate{};
+  const PlannedEvent planned = plan_[next_++];
+  PartitionEvent event = describe(planned);
+  const PartitionNode& node = tree_.node(planned.node);
+  switch (planned.kind) {
+    case PartitionEvent::Kind::Cut:
+      break;
+    case PartitionEvent::Kind::LeafStart:
+      event.front = node.edges;
+      break;
+    case PartitionEvent::Kind::MergeStart: {
+      ensureComputed(node.id);
+      for (const auto& [a, b] : results_[static_cast<size_t>(node.id - 1)]->start)
+        event.front.emplace_back(globalId(a), globalId(b));
+      break;
+    }
+    case PartitionEvent::Kind::LeafEnd:
+    case PartitionEvent::Kind::MergeEnd:
+      ensureComputed(node.id);
+      return finish(node.id, std::move(event));
+  }
+  return event;
+}
+
+StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
+  NodeResult& r = *results_[static_cast<size_t>(id - 1)];
+  // Its vertices and triangles join the mesh even when it failed: a failed run keeps the part made.
+  r.pointOffset = mesh_.numPoints();
+  mesh_.points.insert(mesh_.points.end(), r.added.begin(), r.added.end());
+  const int k = static_cast<int>(r.inputs.size());
+  auto global = [&](int v) {
+    return v < k ? globalId(r.inputs[static_cast<size_t>(v)]) : r.pointOffset + (v - k);
+  };
+  const int first = mesh_.numTriangles();
+  for (const Triangle& t : r.triangles)
+    mesh_.addTriangle(global(t[0]), global(t[1]), global(t[2]), id);
+  for (const std::array<int, 3>& across : r.neighbours)
+    mesh_.neighbours.push_back({across[0] < 0 ? -1 : across[0] + first,
+                                across[1] < 0 ? -1 : across[1] + first,
+                                across[2] < 0 ? -1 : across[2] + first});
+  mesh_.constrainedEdges.resize(mesh_.triangles.size(), 0);
+  stitch(first);
+  event.trianglesMade = static_cast<int>(r.triangles.size());
+  event.triangleIds.resize(r.triangles.size());
+  std::iota(event.triangleIds.begin(), event.triangleIds.end(), first);
+  for (const auto& [a, b] : r.exposed) event.front.emplace_back(globalId(a), globalId(b));
+  frontSteps_ += r.steps;
+  fallbackSteps_ += r.fallbackSteps;
+  // What only this event and the parent's start needed.
+  r.triangles = {};
+  r.neighbours = {};
+  r.inputs = {};
+  r.start = {};
+  if (!tree_.node(id).leaf())
+    for (int c : tree_.node(id).children) {
+      results_[static_cast<size_t>(c - 1)]->exposed = {};
+      results_[static_cast<size_t>(c - 1)]->freeLeft = {};
+    }
+  if (r.error) {
+    failed_ = true;
+    OperationError error = *r.error;
+    error.vertices.clear();
+    for (VertexKey key : r.errorVertices) error.vertices.push_back(globalId(key));
+    error.message = "partition node " + std::to_string(id) + ": " + error.message;
+    return error;
+  }
+  return event;
+}
+
+void DivideAndConquer::stitch(int firstTriangle) {
+  for (int t = firstTriangle; t < mesh_.numTriangles(); ++t) {
+    const Triangle& tri = mesh_.triangle(t);
+    for (int i = 0; i < 3; ++i) {
+      // Edge i is opposite corner i, as in TriMesh::buildAdjacency.
+      const int a = tri[static_cast<size_t>((i + 1) % 3)],
+                b = tri[static_cast<size_t>((i + 2) % 3)];
+      if (a < domainVertices_ && b < domainVertices_ &&
+          std::binary_search(segmentKeys_.begin(), segmentKeys_.end(),
+                             directedKey(std::min(a, b), std::max(a, b))))
+        mesh_.constrainedEdges[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << i);
+      int& across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(i)];
+      if (across >= 0) continue;
+      const auto twin = openEdges_.find(directedKey(b, a));
+      if (twin == openEdges_.end()) {
+        openEdges_.emplace(directedKey(a, b), std::make_pair(t, i));
+        continue;
+      }
+      const auto [u, k] = twin->second;
+      across = u;
+      mesh_.neighbours[static_cast<size_t>(u)][static_cast<size_t>(k)] = t;
+      openEdges_.erase(twin);
+    }
+  }
+}
+
+}  // namespace fm
