@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 
 #include "app/cli/commands.h"
@@ -18,6 +19,13 @@
 namespace fm::cli {
 
 namespace {
+
+// A default for the help text: 20000, 1, 0.5.
+std::string shortNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -34,6 +42,35 @@ nlohmann::json qualitySummary(const TriMesh& mesh) {
   return {{"radius_ratio", summary(Metric::RadiusRatio)},
           {"min_angle", summary(Metric::MinAngle)},
           {"max_angle", summary(Metric::MaxAngle)}};
+}
+
+// The cut tree and the quality of the leaves' triangles against the merges' (seed 000, slide 27),
+// by the triangles' tags; after the cleanup, which moves vertices but keeps the tags.
+nlohmann::json partitionSummary(const PartitionTree& tree, const MeshOptions& options,
+                                const TriMesh& mesh) {
+  std::vector<double> leaf, merge;
+  const std::vector<double> rho = qualityValues(mesh, Metric::RadiusRatio);
+  for (size_t t = 0; t < rho.size(); ++t) {
+    const int tag = mesh.tags[t];
+    const bool isLeaf = tag >= 1 && tag <= tree.size() && tree.node(tag).leaf();
+    (isLeaf ? leaf : merge).push_back(rho[t]);
+  }
+  auto part = [](const std::vector<double>& values) {
+    const QualitySummary q = summarizeQuality(values, defaultThreshold(Metric::RadiusRatio));
+    return nlohmann::json{{"triangles", values.size()},
+                          {"radius_ratio", {{"min", q.min}, {"mean", q.mean}, {"p1", q.p1}}}};
+  };
+  int seeded = 0;
+  for (const PartitionNode& node : tree.nodes) seeded += node.seeded ? 1 : 0;
+  return {{"leaf_triangles", options.partition.leafTriangles},
+          {"empty_zone", options.partition.emptyZone},
+          {"threads", options.threads},
+          {"nodes", tree.size()},
+          {"leaves", tree.leafCount()},
+          {"seeded_leaves", seeded},
+          {"depth", tree.maxDepth()},
+          {"leaf_zones", part(leaf)},
+          {"merge_zones", part(merge)}};
 }
 
 int runMesh(const Arguments& args) {
@@ -62,6 +99,26 @@ int runMesh(const Arguments& args) {
     }
   }
   if (args.has("--no-cleanup")) options.cleanup = false;
+  if (args.has("--leaf-size")) {
+    options.partition.leafTriangles = args.number("--leaf-size", 0.0);
+    if (!(options.partition.leafTriangles >= 1))
+      throw UsageError("option --leaf-size expects a triangle count of at least 1");
+  }
+  if (args.has("--empty-zone")) {
+    options.partition.emptyZone = args.number("--empty-zone", -1.0);
+    if (!(options.partition.emptyZone >= 0))
+      throw UsageError("option --empty-zone expects a width of at least 0 local sizes");
+  }
+  if (args.has("--threads")) {
+    options.threads = args.integer("--threads", -1);
+    if (options.threads < 0)
+      throw UsageError("option --threads expects 0 (all hardware threads) or a positive count");
+  }
+  if (options.algorithm != Algorithm::DivideAndConquer &&
+      (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
+    throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
+  if (options.algorithm == Algorithm::DivideAndConquer && args.has("--trace"))
+    throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
 
   std::ofstream traceFile;
   std::unique_ptr<StepTraceWriter> trace;
@@ -134,6 +191,7 @@ int runMesh(const Arguments& args) {
           {"total", readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + writeSeconds}}},
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
+    if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
     std::cout << stats.dump() << "\n";
   }
   return kExitOk;
@@ -148,13 +206,24 @@ Command meshCommand() {
            1,
            1,
            {{"--output", "OUT", "the mesh to write, by extension (.msh, .ele, .fmproj, ...)", "-o"},
-            {"--algorithm", "af", "the mesher: af (advancing front)"},
+            {"--algorithm", "af|dc",
+             "the mesher: af (advancing front, the default) or dc (divide "
+             "and conquer: parallel leaves sewn by merges)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
+            {"--leaf-size", "N",
+             "dc: cut boxes until each should hold at most N triangles (default " +
+                 shortNumber(PartitionOptions{}.leafTriangles) + ")"},
+            {"--empty-zone", "W",
+             "dc: leave W local sizes empty beside each cut, for the merges (default " +
+                 shortNumber(PartitionOptions{}.emptyZone) + ")"},
+            {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
             {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
            "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
-           "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain."},
+           "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain.\n"
+           "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
+           "node that made it, and the mesh is the same for any --threads."},
           runMesh};
 }
 

@@ -269,6 +269,9 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
             {"node_proximity", options.front.nodeProximity},
             {"edge_proximity", options.front.edgeProximity},
             {"existing_node_bonus", options.front.existingNodeBonus}}},
+          {"partition",
+           {{"leaf_triangles", options.partition.leafTriangles},
+            {"empty_zone", options.partition.emptyZone}}},
           {"cleanup", options.cleanup},
           {"threads", options.threads}};
 }
@@ -314,8 +317,17 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
     const std::string problem = frontOptionsProblem(f);
     if (!problem.empty()) document.fail(at, problem);
   }
+  if (const Json* partition = document.member(json, pointer, "partition")) {
+    const std::string at = child(pointer, "partition");
+    document.read(*partition, at, "leaf_triangles", options.partition.leafTriangles);
+    document.read(*partition, at, "empty_zone", options.partition.emptyZone);
+    const std::string problem = partitionOptionsProblem(options.partition);
+    if (!problem.empty()) document.fail(at, problem);
+  }
   document.read(json, pointer, "cleanup", options.cleanup);
   document.read(json, pointer, "threads", options.threads);
+  if (options.threads < 0)
+    document.fail(child(pointer, "threads"), "the thread count must be 0 (all) or positive");
   return options;
 }
 

@@ -26,6 +26,8 @@ Project sampleProject() {
   p.options.threads = 3;
   p.options.front.maxBallDoublings = 3;
   p.options.front.existingNodeBonus = 1.5;
+  p.options.partition.leafTriangles = 5000;
+  p.options.partition.emptyZone = 0.5;
   TriMesh mesh;
   for (Vec2 q : {Vec2(0, 0), Vec2(3, 0), Vec2(3, 3), Vec2(0, 3), Vec2(1, 1), Vec2(2, 1), Vec2(2, 2),
                  Vec2(1, 2)})
@@ -136,7 +138,7 @@ class TestIoProject : public QObject {
 
   void optionsWriteEveryField() {
     const nlohmann::ordered_json json = meshOptionsToJson(MeshOptions{});
-    for (const char* key : {"algorithm", "size", "cleanup", "threads"})
+    for (const char* key : {"algorithm", "size", "front", "partition", "cleanup", "threads"})
       QVERIFY2(json.contains(key), key);
     for (const char* key : {"automatic", "h", "sources"}) QVERIFY2(json["size"].contains(key), key);
   }
@@ -200,6 +202,11 @@ class TestIoProject : public QObject {
                                        << 3 << "unknown algorithm 'magic'";
     QTest::newRow("threads as string") << head + "\"options\": {\"threads\":\n\"4\"}}\n"
                                        << 3 << "/options/threads: expected an integer";
+    QTest::newRow("leaf size zero")
+        << head + "\"options\": {\"partition\":\n{\"leaf_triangles\": 0}}}\n"
+        << 3 << "/options/partition: leaf_triangles must be at least 1";
+    QTest::newRow("negative threads") << head + "\"options\": {\"threads\":\n-2}}\n"
+                                      << 3 << "/options/threads: the thread count must be";
     QTest::newRow("options not an object") << head + "\"options\":\n[]}\n"
                                            << 3 << "/options: expected an object";
     QTest::newRow("mesh corner out of range")

@@ -1,5 +1,6 @@
 #include <QtTest>
 #include <fstream>
+#include <set>
 
 #include "core/io/file_io.h"
 #include "core/pipeline/mesh_pipeline.h"
@@ -74,6 +75,64 @@ class TestMeshCommand : public QObject {
     // The cleanup started from the raw mesh.
     QCOMPARE(before["min_radius_ratio"].toDouble(),
              rawStats["quality"].toObject()["radius_ratio"].toObject()["min"].toDouble());
+  }
+
+  void divideAndConquerWritesPartitionTags() {
+    const QString in = writePoly("fm_cli_dc.poly", kSquareWithHole);
+    QByteArray files[2];
+    for (int threads : {1, 2}) {
+      const QString out = QDir::tempPath() + QString("/fm_cli_dc_%1.msh").arg(threads);
+      const CliRun r =
+          runCli({"mesh", in, "-o", out, "--size", "0.01", "--algorithm", "dc", "--leaf-size",
+                  "800", "--empty-zone", "1.5", "--threads", QString::number(threads), "--stats"});
+      QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+      const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+      QCOMPARE(o["algorithm"].toString(), QString("dc"));
+      const QJsonObject partition = o["partition"].toObject();
+      QCOMPARE(partition["leaf_triangles"].toDouble(), 800.0);
+      QCOMPARE(partition["empty_zone"].toDouble(), 1.5);
+      QCOMPARE(partition["threads"].toInt(), threads);
+      const int nodes = partition["nodes"].toInt();
+      QVERIFY(nodes >= 15);
+      QCOMPARE(partition["leaves"].toInt(), (nodes + 1) / 2);
+      const int leafTriangles = partition["leaf_zones"].toObject()["triangles"].toInt();
+      const int mergeTriangles = partition["merge_zones"].toObject()["triangles"].toInt();
+      QVERIFY(leafTriangles > 0 && mergeTriangles > 0);
+      QCOMPARE(leafTriangles + mergeTriangles, o["triangles"].toInt());
+
+      // The .msh element tags are the partition nodes that made the triangles.
+      const Project mesh = readFile(out.toStdString());
+      QVERIFY(mesh.mesh);
+      QCOMPARE(mesh.mesh->numTriangles(), o["triangles"].toInt());
+      MeshOptions options;
+      options.algorithm = Algorithm::DivideAndConquer;
+      options.size.automatic = false;
+      options.size.h = 0.01;
+      options.partition = {800, 1.5};
+      const MeshResult direct = meshDomain(readFile(in.toStdString()).domain, options);
+      QVERIFY(direct.ok());
+      QCOMPARE(mesh.mesh->tags, direct.mesh.tags);
+      const std::set<int> tags(mesh.mesh->tags.begin(), mesh.mesh->tags.end());
+      QVERIFY(*tags.begin() >= 1 && *tags.rbegin() <= nodes);
+      QVERIFY(static_cast<int>(tags.size()) > nodes / 2);
+      QFile file(out);
+      QVERIFY(file.open(QIODevice::ReadOnly));
+      files[threads - 1] = file.readAll();
+    }
+    QCOMPARE(files[0], files[1]);  // the same mesh for any thread count
+  }
+
+  void divideAndConquerOptionsAreChecked() {
+    const QString in = writePoly("fm_cli_dc2.poly", kSquareWithHole);
+    const QString out = QDir::tempPath() + "/fm_cli_dc2.msh";
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--leaf-size", "0"}).exitCode, 2);
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--empty-zone", "-1"}).exitCode,
+             2);
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--threads", "x"}).exitCode, 2);
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--threads", "2"}).exitCode, 2);  // af has no threads
+    QCOMPARE(
+        runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--trace", out + ".jsonl"}).exitCode,
+        2);
   }
 
   void invalidDomainExitsOneWithTheIssues() {
