@@ -92,6 +92,7 @@ AdvancingFront::AdvancingFront(std::vector<Vec2> points, const std::vector<SeedE
     walled_ = true;
     wallBox_ = wall->box;
     wallZone_ = wall->zone;
+    wallMinQuality_ = wall->minQuality;
     initialise(edges, freeVertices, wall->obstacles);
   } else {
     initialise(edges, freeVertices, {});
@@ -460,6 +461,9 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
       if (record) record->candidates[static_cast<size_t>(candidate.recordIndex)].verdict = verdict;
       if (chosen && !record) break;
     }
+    // The edge is exposed, and the step's record dropped, like any a walled run cannot advance.
+    if (chosen && walled_ && radiusRatio(A, B, chosen->position) < wallMinQuality_)
+      return std::nullopt;
     if (chosen) return chosen;
   }
   if (walled_) return std::nullopt;

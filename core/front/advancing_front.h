@@ -40,11 +40,13 @@ class AdvancingFront final : public Operation {
   // only exposed edges are left. The front may then be open (pieces of loops). Obstacles are
   // edges of other parts that pass through the box (each with an end not strictly inside it):
   // never crossed, never advanced, never exposed. A walled run has no constrained-Delaunay
-  // fallback: what it cannot do, it exposes.
+  // fallback: what it cannot do, it exposes. Nor does it make a triangle of radius ratio below
+  // minQuality: it exposes that edge too, for a run with more room (a merge) to advance.
   struct Wall {
     BBox box;
     std::array<double, 4> zone{0.0, 0.0, 0.0, 0.0};
     std::vector<DirectedEdge> obstacles;
+    double minQuality = 0.0;
   };
 
   // Meshes a domain validate() accepted: the mesh's vertices 0..n-1 are the domain's vertices,
@@ -125,6 +127,7 @@ class AdvancingFront final : public Operation {
   bool walled_ = false;
   BBox wallBox_;
   std::array<double, 4> wallZone_{0.0, 0.0, 0.0, 0.0};
+  double wallMinQuality_ = 0.0;
   int obstacles_ = 0;  // front ids 0 .. obstacles_ - 1, parked from the start
 
   std::vector<int> freeSlot_;      // per vertex: its slot in freeVertices_, or -1

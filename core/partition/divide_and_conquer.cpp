@@ -20,6 +20,12 @@ namespace {
 // The subtrees computed in one step hold about this share of the domain's expected triangles:
 // big enough that the threads stay busy, small enough to cancel a long run between steps.
 constexpr double kUnitShare = 1.0 / 8.0;
+// A merge meshes a strip along its cut but indexes its whole box: coarser cells (in local sizes)
+// make its index cheaper to build, at the price of a few more items per query.
+constexpr double kMergeCellsPerSize = 2.0;
+// A walled node exposes an edge rather than make a worse triangle: near its walls the only valid
+// apexes are often poor, and its parent, with the room beyond the wall, does better.
+constexpr double kWalledMinQuality = 0.5;
 
 std::uint64_t directedKey(int a, int b) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
@@ -78,9 +84,9 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   // Every node builds a front index over its box, asking minSize once per index cell: through a
   // raster made once, that costs a few look-ups, not a descent of the size field each (the boxes
   // of all the levels together cover the domain once per level). One node needs no raster.
-  indexSize_ =
-      n > 1 ? std::make_shared<RasterMinSizeField>(size_, tree_.root().box, 0.5 * size_->maxSize())
-            : size_;
+  indexSize_ = n > 1
+                   ? std::make_shared<RasterMinSizeField>(size_, tree_.root().box, size_->maxSize())
+                   : size_;
   if (tree_.expectedTriangles > 0 && tree_.expectedTriangles < 1e9) {
     // The arrays grow once, not by doubling at every node's end.
     const auto triangles = static_cast<size_t>(1.05 * tree_.expectedTriangles);
@@ -234,13 +240,15 @@ void DivideAndConquer::compute(int id) {
 
   std::optional<AdvancingFront::Wall> wall;
   if (node.walled) {
-    AdvancingFront::Wall w{node.box, node.zone, {}};
+    AdvancingFront::Wall w{node.box, node.zone, {}, kWalledMinQuality};
     for (const auto& [a, b] : node.obstacles)
       w.obstacles.emplace_back(local(static_cast<VertexKey>(a)), local(static_cast<VertexKey>(b)));
     wall = std::move(w);
   }
-  AdvancingFront af(std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
-                    std::make_unique<BucketGrid>(node.box, *indexSize_), std::move(wall));
+  AdvancingFront af(
+      std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
+      std::make_unique<BucketGrid>(node.box, *indexSize_, node.leaf() ? 1.0 : kMergeCellsPerSize),
+      std::move(wall));
   const RunOutcome outcome = runToEnd(af);
   r.steps = af.stepsTaken();
   r.fallbackSteps = af.fallbackSteps();

@@ -30,10 +30,11 @@ RasterMinSizeField::RasterMinSizeField(std::shared_ptr<const SizeField> field, c
 
 double RasterMinSizeField::minSize(const BBox& box) const {
   const Vec2 extent = box.size();
-  // Small boxes would take a whole cell's minimum (too low where the size is graded), and boxes
-  // beyond the raster have no cells: the wrapped field answers those.
-  if (minima_.empty() || extent.x() < cell_ || extent.y() < cell_ || box.min.x() < box_.min.x() ||
-      box.min.y() < box_.min.y() || box.max.x() > box_.max.x() || box.max.y() > box_.max.y())
+  // Boxes under half a cell would take whole cells' minima (too low where the size is graded),
+  // and boxes beyond the raster have no cells: the wrapped field answers those.
+  if (minima_.empty() || extent.x() < 0.5 * cell_ || extent.y() < 0.5 * cell_ ||
+      box.min.x() < box_.min.x() || box.min.y() < box_.min.y() || box.max.x() > box_.max.x() ||
+      box.max.y() > box_.max.y())
     return field_->minSize(box);
   auto index = [this](double t, int n) {
     return std::clamp(static_cast<int>(std::floor(t / cell_)), 0, n - 1);

@@ -7,7 +7,7 @@
 
 namespace fm {
 
-// A size field that answers minSize over boxes at least one raster cell wide from the minima of
+// A size field that answers minSize over boxes at least half a raster cell wide from the minima of
 // a raster computed once, and everything else from the field it wraps. Divide and conquer builds
 // a front index for every partition node, and each asks minSize once per top cell: through the
 // raster that is a few look-ups instead of a descent of the wrapped field per query. The answer

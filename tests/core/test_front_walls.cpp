@@ -11,6 +11,7 @@
 #include "core/front/bucket_grid.h"
 #include "core/geometry/predicates.h"
 #include "core/mesh/verify_topology.h"
+#include "core/quality/triangle_quality.h"
 
 using namespace fm;
 
@@ -176,6 +177,59 @@ class TestFrontWalls : public QObject {
         rest.push_back(seed.edge);
     bool ok = false;
     const TriMesh all = complete(mesh, rest, h, domain.segments, &ok);
+    QVERIFY(ok);
+    const TopologyReport report = verifyTopology(all, domain);
+    QVERIFY2(report.ok(), report.summary().c_str());
+  }
+
+  void aQualityFloorExposesInsteadOfPoorTriangles() {
+    // The left part of the square minus a circle, with an empty zone beside the wall: the apexes
+    // left near it are often poor. With a floor they are exposed, and an unwalled run closes.
+    const Domain domain = squareMinusCircle(0.04);
+    const double h = 0.04;
+    const Start s = domainFront(domain);
+    const BBox wall{Vec2(-1, -1), Vec2(0.43, 2)};
+    std::vector<AdvancingFront::SeedEdge> inside;
+    std::vector<DirectedEdge> insideEdges, obstacles;
+    for (const auto& seed : s.seeds) {
+      const bool a = strictlyInside(wall, s.points[static_cast<size_t>(seed.edge.first)]);
+      const bool b = strictlyInside(wall, s.points[static_cast<size_t>(seed.edge.second)]);
+      if (a && b) {
+        inside.push_back(seed);
+        insideEdges.push_back(seed.edge);
+      } else if (a != b) {
+        obstacles.push_back(seed.edge);
+      }
+    }
+    auto run = [&](double floor, std::vector<DirectedEdge>* exposed, TriMesh* mesh) {
+      AdvancingFront af(s.points, inside, {}, {}, std::make_shared<UniformSizeField>(h), {},
+                        nullptr, AdvancingFront::Wall{wall, {0, 1.5, 0, 0}, obstacles, floor});
+      QVERIFY(runToEnd(af).ok());
+      *exposed = af.exposedEdges();
+      *mesh = af.takeMesh();
+    };
+    std::vector<DirectedEdge> exposedWithout, exposedWith;
+    TriMesh without, with;
+    run(0.0, &exposedWithout, &without);
+    run(0.9, &exposedWith, &with);
+    double worstWithout = 1, worstWith = 1;
+    for (const Triangle& t : without.triangles)
+      worstWithout = std::min(
+          worstWithout, radiusRatio(without.point(t[0]), without.point(t[1]), without.point(t[2])));
+    for (const Triangle& t : with.triangles)
+      worstWith =
+          std::min(worstWith, radiusRatio(with.point(t[0]), with.point(t[1]), with.point(t[2])));
+    QVERIFY2(worstWithout < 0.9, qPrintable(QString::number(worstWithout)));
+    QVERIFY2(worstWith >= 0.9, qPrintable(QString::number(worstWith)));
+    QVERIFY(exposedWith.size() > exposedWithout.size());
+    QCOMPARE(asChain(exposedWith), frontAfter(insideEdges, with));
+
+    std::vector<DirectedEdge> rest = exposedWith;
+    for (const auto& seed : s.seeds)
+      if (std::find(insideEdges.begin(), insideEdges.end(), seed.edge) == insideEdges.end())
+        rest.push_back(seed.edge);
+    bool ok = false;
+    const TriMesh all = complete(with, rest, h, domain.segments, &ok);
     QVERIFY(ok);
     const TopologyReport report = verifyTopology(all, domain);
     QVERIFY2(report.ok(), report.summary().c_str());

@@ -99,8 +99,8 @@ class TestSizing : public QObject {
       const double bound = raster.minSize(box);
       // Never above the wrapped field's bound (the minimum over the cells the box touches) ...
       QVERIFY(bound <= field->minSize(box) + 1e-15);
-      if (box.size().x() < 0.05 || box.size().y() < 0.05) {
-        QCOMPARE(bound, field->minSize(box));  // ... and exact below one cell
+      if (box.size().x() < 0.025 || box.size().y() < 0.025) {
+        QCOMPARE(bound, field->minSize(box));  // ... and exact below half a cell
       } else {
         ++fromRaster;
         // ... and no lower than the wrapped bound over the box grown by one cell.
