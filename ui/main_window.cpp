@@ -39,6 +39,7 @@
 #include "ui/document_io.h"
 #include "ui/elided_label.h"
 #include "ui/grid_layer.h"
+#include "ui/improve_panel.h"
 #include "ui/marker_layer.h"
 #include "ui/mesh_layer.h"
 #include "ui/mesher_panel.h"
@@ -400,11 +401,21 @@ void MainWindow::createDocks() {
             if (!text.isEmpty()) messageLabel_->setFullText(text);
           });
   connect(qualityPanel_, &QualityPanel::zoomToTriangleRequested, this, &MainWindow::zoomToTriangle);
-  makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
+  auto* qualityDock =
+      makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
+
+  improvePanel_ = new ImprovePanel(*document_);
+  connect(improvePanel_, &ImprovePanel::status, this,
+          [this](const QString& text) { messageLabel_->setFullText(text); });
+  auto* improveDock =
+      makeDock("improveDock", tr("Improve"), improvePanel_, Qt::RightDockWidgetArea);
 
   tabifyDockWidget(displayDock, historyDock);
   tabifyDockWidget(historyDock, problemsDock);
+  // The Improve dock has its own before/after histogram, so it can share the Quality dock's room.
+  tabifyDockWidget(qualityDock, improveDock);
   displayDock->raise();
+  qualityDock->raise();
 }
 
 void MainWindow::createMenus() {

@@ -21,6 +21,7 @@ class BoundaryLayer;
 class BoundaryPanel;
 class Document;
 class GridLayer;
+class ImprovePanel;
 class MarkerLayer;
 class MeshLayer;
 class MesherPanel;
@@ -46,6 +47,7 @@ class MainWindow : public QMainWindow {
   BoundaryLayer& boundaryLayer() { return *boundaryLayer_; }
   MesherPanel& mesherPanel() { return *mesherPanel_; }
   QualityPanel& qualityPanel() { return *qualityPanel_; }
+  ImprovePanel& improvePanel() { return *improvePanel_; }
   ProblemsPanel& problemsPanel() { return *problemsPanel_; }
   const std::vector<DomainIssue>& issues() const { return issues_; }
   QAction* action(const QString& objectName) const;
@@ -115,6 +117,7 @@ class MainWindow : public QMainWindow {
   BoundaryEditor* editor_;
   MesherPanel* mesherPanel_;
   QualityPanel* qualityPanel_;
+  ImprovePanel* improvePanel_;
   ProblemsPanel* problemsPanel_;
   BoundaryPanel* boundaryPanel_;
   QUndoView* undoView_;

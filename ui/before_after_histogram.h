@@ -1,0 +1,38 @@
+#pragma once
+
+#include <QWidget>
+#include <optional>
+
+#include "core/quality/quality_stats.h"
+
+namespace fm::ui {
+
+// Two histograms of the same bins drawn over each other: the mesh before an improvement run
+// (grey) and after it (blue, translucent, so the grey shows where the run emptied a bin). With no
+// "before" it shows the current mesh alone. A dashed line marks the poor-quality threshold. Bar
+// heights are proportional to the square root of the counts.
+class BeforeAfterHistogram : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit BeforeAfterHistogram(QWidget* parent = nullptr);
+
+  void setBefore(std::optional<QualityHistogram> before);
+  void setAfter(QualityHistogram after);
+  void setThreshold(double threshold);
+  const std::optional<QualityHistogram>& before() const { return before_; }
+  const QualityHistogram& after() const { return after_; }
+
+  QSize sizeHint() const override { return {280, 170}; }
+  QSize minimumSizeHint() const override { return {160, 110}; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::optional<QualityHistogram> before_;
+  QualityHistogram after_;
+  double threshold_ = 0.5;
+};
+
+}  // namespace fm::ui
