@@ -162,6 +162,59 @@ class TestImproveCommand : public QObject {
     QVERIFY2(topology.ok(), topology.summary().c_str());
   }
 
+  void keepsTheLineElementsOfAGmshFileFixed() {
+    // An interior line element (a row of the grid) is a constraint: its vertices must not move
+    // and its edges must not flip, though they are interior edges with two triangles.
+    TriMesh mesh = test::structuredRectangle(12, 12);
+    test::jitterInterior(mesh, 0.4, 21);
+    const int row = 6 * 13;  // vertex ids of the middle row: row .. row + 12
+    const QString msh = path("with_lines.msh");
+    QFile file(msh);
+    QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Text));
+    QTextStream out(&file);
+    out.setRealNumberPrecision(17);
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << mesh.numPoints() << "\n";
+    for (int v = 0; v < mesh.numPoints(); ++v)
+      out << v + 1 << " " << mesh.point(v).x() << " " << mesh.point(v).y() << " 0\n";
+    out << "$EndNodes\n$Elements\n" << 12 + mesh.numTriangles() << "\n";
+    for (int i = 0; i < 12; ++i)
+      out << i + 1 << " 1 2 5 5 " << row + i + 1 << " " << row + i + 2 << "\n";
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      const Triangle& tri = mesh.triangle(t);
+      out << 13 + t << " 2 2 0 1 " << tri[0] + 1 << " " << tri[1] + 1 << " " << tri[2] + 1 << "\n";
+    }
+    out << "$EndElements\n";
+    file.close();
+
+    const QString improved = path("with_lines_out.msh");
+    const CliRun run = runCli({"improve", msh, "-o", improved, "--flips", "delaunay", "--smooth",
+                               "smart", "--iterations", "5", "--stats"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
+    QVERIFY(stats["moves"].toInt() > 0);
+    TriMesh result = *readFile(improved.toStdString()).mesh;
+    QCOMPARE(result.numPoints(), mesh.numPoints());
+    for (int v = row; v <= row + 12; ++v) QCOMPARE(result.point(v), mesh.point(v));
+    result.buildAdjacency();
+    // Every row edge is still an edge of the mesh.
+    for (int i = 0; i < 12; ++i) {
+      bool found = false;
+      for (const Triangle& t : result.triangles)
+        for (int k = 0; k < 3; ++k)
+          found |= (t[k] == row + i && t[(k + 1) % 3] == row + i + 1) ||
+                   (t[k] == row + i + 1 && t[(k + 1) % 3] == row + i);
+      QVERIFY2(found, qPrintable(QString("row edge %1 is gone").arg(i)));
+    }
+    mesh.buildAdjacency();
+    const std::vector<bool> interior = test::interiorVertices(mesh);
+    for (int v = 0; v < mesh.numPoints(); ++v)
+      if (!interior[static_cast<size_t>(v)]) QCOMPARE(result.point(v), mesh.point(v));
+    TriMesh expected = mesh;
+    test::constrainMiddleRow(expected, 12, 12);
+    const TopologyReport topology = verifyTopology(result, test::domainOf(expected));
+    QVERIFY2(topology.ok(), topology.summary().c_str());
+  }
+
   void everyMethodRuns_data() {
     QTest::addColumn<QStringList>("options");
     for (const char* m : {"laplace", "smart", "weighted", "optimize", "spring"})
