@@ -43,10 +43,12 @@ inline const std::array<QColor, 10> kCategories{QColor(0x8d, 0xd3, 0xc7), QColor
                                                 QColor(0xfc, 0xcd, 0xe5), QColor(0xff, 0xed, 0x6f),
                                                 QColor(0xbc, 0x80, 0xbd), QColor(0xcc, 0xeb, 0xc5)};
 
-// Boundary markers drawn as lines need stronger colours than filled areas.
-inline const std::array<QColor, 8> kMarkers{QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e),
-                                            QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
-                                            QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
-                                            QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
+// Boundary markers drawn as lines need stronger colours than filled areas. Indexed by marker
+// modulo 8, so markers 1, 2, 3 (outer, hole, constraint) are blue, green and the constraint's
+// purple; neither red (invalid) nor orange (selection) is among them.
+inline const std::array<QColor, 8> kMarkers{QColor(0x17, 0xbe, 0xcf), QColor(0x1f, 0x77, 0xb4),
+                                            QColor(0x2c, 0xa0, 0x2c), QColor(0x6a, 0x3d, 0x9a),
+                                            QColor(0x8c, 0x56, 0x4b), QColor(0xe3, 0x77, 0xc2),
+                                            QColor(0xbc, 0xbd, 0x22), QColor(0x7f, 0x7f, 0x7f)};
 
 }  // namespace fm::ui::colours

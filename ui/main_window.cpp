@@ -974,8 +974,11 @@ void MainWindow::zoomToTriangle(int triangle) {
   const Triangle& t = mesh->triangle(triangle);
   BBox box;
   for (int c : t) box.extend(mesh->point(c));
-  // The triangle and a few rings of neighbours around it.
-  view_->fitTo(box.inflated(1.5 * box.diagonal()));
+  // The triangle and a few rings of neighbours around it; a long sliver gets less room around
+  // it, so the view zooms in on it rather than out past the whole mesh.
+  const double margin = std::max(0.25 * box.diagonal(),
+                                 std::min(1.5 * box.diagonal(), 0.05 * mesh->bounds().diagonal()));
+  view_->fitTo(box.inflated(margin));
   meshLayer_->setHighlight({triangle});
   const double rho = radiusRatio(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));
   const double angle = minAngleDegrees(mesh->point(t[0]), mesh->point(t[1]), mesh->point(t[2]));

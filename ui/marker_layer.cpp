@@ -33,12 +33,10 @@ MarkerLayer::MarkerLayer(const Document& document, QObject* parent)
   text->ShadowOff();
   text->SetJustificationToCentered();
   text->SetVerticalJustificationToCentered();
+  // The text's own background: the mapper's label shapes sit off the centred text in VTK 9.1.
+  text->SetBackgroundColor(1.0, 1.0, 1.0);
+  text->SetBackgroundOpacity(0.85);
   labelMapper_->SetInputConnection(labelHierarchy_->GetOutputPort());
-  labelMapper_->SetShapeToRoundedRect();
-  labelMapper_->SetStyleToFilled();
-  labelMapper_->SetBackgroundColor(1.0, 1.0, 1.0);
-  labelMapper_->SetBackgroundOpacity(0.85);
-  labelMapper_->SetMargin(3);
   labelActor_->SetMapper(labelMapper_);
 
   connect(&document_, &Document::domainChanged, this, &MarkerLayer::rebuild);

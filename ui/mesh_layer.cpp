@@ -8,6 +8,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
@@ -116,6 +117,10 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   useUnicodeFont(colourBar_->GetLabelTextProperty());
   colourBar_->GetLabelTextProperty()->BoldOff();
   colourBar_->SetVerticalTitleSeparation(14);
+  // Keeps the labels readable where the bar lies over a mesh (a view not fitted to the data).
+  colourBar_->DrawBackgroundOn();
+  setColour(colourBar_->GetBackgroundProperty(), QColor(Qt::white));
+  colourBar_->GetBackgroundProperty()->SetOpacity(0.85);
 
   updateLookupTable();
   updateLook();

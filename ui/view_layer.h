@@ -55,8 +55,9 @@ inline constexpr double kGrid = -1.0;
 inline constexpr double kMesh = 0.0;
 inline constexpr double kMeshEdges = 0.5;
 inline constexpr double kHighlight = 1.0;
-inline constexpr double kMarkers = 1.5;
 inline constexpr double kBoundary = 2.0;
+// Marker colours cover the plain segments; issue marks and the selection stay on top of them.
+inline constexpr double kMarkers = 2.02;
 inline constexpr double kBoundaryVertices = 2.5;
 inline constexpr double kSelection = 3.0;
 inline constexpr double kOverlay = 4.0;

@@ -171,6 +171,25 @@ class TestQualityPanel : public QObject {
     QVERIFY(visible.size().maxCoeff() < 0.5);  // zoomed in on a mesh of size 1
   }
 
+  void worstListZoomsInOnALongSliver() {
+    // A sliver as long as the mesh is wide: the view frames it with a modest margin instead of
+    // zooming out to a box several times its length (4 wide, before).
+    auto mesh = jitteredGrid(10, 3);
+    const int a = mesh->addPoint(Vec2(0, -0.05));
+    const int b = mesh->addPoint(Vec2(1, -0.05));
+    const int c = mesh->addPoint(Vec2(0.5, -0.045));
+    const int sliver = mesh->addTriangle(a, b, c);
+    window_->document().reset({}, mesh, {}, {});
+    window_->view().fitToData();
+    QTableWidget& table = panel().worstTable();
+    QCOMPARE(table.item(0, 0)->data(Qt::UserRole).toInt(), sliver);
+    QTest::mouseClick(table.viewport(), Qt::LeftButton, {},
+                      table.visualItemRect(table.item(0, 0)).center());
+    const BBox visible = window_->view().visibleBox();
+    for (int v : mesh->triangle(sliver)) QVERIFY(visible.contains(mesh->point(v)));
+    QVERIFY2(visible.size().x() < 2.5, qPrintable(QString::number(visible.size().x())));
+  }
+
   void meshSampleOnTheWorkerThread() {
     QVERIFY(window_->openFile(FRONTMESH_SAMPLES "/plate_with_holes.poly"));
     QVERIFY(!window_->document().hasMesh());
