@@ -45,8 +45,10 @@ Difference compare(const QImage& a, const QImage& b, QImage* diff) {
   return {sum / (3.0 * pixels), static_cast<double>(differing) / pixels};
 }
 
+// An absolute path: __FILE__ may be relative to the build directory (ccache's base_dir), and
+// the test may run from anywhere.
 QString baselineDir() {
-  return QFileInfo(QStringLiteral(__FILE__)).dir().filePath("baselines");
+  return QDir::cleanPath(QStringLiteral(FRONTMESH_TEST_DATA "/../ui/baselines"));
 }
 
 }  // namespace
