@@ -7,6 +7,7 @@
 
 #include "core/front/bucket_grid.h"
 #include "core/geometry/predicates.h"
+#include "core/mesh/edge_key.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
@@ -114,9 +115,7 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
 
   std::vector<std::uint64_t> segmentKeys;
   segmentKeys.reserve(mesh_.segments.size());
-  for (const Segment& s : mesh_.segments)
-    segmentKeys.push_back((static_cast<std::uint64_t>(std::min(s.a, s.b)) << 32) |
-                          static_cast<std::uint32_t>(std::max(s.a, s.b)));
+  for (const Segment& s : mesh_.segments) segmentKeys.push_back(undirectedEdgeKey(s.a, s.b));
   std::sort(segmentKeys.begin(), segmentKeys.end());
 
   // The front must be closed loops: every node as many edges out as in, no edge twice.
@@ -135,7 +134,7 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
       pendingError_ = OperationError{"obstacle " + edgeName(a, b) + " lies inside the wall",
                                      0.5 * (mesh_.point(a) + mesh_.point(b)),
                                      {a, b}};
-    keys.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
+    keys.push_back(directedEdgeKey(a, b));
     front_.park(addFrontEdge(a, b, 0));
     ++obstacles_;
   }
@@ -150,13 +149,12 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
     }
     ++balance[static_cast<size_t>(a)];
     --balance[static_cast<size_t>(b)];
-    keys.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
+    keys.push_back(directedEdgeKey(a, b));
     totalArea_ += 0.5 * cross(reference, mesh_.point(a), mesh_.point(b));
     shortest = std::min(shortest, (mesh_.point(b) - mesh_.point(a)).norm());
     const int e = addFrontEdge(a, b, seed.tag);
-    const bool onSegment = std::binary_search(segmentKeys.begin(), segmentKeys.end(),
-                                              (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-                                                  static_cast<std::uint32_t>(std::max(a, b)));
+    const bool onSegment =
+        std::binary_search(segmentKeys.begin(), segmentKeys.end(), undirectedEdgeKey(a, b));
     front_.setSides(e, -1, -1, onSegment);
   }
   std::sort(keys.begin(), keys.end());

@@ -11,6 +11,7 @@
 
 #include "core/front/advancing_front.h"
 #include "core/front/bucket_grid.h"
+#include "core/mesh/edge_key.h"
 #include "core/sizing/raster_min_size_field.h"
 
 namespace fm {
@@ -26,11 +27,6 @@ constexpr double kMergeCellsPerSize = 2.0;
 // A walled node exposes an edge rather than make a worse triangle: near its walls the only valid
 // apexes are often poor, and its parent, with the room beyond the wall, does better.
 constexpr double kWalledMinQuality = 0.5;
-
-std::uint64_t directedKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
 
 }  // namespace
 
@@ -64,8 +60,7 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   for (size_t s = 0; s < domain.segments.size(); ++s)
     if (bordersRegion[s]) mesh_.segments.push_back(domain.segments[s]);
   domainVertices_ = static_cast<int>(domain.vertices.size());
-  for (const Segment& seg : mesh_.segments)
-    segmentKeys_.push_back(directedKey(std::min(seg.a, seg.b), std::max(seg.a, seg.b)));
+  for (const Segment& seg : mesh_.segments) segmentKeys_.push_back(undirectedEdgeKey(seg.a, seg.b));
   std::sort(segmentKeys_.begin(), segmentKeys_.end());
 
   if (const std::string problem = partitionOptionsProblem(partition); !problem.empty()) {
@@ -378,14 +373,13 @@ void DivideAndConquer::stitch(int firstTriangle) {
       const int a = tri[static_cast<size_t>((i + 1) % 3)],
                 b = tri[static_cast<size_t>((i + 2) % 3)];
       if (a < domainVertices_ && b < domainVertices_ &&
-          std::binary_search(segmentKeys_.begin(), segmentKeys_.end(),
-                             directedKey(std::min(a, b), std::max(a, b))))
+          std::binary_search(segmentKeys_.begin(), segmentKeys_.end(), undirectedEdgeKey(a, b)))
         mesh_.constrainedEdges[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << i);
       int& across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(i)];
       if (across >= 0) continue;
-      const auto twin = openEdges_.find(directedKey(b, a));
+      const auto twin = openEdges_.find(directedEdgeKey(b, a));
       if (twin == openEdges_.end()) {
-        openEdges_.emplace(directedKey(a, b), std::make_pair(t, i));
+        openEdges_.emplace(directedEdgeKey(a, b), std::make_pair(t, i));
         continue;
       }
       const auto [u, k] = twin->second;
