@@ -27,6 +27,8 @@
 #include <QVBoxLayout>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
+#include <stdexcept>
 
 #include "core/domain/validate.h"
 #include "core/pipeline/mesh_pipeline.h"
@@ -37,6 +39,7 @@
 #include "ui/document.h"
 #include "ui/document_commands.h"
 #include "ui/document_io.h"
+#include "ui/domain_edits.h"
 #include "ui/elided_label.h"
 #include "ui/grid_layer.h"
 #include "ui/improve_panel.h"
@@ -388,6 +391,8 @@ void MainWindow::createDocks() {
   connect(mesherPanel_, &MesherPanel::status, this,
           [this](const QString& text) { messageLabel_->setFullText(text); });
   connect(mesherPanel_, &MesherPanel::meshingChanged, this, [this] { updateActions(); });
+  connect(mesherPanel_, &MesherPanel::resampleBoundaryRequested, this,
+          &MainWindow::resampleWholeBoundary);
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
   connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
           &MesherPanel::cancelMeshing);
@@ -815,7 +820,8 @@ void MainWindow::showEvent(QShowEvent* event) {
                std::max(340, qualityPanel_->minimumSizeHint().width() + scrollBar)},
               Qt::Horizontal);
   resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
-  const int mesherHeight = mesherPanel_->sizeHint().height() + 64;
+  // Room for the dock's title and for the coarse-boundary advice that may appear under Mesh.
+  const int mesherHeight = mesherPanel_->sizeHint().height() + 104;
   resizeDocks({mesher, quality}, {mesherHeight, std::max(300, height() - mesherHeight)},
               Qt::Vertical);
 }
@@ -986,6 +992,23 @@ void MainWindow::zoomToTriangle(int triangle) {
                                  .arg(triangle)
                                  .arg(rho, 0, 'f', 4)
                                  .arg(angle, 0, 'f', 2));
+}
+
+void MainWindow::resampleWholeBoundary(double spacing) {
+  const Domain& d = document_->domain();
+  if (d.segments.empty()) return;
+  std::vector<int> segments(d.segments.size());
+  std::iota(segments.begin(), segments.end(), 0);
+  try {
+    Domain after = withResampledChains(d, {}, segments, spacing, boundaryPanel_->cornerAngle());
+    editor_->clearSelection();
+    document_->undoStack()->push(new EditDomainCommand(
+        *document_, tr("Resample boundary to %1").arg(spacing), std::move(after)));
+  } catch (const std::invalid_argument& e) {
+    reportError(tr("Cannot resample"), QString::fromStdString(e.what()));
+    return;
+  }
+  messageLabel_->setFullText(tr("Resampled the boundary to spacing %1.").arg(spacing));
 }
 
 void MainWindow::resampleSelection(double spacing, double cornerAngle) {

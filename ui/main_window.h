@@ -106,6 +106,7 @@ class MainWindow : public QMainWindow {
   void zoomToTriangle(int triangle);
   void showIssue(const DomainIssue& issue);
   void resampleSelection(double spacing, double cornerAngle);
+  void resampleWholeBoundary(double spacing);
 
   Document* document_;
   VtkView* view_;

@@ -14,6 +14,7 @@
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "core/quality/triangle_quality.h"
@@ -42,6 +43,17 @@ double suggestedSize(const Domain& domain) {
 }
 
 constexpr int kMaxIssuesShown = 8;
+// Boundary segments longer than this many h make the mesh grade from them, not a uniform h.
+constexpr double kCoarseBoundaryRatio = 2.0;
+
+double longestSegment(const Domain& domain) {
+  double longest = 0.0;
+  const int n = static_cast<int>(domain.vertices.size());
+  for (const Segment& s : domain.segments)
+    if (s.a >= 0 && s.b >= 0 && s.a < n && s.b < n)
+      longest = std::max(longest, (domain.point(s.a) - domain.point(s.b)).norm());
+  return longest;
+}
 
 }  // namespace
 
@@ -91,6 +103,20 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   result_->setObjectName("resultLabel");
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  sizeAdvice_ = new QWidget;
+  sizeAdvice_->setObjectName("sizeAdvice");
+  sizeAdviceText_ = new QLabel;
+  sizeAdviceText_->setWordWrap(true);
+  auto* resample = new QPushButton(QIcon(":/icons/resample.svg"), tr("Resample to h"));
+  resample->setObjectName("resampleToSizeButton");
+  resample->setToolTip(tr("Resample every boundary loop and constraint to spacing h (undoable)"));
+  connect(resample, &QPushButton::clicked, this,
+          [this] { emit resampleBoundaryRequested(sizeH_->value()); });
+  auto* adviceLayout = new QHBoxLayout(sizeAdvice_);
+  adviceLayout->setContentsMargins(0, 0, 0, 0);
+  adviceLayout->addWidget(sizeAdviceText_, 1);
+  adviceLayout->addWidget(resample, 0, Qt::AlignVCenter);
+
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   form->addRow(tr("Algorithm"), algorithm_);
@@ -106,6 +132,7 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   layout->addLayout(buttons);
   layout->addWidget(progress_);
   layout->addWidget(result_);
+  layout->addWidget(sizeAdvice_);
   layout->addStretch(1);
 
   connect(algorithm_, &QComboBox::currentIndexChanged, this, [this] { readOptions(); });
@@ -117,6 +144,8 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   connect(cancelButton_, &QPushButton::clicked, this, &MesherPanel::cancelMeshing);
   connect(&document_, &Document::optionsChanged, this,
           [this] { showOptions(document_.options()); });
+  connect(&document_, &Document::domainChanged, this, &MesherPanel::updateSizeAdvice);
+  connect(&document_, &Document::verticesMoved, this, &MesherPanel::updateSizeAdvice);
   connect(job_, &MeshJob::progressChanged, this,
           [this](double p) { progress_->setValue(static_cast<int>(std::lround(1000 * p))); });
   connect(job_, &MeshJob::finished, this, &MesherPanel::onFinished);
@@ -169,6 +198,19 @@ void MesherPanel::updateEnabled() {
   threads_->setVisible(dc);
   threadsLabel_->setVisible(dc);
   progress_->setVisible(running);
+  updateSizeAdvice();
+}
+
+void MesherPanel::updateSizeAdvice() {
+  const MeshOptions& o = document_.options();
+  const double longest = longestSegment(document_.domain());
+  const bool coarse = !o.size.automatic && o.size.h > 0 &&
+                      longest > kCoarseBoundaryRatio * o.size.h && !job_->isRunning();
+  if (coarse)
+    sizeAdviceText_->setText(
+        tr("Boundary segments are up to %1\u00d7 h long; the mesh grades from them.")
+            .arg(longest / o.size.h, 0, 'f', 0));
+  sizeAdvice_->setVisible(coarse);
 }
 
 void MesherPanel::startMeshing() {

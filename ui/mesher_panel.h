@@ -20,7 +20,9 @@ class MeshJob;
 
 // The Mesher dock: the algorithm and its options (they are the document's options), the Mesh
 // and Cancel buttons and the progress of the run on the worker thread. A finished run's mesh
-// goes on the undo stack; a refused or failed run is explained in a message box.
+// goes on the undo stack; a refused or failed run is explained in a message box. With a uniform
+// h much finer than the boundary's segments it offers to resample the boundary to h first: the
+// front starts from the boundary's edges as they are.
 class MesherPanel : public QWidget {
   Q_OBJECT
 
@@ -37,12 +39,15 @@ class MesherPanel : public QWidget {
  signals:
   void status(const QString& message);
   void meshingChanged(bool running);
+  // The user asked to resample every boundary chain to this spacing (the uniform h).
+  void resampleBoundaryRequested(double spacing);
 
  private:
   void showOptions(const MeshOptions& options);
   void readOptions();
   void onFinished();
   void updateEnabled();
+  void updateSizeAdvice();
 
   Document& document_;
   MeshJob* job_;
@@ -57,6 +62,8 @@ class MesherPanel : public QWidget {
   QPushButton* cancelButton_;
   QProgressBar* progress_;
   QLabel* result_;
+  QWidget* sizeAdvice_;
+  QLabel* sizeAdviceText_;
   bool updating_ = false;
 };
 

@@ -2,6 +2,7 @@
 #include <QAction>
 #include <QLabel>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -366,6 +367,31 @@ class TestEditorView : public QObject {
     QCOMPARE(second.document().options().size.h, 0.0625);
     QVERIFY(!second.document().isModified());
     QSettings().clear();
+  }
+
+  void coarseBoundaryIsResampledToH() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    auto* advice = window_->findChild<QWidget*>("sizeAdvice");
+    QVERIFY(advice);
+    QVERIFY(advice->isHidden());  // automatic sizes follow the boundary
+    MeshOptions options = doc().options();
+    options.size.automatic = false;
+    options.size.h = 0.1;
+    doc().setOptions(options);
+    QVERIFY(!advice->isHidden());
+    const int steps = doc().undoStack()->count();
+    auto* button = window_->findChild<QPushButton*>("resampleToSizeButton");
+    QVERIFY(button);
+    button->click();
+    const Domain& d = doc().domain();
+    QCOMPARE(doc().undoStack()->count(), steps + 1);
+    QCOMPARE(d.segments.size(), size_t(40));
+    for (const Segment& s : d.segments)
+      QVERIFY((d.point(s.a) - d.point(s.b)).norm() <= 0.1 + 1e-12);
+    QVERIFY(advice->isHidden());
+    doc().undoStack()->undo();
+    QCOMPARE(doc().domain().segments.size(), size_t(4));
+    QVERIFY(!advice->isHidden());
   }
 
   void failedOpenKeepsTheDocument() {
