@@ -1,6 +1,8 @@
 // The editor driven like a user: QTest mouse and key events on the real VTK view.
+#include <QAbstractButton>
 #include <QAction>
 #include <QLabel>
+#include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
 #include <QSettings>
@@ -392,6 +394,38 @@ class TestEditorView : public QObject {
     doc().undoStack()->undo();
     QCOMPARE(doc().domain().segments.size(), size_t(4));
     QVERIFY(!advice->isHidden());
+  }
+
+  void unsavedChangesArePrompted() {
+    drawLoop("actionToolOuter", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, true);
+    QVERIFY(doc().isModified());
+    window_->setInteractive(true);
+    int prompts = 0;
+    QObject scope;  // stops any timer still waiting when the test ends
+    // Answers the prompt with `button` once it is up.
+    auto answer = [&](QMessageBox::StandardButton button) {
+      auto* timer = new QTimer(&scope);
+      connect(timer, &QTimer::timeout, &scope, [&prompts, timer, button] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (!box) return;
+        ++prompts;
+        timer->deleteLater();
+        box->button(button)->click();
+      });
+      timer->start(20);
+    };
+    answer(QMessageBox::Cancel);
+    window_->action("actionNew")->trigger();
+    QCOMPARE(prompts, 1);
+    QCOMPARE(doc().domain().vertices.size(), size_t(4));
+    answer(QMessageBox::Discard);
+    window_->action("actionNew")->trigger();
+    QCOMPARE(prompts, 2);
+    QVERIFY(doc().domain().empty());
+    // An unmodified document is replaced without asking.
+    window_->action("actionNew")->trigger();
+    QCOMPARE(prompts, 2);
+    window_->setInteractive(false);
   }
 
   void failedOpenKeepsTheDocument() {
