@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -133,6 +134,7 @@ ImprovePanel::ImprovePanel(Document& document, QWidget* parent)
   tinyEdgeRatio_->setToolTip(
       tr("An edge is tiny below this fraction of the mean edge length around it"));
   valence3_ = new QCheckBox(tr("Remove valence-3 vertices"));
+  valence3_->setObjectName("improveValence3");
   valence3_->setChecked(cleanupDefaults.removeValence3);
   balance_ = new QCheckBox(tr("Balance valences by flips"));
   balance_->setChecked(cleanupDefaults.balanceValence);
@@ -266,6 +268,34 @@ void ImprovePanel::setIterations(int sweeps) {
 
 void ImprovePanel::setStepsPerFrame(int steps) {
   stepsPerFrame_->setValue(steps);
+}
+
+void ImprovePanel::readSettings(QSettings& settings) {
+  settings.beginGroup("improve");
+  setOperation(settings.value("operation", operation_->currentData()).toString());
+  iterations_->setValue(settings.value("iterations", iterations_->value()).toInt());
+  const int boundary = boundary_->findData(settings.value("boundary", boundary_->currentData()));
+  if (boundary >= 0) boundary_->setCurrentIndex(boundary);
+  collapse_->setChecked(settings.value("collapseTinyEdges", collapse_->isChecked()).toBool());
+  tinyEdgeRatio_->setValue(settings.value("tinyEdgeRatio", tinyEdgeRatio_->value()).toDouble());
+  valence3_->setChecked(settings.value("removeValence3", valence3_->isChecked()).toBool());
+  balance_->setChecked(settings.value("balanceValence", balance_->isChecked()).toBool());
+  stepsPerFrame_->setValue(settings.value("stepsPerFrame", stepsPerFrame_->value()).toInt());
+  settings.endGroup();
+  updateOptionsShown();
+}
+
+void ImprovePanel::writeSettings(QSettings& settings) const {
+  settings.beginGroup("improve");
+  settings.setValue("operation", operation_->currentData());
+  settings.setValue("iterations", iterations_->value());
+  settings.setValue("boundary", boundary_->currentData());
+  settings.setValue("collapseTinyEdges", collapse_->isChecked());
+  settings.setValue("tinyEdgeRatio", tinyEdgeRatio_->value());
+  settings.setValue("removeValence3", valence3_->isChecked());
+  settings.setValue("balanceValence", balance_->isChecked());
+  settings.setValue("stepsPerFrame", stepsPerFrame_->value());
+  settings.endGroup();
 }
 
 bool ImprovePanel::openSession() {

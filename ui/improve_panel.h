@@ -15,6 +15,7 @@ class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
 class QProgressBar;
+class QSettings;
 class QPushButton;
 class QSpinBox;
 
@@ -48,6 +49,9 @@ class ImprovePanel : public QWidget {
   void setOperation(const QString& name);
   void setIterations(int sweeps);
   void setStepsPerFrame(int steps);
+  // The last operation and its options, in the settings' "improve" group.
+  void readSettings(QSettings& settings);
+  void writeSettings(QSettings& settings) const;
 
  public slots:
   void run();

@@ -587,6 +587,7 @@ void MainWindow::readSettings(bool restoreLayout) {
                                                                       : QualityPanel::Range::Data);
   qualityPanel_->setWorstCount(settings.value("worst", qualityPanel_->worstCount()).toInt());
   settings.endGroup();
+  improvePanel_->readSettings(settings);
   document_->reset({}, nullptr, readOptions(settings), QString());
 }
 
@@ -606,6 +607,7 @@ void MainWindow::writeSettings() {
   settings.setValue("gridSpacing", editor_->gridSpacing());
   settings.setValue("snap", editor_->snapToGrid());
   settings.endGroup();
+  improvePanel_->writeSettings(settings);
   settings.beginGroup("quality");
   settings.setValue("metric", QString::fromUtf8(metricName(qualityPanel_->metric()).data()));
   settings.setValue("bins", qualityPanel_->bins());

@@ -2,8 +2,12 @@
 // command, and undo gives back the very mesh it started from; stepping and animating end where
 // a batch run of the same operation ends.
 #include <QAction>
+#include <QCheckBox>
 #include <QDockWidget>
 #include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -176,6 +180,30 @@ class TestImprovePanel : public QObject {
     QVERIFY(!panel.histogram().before());
     QCOMPARE(panel.histogram().after().counts,
              histogramLike(*other, panel.histogram().after()).counts);
+  }
+
+  void optionsSurviveARestart() {
+    QTemporaryDir dir;
+    QSettings settings(dir.filePath("improve.ini"), QSettings::IniFormat);
+    {
+      ImprovePanel panel(document_);
+      panel.setOperation("cleanup");
+      panel.setIterations(7);
+      panel.setStepsPerFrame(123);
+      panel.findChild<QCheckBox*>("improveValence3")->setChecked(false);
+      panel.writeSettings(settings);
+    }
+    ImprovePanel restored(document_);
+    QCOMPARE(restored.plan().stages.size(), size_t(1));
+    QVERIFY(std::holds_alternative<SmoothingOptions>(restored.plan().stages.front()));
+    restored.readSettings(settings);
+    const auto* cleanup = std::get_if<CleanupOptions>(&restored.plan().stages.front());
+    QVERIFY(cleanup);
+    QVERIFY(!cleanup->removeValence3);
+    QVERIFY(cleanup->collapseTinyEdges);
+    restored.setOperation("smart");
+    QCOMPARE(std::get<SmoothingOptions>(restored.plan().stages.front()).iterations, 7);
+    QCOMPARE(restored.findChild<QSpinBox*>("improveStepsPerFrame")->value(), 123);
   }
 
   void withoutAMeshNothingStarts() {
