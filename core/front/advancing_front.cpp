@@ -100,6 +100,12 @@ AdvancingFront::AdvancingFront(std::vector<Vec2> points, const std::vector<SeedE
   }
 }
 
+std::unique_ptr<Operation> AdvancingFront::clone() const {
+  std::unique_ptr<AdvancingFront> copy(new AdvancingFront(*this));
+  if (!copy->index_) return nullptr;
+  return copy;
+}
+
 void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
                                 const std::vector<int>& freeVertices,
                                 const std::vector<DirectedEdge>& obstacles) {

@@ -68,8 +68,12 @@ class AdvancingFront final : public Operation {
 
   // Fill the FrontStep records (radii, candidates, front edges removed and added). Off by
   // default: batch runs do not pay for them.
-  void setRecording(bool on) { recording_ = on; }
+  void setRecording(bool on) override { recording_ = on; }
   bool recording() const { return recording_; }
+
+  // A snapshot: a copy of the whole state, with its own index (the size field is shared); null
+  // only when the index cannot be copied.
+  std::unique_ptr<Operation> clone() const override;
 
   StepEvent step() override;
   bool done() const override { return failed_ || (front_.queuedCount() == 0 && !pendingError_); }
@@ -81,6 +85,8 @@ class AdvancingFront final : public Operation {
   bool failed() const { return failed_; }
   const Front& front() const { return front_; }
   std::int64_t stepsTaken() const { return steps_; }
+  // The front edge the next step will build on (the queue's head), or -1 when done.
+  int nextBaseEdge() { return done() ? -1 : front_.peekShortest(); }
   int fallbackSteps() const { return fallbackSteps_; }
   // The vertices not yet reached by the front (isolated domain vertices).
   std::vector<int> freeVertices() const;
@@ -100,6 +106,28 @@ class AdvancingFront final : public Operation {
     int recordIndex;  // its entry in the step record, when recording
   };
 
+  // Owns the index; a copy holds a clone of it (null when the index cannot be copied), so the
+  // mesher's implicit copy is a snapshot that steps on its own.
+  class OwnedIndex {
+   public:
+    OwnedIndex() = default;
+    explicit OwnedIndex(std::unique_ptr<FrontIndex> index) : index_(std::move(index)) {}
+    OwnedIndex(const OwnedIndex& other) : index_(other.index_ ? other.index_->clone() : nullptr) {}
+    OwnedIndex(OwnedIndex&&) = default;
+    OwnedIndex& operator=(const OwnedIndex&) = delete;
+    OwnedIndex& operator=(OwnedIndex&&) = default;
+    OwnedIndex& operator=(std::unique_ptr<FrontIndex> index) {
+      index_ = std::move(index);
+      return *this;
+    }
+    FrontIndex* operator->() const { return index_.get(); }
+    explicit operator bool() const { return static_cast<bool>(index_); }
+
+   private:
+    std::unique_ptr<FrontIndex> index_;
+  };
+
+  AdvancingFront(const AdvancingFront&) = default;
   void initialise(const std::vector<SeedEdge>& edges, const std::vector<int>& freeVertices,
                   const std::vector<DirectedEdge>& obstacles);
   int addFrontEdge(int a, int b, int tag);
@@ -120,7 +148,7 @@ class AdvancingFront final : public Operation {
 
   TriMesh mesh_;
   Front front_;
-  std::unique_ptr<FrontIndex> index_;
+  OwnedIndex index_;
   std::shared_ptr<const SizeField> size_;
   FrontOptions options_;
   bool recording_ = false;

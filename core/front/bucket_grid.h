@@ -22,6 +22,7 @@ class BucketGrid final : public FrontIndex {
   void insert(int item, const BBox& box) override;
   void remove(int item, const BBox& box) override;
   void query(const BBox& box, std::vector<int>& out) override;
+  std::unique_ptr<FrontIndex> clone() const override { return std::make_unique<BucketGrid>(*this); }
 
   int leafCount() const { return leaves_; }
   int nodeCount() const { return static_cast<int>(nodes_.size()); }

@@ -98,6 +98,17 @@ int Front::popShortest() {
   return -1;
 }
 
+int Front::peekShortest() {
+  while (!queue_.empty()) {
+    const QueueEntry& top = queue_.front();
+    const Edge& edge = edges_[static_cast<size_t>(top.edge)];
+    if (edge.alive && edge.stamp == top.stamp) return top.edge;
+    std::pop_heap(queue_.begin(), queue_.end(), later);
+    queue_.pop_back();
+  }
+  return -1;
+}
+
 void Front::requeue(int e, double length2) {
   push(e, length2);
 }

@@ -45,6 +45,9 @@ class Front {
 
   // Takes the shortest queued edge off the queue (it stays on the front); -1 when none is left.
   int popShortest();
+  // The edge popShortest would return next, left on the queue; -1 when none is left. It only
+  // drops stale entries, which popShortest would skip anyway.
+  int peekShortest();
   // Puts an edge taken by popShortest back on the queue.
   void requeue(int e, double length2);
 

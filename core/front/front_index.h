@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/geometry/bbox.h"
@@ -17,6 +18,9 @@ class FrontIndex {
   virtual void remove(int item, const BBox& box) = 0;
   // Appends to out every item whose box may meet `box` (a superset is allowed), each once.
   virtual void query(const BBox& box, std::vector<int>& out) = 0;
+  // An independent copy that answers every later query in the same order (the mesher's steps
+  // stay deterministic across snapshots); null when the index cannot be copied.
+  virtual std::unique_ptr<FrontIndex> clone() const { return nullptr; }
 };
 
 }  // namespace fm

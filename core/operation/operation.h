@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include "core/mesh/tri_mesh.h"
@@ -22,6 +23,13 @@ class Operation {
   // How often runToEnd checks for cancellation and reports progress, in steps: often enough for
   // an operation whose steps are long.
   virtual std::int64_t stepsPerCheck() const { return 1024; }
+  // Ask step() to fill the full event records (candidates, removed and added edges...). Batch
+  // runs leave it off and do not pay for them; operations without optional records ignore it.
+  virtual void setRecording(bool) {}
+  // A snapshot: an independent copy in the same state, whose next steps are the same as this
+  // one's (steps are deterministic). Null when the operation cannot be copied; a timeline then
+  // rewinds by replaying from the start.
+  virtual std::unique_ptr<Operation> clone() const { return nullptr; }
 };
 
 class CancelToken {
