@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPoints.h>
@@ -49,6 +50,17 @@ float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, 
   const Triangle& tri = mesh.triangle(t);
   return static_cast<float>(
       evaluate(metric, mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+}
+
+// Sets an array's tuple count and keeps its values. VTK's SetNumberOfTuples reallocates without
+// copying when it grows, which would lose what a growing mesh already drew: grow with Resize
+// (which copies) first, doubling, so a mesh growing by a few points per step is not copied each
+// time.
+void growKeeping(vtkDataArray* array, vtkIdType tuples) {
+  const vtkIdType have = array->GetNumberOfTuples();
+  if (tuples > have && tuples * array->GetNumberOfComponents() > array->GetSize())
+    array->Resize(std::max(tuples, 2 * have));
+  array->SetNumberOfTuples(tuples);
 }
 
 }  // namespace
@@ -199,15 +211,15 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
 void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle) {
   const int np = mesh.numPoints();
   const int nt = mesh.numTriangles();
-  points_->SetNumberOfPoints(np);
-  vertexIds_->SetNumberOfValues(np);
+  growKeeping(points_->GetData(), np);
+  growKeeping(vertexIds_, np);
   for (int i = firstPoint; i < np; ++i) {
     const Vec2& p = mesh.point(i);
     points_->SetPoint(i, p.x(), p.y(), 0.0);
     vertexIds_->SetValue(i, i);
     bounds_.extend(p);
   }
-  connectivity_->SetNumberOfValues(3 * static_cast<vtkIdType>(nt));
+  growKeeping(connectivity_, 3 * static_cast<vtkIdType>(nt));
   int* ids = connectivity_->GetPointer(0);
   for (int t = firstTriangle; t < nt; ++t) {
     const Triangle& tri = mesh.triangle(t);
@@ -225,7 +237,7 @@ void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriang
 }
 
 void MeshLayer::updateScalars(int firstTriangle) {
-  scalars_->SetNumberOfValues(shownTriangles_);
+  growKeeping(scalars_, shownTriangles_);
   if (source_ && shownTriangles_ > 0) {
     float* values = scalars_->GetPointer(0);
     for (int t = firstTriangle; t < shownTriangles_; ++t)
