@@ -1,5 +1,5 @@
 // frontmesh: the interactive editor.
-//   frontmesh [FILE] [--mesh] [--export OUT] [--screenshot PNG] [--size WxH]
+//   frontmesh [FILE] [--mesh] [--steps N] [--export OUT] [--screenshot PNG] [--size WxH]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
 #include <QApplication>
@@ -13,6 +13,8 @@
 #include <cstdio>
 
 #include "ui/main_window.h"
+#include "ui/step_controller.h"
+#include "ui/stepper.h"
 #include "ui/theme.h"
 
 namespace {
@@ -73,8 +75,11 @@ int main(int argc, char** argv) {
                                         "OUT");
   const QCommandLineOption screenshotOption("screenshot",
                                             "Render the whole window to PNG, then exit.", "PNG");
+  const QCommandLineOption stepsOption(
+      "steps", "Step the advancing front N triangles on the file's domain and show that step.",
+      "N");
   const QCommandLineOption sizeOption("size", "Window size, e.g. 1600x1000.", "WxH");
-  parser.addOptions({meshOption, exportOption, screenshotOption, sizeOption});
+  parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption});
   parser.process(app);
 
   const QStringList files = parser.positionalArguments();
@@ -89,6 +94,13 @@ int main(int argc, char** argv) {
   }
   const bool headless = parser.isSet(exportOption) || parser.isSet(screenshotOption);
   if (parser.isSet(meshOption) && files.isEmpty()) return usage("--mesh needs a FILE");
+  qlonglong steps = -1;
+  if (parser.isSet(stepsOption)) {
+    bool ok = false;
+    steps = parser.value(stepsOption).toLongLong(&ok);
+    if (!ok || steps < 0) return usage("--steps takes a number of steps, 0 or more");
+    if (parser.isSet(meshOption)) return usage("--steps and --mesh cannot be combined");
+  }
 
   // Figures are made with the default layout, whatever the user's saved one is.
   fm::ui::MainWindow window(!parser.isSet(screenshotOption));
@@ -100,6 +112,14 @@ int main(int argc, char** argv) {
   const QString file = files.isEmpty() ? defaultSample() : files.front();
   if (!file.isEmpty() && !window.openFile(file) && headless) return 1;
   if (parser.isSet(meshOption) && !window.meshNow() && headless) return 1;
+  if (steps >= 0) {
+    fm::ui::Stepper& stepper = window.stepper();
+    if (!stepper.startFromDocument()) return headless ? 1 : app.exec();
+    stepper.controller().seek(steps);
+    if (stepper.controller().position() < steps)
+      std::fprintf(stderr, "frontmesh: the front closed after %lld steps\n",
+                   static_cast<long long>(stepper.controller().position()));
+  }
   if (parser.isSet(exportOption) && !window.exportTo(parser.value(exportOption))) return 1;
   if (parser.isSet(screenshotOption)) {
     settle(window);

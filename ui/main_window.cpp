@@ -49,6 +49,8 @@
 #include "ui/problems_panel.h"
 #include "ui/quality_colours.h"
 #include "ui/quality_panel.h"
+#include "ui/step_controller.h"
+#include "ui/stepper.h"
 #include "ui/tool_overlay_layer.h"
 #include "ui/vtk_view.h"
 
@@ -134,6 +136,11 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
 
   createActions();
   createDocks();
+  stepper_ = new Stepper(
+      *this, *document_, *view_, *meshLayer_,
+      {[this](const QString& title, const QString& message) { reportError(title, message); },
+       [this](const QString& message) { messageLabel_->setFullText(message); },
+       [this] { return maybeSave(); }});
   createMenus();
   createToolBars();
   createStatusBar();
@@ -470,6 +477,8 @@ void MainWindow::createMenus() {
   mesh->addAction(action("actionCancelMesh"));
   mesh->addAction(action("actionClearMesh"));
 
+  stepper_->fillMenu(menuBar()->addMenu(tr("&Step")));
+
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   auto* about = help->addAction(tr("&About FrontMesh"));
   connect(about, &QAction::triggered, this, [this] {
@@ -508,6 +517,8 @@ void MainWindow::createToolBars() {
   tools->addAction(action("actionDeleteLoop"));
   tools->addSeparator();
   tools->addAction(action("actionSnap"));
+
+  addToolBar(stepper_->toolBar());
 }
 
 void MainWindow::createStatusBar() {
@@ -741,7 +752,9 @@ void MainWindow::exportDialog() {
 bool MainWindow::exportTo(const QString& path) {
   QString error;
   if (QFileInfo(path).suffix().toLower() == "png") {
-    if (!viewImage().save(path, "PNG")) error = tr("%1: cannot write the image").arg(path);
+    // While stepping, the image is the step's: the view with the legend and a caption.
+    const QImage image = stepper_->controller().active() ? stepper_->stepImage() : viewImage();
+    if (!image.save(path, "PNG")) error = tr("%1: cannot write the image").arg(path);
   } else {
     QApplication::setOverrideCursor(Qt::WaitCursor);
     error = exportFile(*document_, path);

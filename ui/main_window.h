@@ -27,6 +27,7 @@ class MeshLayer;
 class MesherPanel;
 class ProblemsPanel;
 class QualityPanel;
+class Stepper;
 class ToolOverlayLayer;
 class VtkView;
 
@@ -49,6 +50,7 @@ class MainWindow : public QMainWindow {
   QualityPanel& qualityPanel() { return *qualityPanel_; }
   ImprovePanel& improvePanel() { return *improvePanel_; }
   ProblemsPanel& problemsPanel() { return *problemsPanel_; }
+  Stepper& stepper() { return *stepper_; }
   const std::vector<DomainIssue>& issues() const { return issues_; }
   QAction* action(const QString& objectName) const;
 
@@ -121,6 +123,7 @@ class MainWindow : public QMainWindow {
   ImprovePanel* improvePanel_;
   ProblemsPanel* problemsPanel_;
   BoundaryPanel* boundaryPanel_;
+  Stepper* stepper_;
   QUndoView* undoView_;
 
   QActionGroup* toolGroup_;

@@ -14,3 +14,11 @@ foreach(source ${bench_sources})
     target_compile_definitions(${name} PRIVATE FRONTMESH_HAVE_BOOST_GEOMETRY)
   endif()
 endforeach()
+
+# The stepper's frame rate needs the editor (Qt, VTK, a display: run it under xvfb-run).
+if(FRONTMESH_BUILD_GUI)
+  add_executable(bench_stepper ${CMAKE_CURRENT_SOURCE_DIR}/ui/bench_stepper.cpp)
+  target_link_libraries(bench_stepper PRIVATE frontmesh_ui)
+  target_include_directories(bench_stepper PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(bench_stepper PRIVATE ${FRONTMESH_WARNINGS})
+endif()

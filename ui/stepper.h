@@ -1,0 +1,135 @@
+#pragma once
+
+#include <QImage>
+#include <QObject>
+#include <QString>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/front/front_check.h"
+#include "core/operation/step_timeline.h"
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+class QToolBar;
+
+namespace fm {
+class Front;
+}
+
+namespace fm::ui {
+
+class DebuggerPanel;
+class Document;
+class InspectorPanel;
+class MeshLayer;
+class StepController;
+class StepLegendWidget;
+class StepOverlayLayer;
+class StepPanel;
+class TeachingPanel;
+class VtkView;
+
+// The front stepper in the editor: step the advancing front one triangle at a time on the
+// document's domain, a replayed CLI trace or a saved front state, and see why each triangle was
+// chosen. It owns the StepController, the step overlay with its legend, the Step controls,
+// Inspector, Teaching and Front debugger docks, the Step toolbar and menu, and the front
+// checks that run after every step. The mesh shown while stepping is the operation's own,
+// updated incrementally.
+class Stepper : public QObject {
+  Q_OBJECT
+
+ public:
+  // How the stepper reaches its window's dialogs and status line.
+  struct Hooks {
+    std::function<void(const QString& title, const QString& message)> reportError;
+    std::function<void(const QString& message)> showStatus;
+    std::function<bool()> maySave;  // false: the user kept the document (Cancel)
+  };
+  enum class Source { None, Document, Trace, FrontState };
+
+  Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLayer& meshLayer,
+          Hooks hooks);
+  ~Stepper() override;
+
+  StepController& controller() { return *controller_; }
+  StepOverlayLayer& overlay() { return *overlay_; }
+  InspectorPanel& inspector() { return *inspector_; }
+  TeachingPanel& teaching() { return *teaching_; }
+  DebuggerPanel& debugger() { return *debugger_; }
+  StepPanel& panel() { return *panel_; }
+  QToolBar* toolBar() const { return toolBar_; }
+  const std::vector<QDockWidget*>& docks() const { return docks_; }
+  void fillMenu(QMenu* menu);
+  Source source() const { return source_; }
+
+  // Sessions. Each returns false after reporting why.
+  bool startFromDocument();
+  bool startFromTrace(const QString& path);
+  bool startFromFrontState(const QString& path);
+  bool saveFrontState(const QString& path);
+  void endSession();
+  // Puts the stepped mesh (as far as it got) on the document's undo stack and ends the session.
+  bool keepMesh();
+
+  // The problems found in this session up to the current step.
+  const std::vector<FrontProblem>& problems() const { return problems_; }
+  void setHaltOnProblem(bool on);
+
+  // The view with the legend and a caption of the current step.
+  QImage stepImage();
+  // Frames of the run from step 0 to its end (or maxFrames), one every `every` steps, as
+  // DIR/step_NNNNNN.png. Returns the number written, -1 after reporting a failure.
+  int exportFrames(const QString& directory, int every, int maxFrames = 100000);
+
+ signals:
+  void sessionChanged(bool active);
+
+ private:
+  void createActions();
+  void createDocks(QMainWindow& window);
+  void start(StepTimeline::Factory factory, Source source, const QString& what);
+  bool ensureSession();
+  bool check(const StepEvent& event);
+  void recheckAfterSeek();
+  void refresh();
+  void updateActions();
+  const Front* currentFront() const;
+  DirectedEdge queueHead();
+  void showProblem(int index);
+  void exportStepDialog();
+  void exportFramesDialog();
+  void loadTraceDialog();
+  void saveFrontDialog();
+  void loadFrontDialog();
+
+  QMainWindow& window_;
+  Document& document_;
+  VtkView& view_;
+  MeshLayer& meshLayer_;
+  Hooks hooks_;
+  StepController* controller_;
+  StepOverlayLayer* overlay_;
+  StepLegendWidget* legend_;
+  StepPanel* panel_ = nullptr;
+  InspectorPanel* inspector_ = nullptr;
+  TeachingPanel* teaching_ = nullptr;
+  DebuggerPanel* debugger_ = nullptr;
+  QToolBar* toolBar_ = nullptr;
+  std::vector<QDockWidget*> docks_;
+  std::vector<QAction*> actions_;
+
+  Source source_ = Source::None;
+  QString sourceName_;
+  std::vector<FrontProblem> problems_;
+  std::int64_t checkedUpTo_ = 0;    // the steps whose problems are in problems_
+  std::int64_t teachingStep_ = -1;  // the step the Inspector and Teaching docks show
+  bool seeking_ = false;
+  bool antialiasingBeforeRun_ = true;
+  bool closing_ = false;  // the session ends because of our own document change
+};
+
+}  // namespace fm::ui
