@@ -22,6 +22,8 @@ QColor verdictColour(Verdict verdict) {
       return {0x1f, 0x77, 0xb4};
     case Verdict::IsBaseVertex:
       return {0x9a, 0x9a, 0x9a};
+    case Verdict::OutsideWall:
+      return {0x17, 0xbe, 0xcf};
   }
   return Qt::black;
 }
@@ -45,6 +47,8 @@ QString verdictTitle(Verdict verdict) {
       return QCoreApplication::translate(context, "valid, lower score");
     case Verdict::IsBaseVertex:
       return QCoreApplication::translate(context, "is A or B");
+    case Verdict::OutsideWall:
+      return QCoreApplication::translate(context, "outside the partition wall");
   }
   return {};
 }

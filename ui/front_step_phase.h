@@ -21,6 +21,9 @@ enum class StepPhase {
 };
 inline constexpr int kStepPhaseCount = 8;
 
+// One more than the last Verdict: the size of per-verdict tables.
+inline constexpr int kVerdictCount = static_cast<int>(Verdict::OutsideWall) + 1;
+
 QColor verdictColour(Verdict verdict);
 QString verdictTitle(Verdict verdict);
 

@@ -33,7 +33,7 @@ std::vector<Entry> entries() {
   };
   for (Verdict v : {Verdict::Accepted, Verdict::LowerScore, Verdict::CrossesFront,
                     Verdict::Inverted, Verdict::ContainsNode, Verdict::TooCloseToFront,
-                    Verdict::TooCloseToNode, Verdict::IsBaseVertex})
+                    Verdict::TooCloseToNode, Verdict::IsBaseVertex, Verdict::OutsideWall})
     list.push_back({Mark::Dot, verdictColour(v), verdictTitle(v)});
   list.push_back({Mark::Cross, kCrossing, tr("where a rejected side crosses the front")});
   list.push_back({Mark::ThickLine, kProblem, tr("front problem")});

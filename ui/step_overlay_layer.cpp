@@ -102,7 +102,7 @@ StepOverlayLayer::StepOverlayLayer(QObject* parent)
   selectedRing_.setSize(22.0);
   problemEdges_.setSize(7.0);
   problemPoints_.setSize(16.0);
-  for (int v = 0; v < 8; ++v) {
+  for (int v = 0; v < kVerdictCount; ++v) {
     const auto verdict = static_cast<Verdict>(v);
     candidates_[static_cast<size_t>(v)] = std::make_unique<PolyActor>(
         PolyActor::Kind::Points, verdictColour(verdict), layer_depth::kOverlay + 0.4);
@@ -205,7 +205,7 @@ void StepOverlayLayer::setState(const State& state) {
   show(queueHead_, head);
 
   Lines base, opt, balls, removed, added, triangleOutline, trial, marks, ring;
-  std::array<Lines, 8> byVerdict;
+  std::array<Lines, kVerdictCount> byVerdict;
   std::vector<Vec2> trianglePoints;
   std::vector<int> triangleIds;
   if (hasStep) {

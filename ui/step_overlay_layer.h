@@ -83,7 +83,7 @@ class StepOverlayLayer : public ViewLayer {
   PolyActor base_;
   PolyActor opt_;
   PolyActor selectedRing_;
-  std::array<std::unique_ptr<PolyActor>, 8> candidates_;  // by verdict
+  std::array<std::unique_ptr<PolyActor>, kVerdictCount> candidates_;  // by verdict
   PolyActor problemEdges_;
   PolyActor problemPoints_;
 
