@@ -16,12 +16,9 @@
 #include <string>
 
 #include "support/test_domains.h"
-#include "ui/boundary_layer.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
-#include "ui/mesh_layer.h"
 #include "ui/step_controller.h"
-#include "ui/step_overlay_layer.h"
 #include "ui/stepper.h"
 #include "ui/theme.h"
 #include "ui/vtk_view.h"
@@ -88,25 +85,6 @@ int main(int argc, char** argv) {
   clock.restart();
   for (int i = 0; i < 20; ++i) window.view().repaint();
   const double renderOnly = seconds(clock) / 20;
-  std::fprintf(stderr, "step+panels %.4f s, render unchanged %.4f s\n", stepOnly, renderOnly);
-  auto renderTime = [&] {
-    QElapsedTimer c;
-    c.start();
-    for (int i = 0; i < 10; ++i) window.view().repaint();
-    return seconds(c) / 10;
-  };
-  window.view().setAntialiasing(false);
-  std::fprintf(stderr, "no fxaa %.4f\n", renderTime());
-  stepper.overlay().setVisible(false);
-  std::fprintf(stderr, "no fxaa no overlay %.4f\n", renderTime());
-  window.boundaryLayer().setVisible(false);
-  std::fprintf(stderr, "+ no boundary %.4f\n", renderTime());
-  window.meshLayer().setVisible(false);
-  std::fprintf(stderr, "+ no mesh %.4f\n", renderTime());
-  window.meshLayer().setVisible(true);
-  window.boundaryLayer().setVisible(true);
-  stepper.overlay().setVisible(true);
-  window.view().setAntialiasing(true);
 
   // One step, one redraw: repaint() renders synchronously; grabbing the framebuffer waits for
   // the GPU (here the CPU rasteriser) to finish the frame.
@@ -151,12 +129,13 @@ int main(int argc, char** argv) {
 
   std::printf(
       "{\"triangles\": %d, \"h\": %.6g, \"view\": [%d, %d], \"fast_forward_s\": %.3f, "
+      "\"step_without_render_s\": %.4f, \"render_unchanged_s\": %.4f, "
       "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_finished_redraw\": %.1f, "
       "\"play_steps_per_s\": %.0f, \"play_frames_per_s\": %.1f, \"seek_half_back_s\": %.4f, "
       "\"seek_forward_s\": %.4f, \"back_one_s\": %.4f, \"snapshots\": %d}\n",
       controller.operation().mesh().numTriangles(), h, window.view().width(),
-      window.view().height(), fastForward, steps / perRedraw, (steps / 3) / perFinishedRedraw,
-      static_cast<double>(playSteps) / played, playFrames / played, seekHalf, seekForward, back,
-      controller.timeline().snapshotCount());
+      window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw,
+      (steps / 3) / perFinishedRedraw, static_cast<double>(playSteps) / played, playFrames / played,
+      seekHalf, seekForward, back, controller.timeline().snapshotCount());
   return 0;
 }
