@@ -99,8 +99,11 @@ InspectorPanel::InspectorPanel(QWidget* parent) : QWidget(parent) {
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  // Every column as wide as its contents (the verdict must stay readable): a narrow dock scrolls
+  // sideways instead of eliding it.
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setSectionResizeMode(4, QHeaderView::Stretch);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setTextElideMode(Qt::ElideNone);
   table_->setMinimumHeight(180);
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
     const auto rows = table_->selectionModel()->selectedRows();
@@ -167,8 +170,8 @@ void InspectorPanel::showStep(const FrontStep* step, const TriMesh* mesh, int st
     const Candidate& c = step->candidates[static_cast<size_t>(row)];
     table_->setItem(row, 0, item(QString::number(row + 1)));
     table_->setItem(row, 1, item(c.vertex < 0 ? tr("Opt (new)") : QString::number(c.vertex)));
-    table_->setItem(row, 2, item(QString::number(c.position.x(), 'g', 6)));
-    table_->setItem(row, 3, item(QString::number(c.position.y(), 'g', 6)));
+    table_->setItem(row, 2, item(QString::number(c.position.x(), 'g', 5)));
+    table_->setItem(row, 3, item(QString::number(c.position.y(), 'g', 5)));
     auto* verdict = item(verdictTitle(c.verdict), Qt::AlignLeft);
     verdict->setIcon(swatch(verdictColour(c.verdict)));
     if (c.verdict == Verdict::Accepted) {
