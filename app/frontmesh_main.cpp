@@ -1,5 +1,6 @@
 // frontmesh: the interactive editor.
-//   frontmesh [FILE] [--mesh] [--steps N] [--export OUT] [--screenshot PNG] [--size WxH]
+//   frontmesh [FILE] [--mesh] [--steps N] [--algorithm af|dc] [--leaf-size N]
+//             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
 #include <QApplication>
@@ -11,7 +12,10 @@
 #include <QSurfaceFormat>
 #include <QWindow>
 #include <cstdio>
+#include <optional>
 
+#include "core/pipeline/mesh_options.h"
+#include "ui/document.h"
 #include "ui/main_window.h"
 #include "ui/step_controller.h"
 #include "ui/stepper.h"
@@ -79,7 +83,15 @@ int main(int argc, char** argv) {
       "steps", "Step the advancing front N triangles on the file's domain and show that step.",
       "N");
   const QCommandLineOption sizeOption("size", "Window size, e.g. 1600x1000.", "WxH");
-  parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption});
+  const QCommandLineOption algorithmOption(
+      "algorithm", "Mesh with this algorithm: af (advancing front) or dc (divide and conquer).",
+      "NAME");
+  const QCommandLineOption leafSizeOption(
+      "leaf-size", "Divide and conquer: cut until a part should hold at most N triangles.", "N");
+  const QCommandLineOption colourOption("colour-by",
+                                        "Colour the mesh by quality, flat or partition.", "MODE");
+  parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption,
+                     algorithmOption, leafSizeOption, colourOption});
   parser.process(app);
 
   const QStringList files = parser.positionalArguments();
@@ -101,6 +113,25 @@ int main(int argc, char** argv) {
     if (!ok || steps < 0) return usage("--steps takes a number of steps, 0 or more");
     if (parser.isSet(meshOption)) return usage("--steps and --mesh cannot be combined");
   }
+  std::optional<fm::Algorithm> algorithm;
+  if (parser.isSet(algorithmOption)) {
+    algorithm = fm::parseAlgorithm(parser.value(algorithmOption).toStdString());
+    if (!algorithm) return usage("--algorithm takes af or dc");
+  }
+  double leafSize = 0.0;
+  if (parser.isSet(leafSizeOption)) {
+    bool ok = false;
+    leafSize = parser.value(leafSizeOption).toDouble(&ok);
+    if (!ok || !(leafSize >= 1.0)) return usage("--leaf-size takes a number of triangles >= 1");
+  }
+  std::optional<fm::ui::MeshLayer::Colouring> colouring;
+  if (parser.isSet(colourOption)) {
+    const QString mode = parser.value(colourOption);
+    if (mode == "quality") colouring = fm::ui::MeshLayer::Colouring::Quality;
+    if (mode == "flat") colouring = fm::ui::MeshLayer::Colouring::Flat;
+    if (mode == "partition") colouring = fm::ui::MeshLayer::Colouring::Partition;
+    if (!colouring) return usage("--colour-by takes quality, flat or partition");
+  }
 
   // Figures are made with the default layout, whatever the user's saved one is.
   fm::ui::MainWindow window(!parser.isSet(screenshotOption));
@@ -111,6 +142,13 @@ int main(int argc, char** argv) {
 
   const QString file = files.isEmpty() ? defaultSample() : files.front();
   if (!file.isEmpty() && !window.openFile(file) && headless) return 1;
+  if (algorithm || leafSize > 0) {
+    fm::MeshOptions options = window.document().options();
+    if (algorithm) options.algorithm = *algorithm;
+    if (leafSize > 0) options.partition.leafTriangles = leafSize;
+    window.document().setOptions(options);
+  }
+  if (colouring) window.setColouring(*colouring);
   if (parser.isSet(meshOption) && !window.meshNow() && headless) return 1;
   if (steps >= 0) {
     fm::ui::Stepper& stepper = window.stepper();

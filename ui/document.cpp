@@ -18,6 +18,7 @@ void Document::reset(Domain domain, std::shared_ptr<const TriMesh> mesh, const M
   domain_ = std::move(domain);
   mesh_ = std::move(mesh);
   meshSource_ = mesh_ ? std::make_shared<const Domain>(domain_) : nullptr;
+  partition_.reset();
   options_ = options;
   optionsModified_ = false;
   const bool pathChanged = filePath != filePath_;
@@ -82,8 +83,10 @@ void Document::setTargetSizes(const std::vector<int>& vertices, const std::vecto
   updateStale();
 }
 
-void Document::setMesh(std::shared_ptr<const TriMesh> mesh, std::shared_ptr<const Domain> source) {
+void Document::setMesh(std::shared_ptr<const TriMesh> mesh, std::shared_ptr<const Domain> source,
+                       std::shared_ptr<const PartitionTree> partition) {
   mesh_ = std::move(mesh);
+  partition_ = mesh_ ? std::move(partition) : nullptr;
   meshSource_ =
       mesh_ ? (source ? std::move(source) : std::make_shared<const Domain>(domain_)) : nullptr;
   emit meshChanged();

@@ -9,6 +9,7 @@
 
 #include "core/domain/domain.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/partition/partition_tree.h"
 #include "core/pipeline/mesh_options.h"
 
 namespace fm::ui {
@@ -30,6 +31,9 @@ class Document : public QObject {
   bool meshIsStale() const { return meshIsStale_; }
   // The domain the mesh was made from.
   const std::shared_ptr<const Domain>& meshSource() const { return meshSource_; }
+  // The divide-and-conquer cut tree the mesh was made with (its triangles' tags are its node
+  // ids); null for any other mesh.
+  const std::shared_ptr<const PartitionTree>& partition() const { return partition_; }
   const MeshOptions& options() const { return options_; }
 
   QString filePath() const { return filePath_; }
@@ -49,8 +53,10 @@ class Document : public QObject {
   void moveVertices(const std::vector<int>& vertices, const std::vector<Vec2>& positions);
   void moveHoles(const std::vector<int>& holes, const std::vector<Vec2>& positions);
   void setTargetSizes(const std::vector<int>& vertices, const std::vector<double>& sizes);
-  // `source` is the domain the mesh was made from (null: the current domain).
-  void setMesh(std::shared_ptr<const TriMesh> mesh, std::shared_ptr<const Domain> source = {});
+  // `source` is the domain the mesh was made from (null: the current domain); `partition` the
+  // cut tree that made it, if divide and conquer did.
+  void setMesh(std::shared_ptr<const TriMesh> mesh, std::shared_ptr<const Domain> source = {},
+               std::shared_ptr<const PartitionTree> partition = {});
   void setOptions(const MeshOptions& options);
 
  signals:
@@ -72,6 +78,7 @@ class Document : public QObject {
   Domain domain_;
   std::shared_ptr<const TriMesh> mesh_;
   std::shared_ptr<const Domain> meshSource_;
+  std::shared_ptr<const PartitionTree> partition_;
   bool meshIsStale_ = false;
   MeshOptions options_;
   QString filePath_;

@@ -92,19 +92,22 @@ void SetTargetSizeCommand::redo() {
 
 SetMeshCommand::SetMeshCommand(Document& document, const QString& text,
                                std::shared_ptr<const TriMesh> mesh,
-                               std::shared_ptr<const Domain> source)
+                               std::shared_ptr<const Domain> source,
+                               std::shared_ptr<const PartitionTree> partition)
     : QUndoCommand(text),
       document_(document),
       beforeMesh_(document.mesh()),
       beforeSource_(document.meshSource()),
+      beforePartition_(document.partition()),
       afterMesh_(std::move(mesh)),
-      afterSource_(std::move(source)) {}
+      afterSource_(std::move(source)),
+      afterPartition_(std::move(partition)) {}
 
 void SetMeshCommand::undo() {
-  document_.setMesh(beforeMesh_, beforeSource_);
+  document_.setMesh(beforeMesh_, beforeSource_, beforePartition_);
 }
 void SetMeshCommand::redo() {
-  document_.setMesh(afterMesh_, afterSource_);
+  document_.setMesh(afterMesh_, afterSource_, afterPartition_);
 }
 
 }  // namespace fm::ui

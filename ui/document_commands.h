@@ -6,6 +6,7 @@
 
 #include "core/domain/domain.h"
 #include "core/mesh/tri_mesh.h"
+#include "core/partition/partition_tree.h"
 
 // The undoable edits of a Document. They work without widgets, so tests drive them directly.
 namespace fm::ui {
@@ -62,11 +63,12 @@ class SetTargetSizeCommand : public QUndoCommand {
   double size_;
 };
 
-// Replaces the mesh (a meshing result, or none to clear it).
+// Replaces the mesh (a meshing result, or none to clear it) and the cut tree that made it.
 class SetMeshCommand : public QUndoCommand {
  public:
   SetMeshCommand(Document& document, const QString& text, std::shared_ptr<const TriMesh> mesh,
-                 std::shared_ptr<const Domain> source);
+                 std::shared_ptr<const Domain> source,
+                 std::shared_ptr<const PartitionTree> partition = {});
   void undo() override;
   void redo() override;
 
@@ -74,8 +76,10 @@ class SetMeshCommand : public QUndoCommand {
   Document& document_;
   std::shared_ptr<const TriMesh> beforeMesh_;
   std::shared_ptr<const Domain> beforeSource_;
+  std::shared_ptr<const PartitionTree> beforePartition_;
   std::shared_ptr<const TriMesh> afterMesh_;
   std::shared_ptr<const Domain> afterSource_;
+  std::shared_ptr<const PartitionTree> afterPartition_;
 };
 
 // A fresh id for each drag, so two drags of the same vertices stay two undo steps.

@@ -393,7 +393,8 @@ void ImprovePanel::advance() {
 
 void ImprovePanel::showWork() {
   settingMesh_ = true;
-  document_.setMesh(std::make_shared<const TriMesh>(*session_->work), session_->source);
+  document_.setMesh(std::make_shared<const TriMesh>(*session_->work), session_->source,
+                    document_.partition());
   settingMesh_ = false;
   histogram_->setAfter(radiusRatioHistogram(*session_->work, session_->histogramStart));
   progress_->setValue(static_cast<int>(std::lround(1000 * session_->improvement->progress())));
@@ -409,10 +410,13 @@ void ImprovePanel::finish() {
   auto after = changed ? std::make_shared<const TriMesh>(work) : session->before;
   settingMesh_ = true;
   // Back to where the run started, so the command's undo returns there and nowhere else.
-  if (document_.mesh() != session->before) document_.setMesh(session->before, session->source);
+  // Smoothing and flips keep every triangle's tag: the cut tree still describes the mesh.
+  const std::shared_ptr<const PartitionTree> partition = document_.partition();
+  if (document_.mesh() != session->before)
+    document_.setMesh(session->before, session->source, partition);
   if (changed)
     document_.undoStack()->push(
-        new SetMeshCommand(document_, session->title, after, session->source));
+        new SetMeshCommand(document_, session->title, after, session->source, partition));
   settingMesh_ = false;
   histogram_->setBefore(session->beforeHistogram);
   histogram_->setAfter(radiusRatioHistogram(*after, session->histogramStart));

@@ -46,6 +46,7 @@
 #include "ui/marker_layer.h"
 #include "ui/mesh_layer.h"
 #include "ui/mesher_panel.h"
+#include "ui/partition_layer.h"
 #include "ui/problems_panel.h"
 #include "ui/quality_colours.h"
 #include "ui/quality_panel.h"
@@ -170,13 +171,14 @@ QAction* MainWindow::action(const QString& objectName) const {
 void MainWindow::createLayers() {
   gridLayer_ = new GridLayer(this);
   meshLayer_ = new MeshLayer(this);
+  partitionLayer_ = new PartitionLayer(this);
   markerLayer_ = new MarkerLayer(*document_, this);
   boundaryLayer_ = new BoundaryLayer(*document_, this);
   overlayLayer_ = new ToolOverlayLayer(this);
   gridLayer_->setVisible(false);
   markerLayer_->setVisible(false);
-  for (ViewLayer* layer : std::initializer_list<ViewLayer*>{gridLayer_, meshLayer_, markerLayer_,
-                                                            boundaryLayer_, overlayLayer_})
+  for (ViewLayer* layer : std::initializer_list<ViewLayer*>{
+           gridLayer_, meshLayer_, partitionLayer_, markerLayer_, boundaryLayer_, overlayLayer_})
     view_->addLayer(layer);
 }
 
@@ -296,8 +298,12 @@ void MainWindow::createActions() {
                        tr("Draw the mesh's vertices (when zoomed in enough)")),
             [this](bool on) { meshLayer_->setVerticesVisible(on); });
   bindLayer(makeToggle(this, "actionShowColourBar", tr("&Colour Bar"), true,
-                       tr("Show the quality colour scale")),
+                       tr("Show the quality colour scale or the partition legend")),
             [this](bool on) { meshLayer_->setColourBarVisible(on); });
+  auto* cuts = bindLayer(makeToggle(this, "actionShowPartitionCuts", tr("Partition &Cuts"), true,
+                                    tr("Draw the cut lines of a divide-and-conquer mesh")),
+                         [this](bool on) { partitionLayer_->setVisible(on); });
+  cuts->setEnabled(false);
   bindLayer(makeToggle(this, "actionShowBoundary", tr("&Boundary"), true,
                        tr("Show the domain's segments, vertices and holes")),
             [this](bool on) { boundaryLayer_->setVisible(on); });
@@ -359,24 +365,30 @@ void MainWindow::createDocks() {
   colouringBox_->setObjectName("colouringBox");
   colouringBox_->addItem(tr("Quality"), static_cast<int>(MeshLayer::Colouring::Quality));
   colouringBox_->addItem(tr("Flat"), static_cast<int>(MeshLayer::Colouring::Flat));
-  colouringBox_->addItem(tr("Partition / region tag"), static_cast<int>(MeshLayer::Colouring::Tag));
+  colouringBox_->addItem(tr("Partition"), static_cast<int>(MeshLayer::Colouring::Partition));
   colouringBox_->setToolTip(
-      tr("Colour the triangles by the Quality dock's metric, by their tag, or not"));
+      tr("Colour the triangles by the Quality dock's metric, not at all, or "
+         "by the divide-and-conquer partition (or region tag) that made "
+         "them"));
   connect(colouringBox_, &QComboBox::currentIndexChanged, this, [this] {
     meshLayer_->setColouring(
         static_cast<MeshLayer::Colouring>(colouringBox_->currentData().toInt()));
+    // The colour bar or the legend may have come or gone: keep a fitted view clear of them.
+    if (view_->isFitted()) view_->fitToData();
   });
   auto* colourRow = new QFormLayout;
   colourRow->addRow(tr("Colour by"), colouringBox_);
   displayLayout->addLayout(colourRow);
   for (const char* name :
        {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
-        "actionShowBoundary", "actionShowBoundaryVertices", "actionShowTargetSizes",
-        "actionShowMarkers", "actionShowGrid"}) {
+        "actionShowPartitionCuts", "actionShowBoundary", "actionShowBoundaryVertices",
+        "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"}) {
     QAction* a = action(name);
     auto* box = new QCheckBox(QString(a->text()).remove('&'));
     box->setToolTip(a->toolTip());
     box->setChecked(a->isChecked());
+    box->setEnabled(a->isEnabled());
+    connect(a, &QAction::changed, box, [a, box] { box->setEnabled(a->isEnabled()); });
     connect(box, &QCheckBox::toggled, a, &QAction::setChecked);
     connect(a, &QAction::toggled, box, &QCheckBox::setChecked);
     displayLayout->addWidget(box);
@@ -464,8 +476,8 @@ void MainWindow::createMenus() {
   viewMenu_->addSeparator();
   for (const char* name :
        {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
-        "actionShowBoundary", "actionShowBoundaryVertices", "actionShowTargetSizes",
-        "actionShowMarkers", "actionShowGrid"})
+        "actionShowPartitionCuts", "actionShowBoundary", "actionShowBoundaryVertices",
+        "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"})
     viewMenu_->addAction(action(name));
   viewMenu_->addSeparator();
   QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
@@ -549,7 +561,10 @@ void MainWindow::connectDocument() {
   connect(document_, &Document::verticesMoved, this, &MainWindow::scheduleValidation);
   connect(document_, &Document::targetSizesChanged, this, &MainWindow::scheduleValidation);
   connect(document_, &Document::meshChanged, this, [this] {
+    meshLayer_->setPartition(document_->partition());
     meshLayer_->setMesh(document_->mesh());
+    partitionLayer_->setTree(document_->partition(), meshLayer_->bounds());
+    action("actionShowPartitionCuts")->setEnabled(document_->partition() != nullptr);
     // The colour bar may have appeared: keep a fitted view clear of it.
     if (view_->isFitted()) view_->fitToData();
     updateMeshStatus();
@@ -875,10 +890,17 @@ bool MainWindow::meshNow() {
   messageLabel_->setFullText(tr("Meshed: %1 triangles, %2 points")
                                  .arg(locale.toString(result.mesh.numTriangles()),
                                       locale.toString(result.mesh.numPoints())));
+  auto partition = result.partition
+                       ? std::make_shared<const PartitionTree>(std::move(*result.partition))
+                       : nullptr;
   document_->undoStack()->push(new SetMeshCommand(
       *document_, tr("Mesh"), std::make_shared<const TriMesh>(std::move(result.mesh)),
-      std::make_shared<const Domain>(document_->domain())));
+      std::make_shared<const Domain>(document_->domain()), std::move(partition)));
   return true;
+}
+
+void MainWindow::setColouring(MeshLayer::Colouring colouring) {
+  colouringBox_->setCurrentIndex(colouringBox_->findData(static_cast<int>(colouring)));
 }
 
 QImage MainWindow::viewImage() {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/domain/domain_issue.h"
+#include "ui/mesh_layer.h"
 
 class QAction;
 class QActionGroup;
@@ -23,8 +24,8 @@ class Document;
 class GridLayer;
 class ImprovePanel;
 class MarkerLayer;
-class MeshLayer;
 class MesherPanel;
+class PartitionLayer;
 class ProblemsPanel;
 class QualityPanel;
 class Stepper;
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   VtkView& view() { return *view_; }
   BoundaryEditor& editor() { return *editor_; }
   MeshLayer& meshLayer() { return *meshLayer_; }
+  PartitionLayer& partitionLayer() { return *partitionLayer_; }
   BoundaryLayer& boundaryLayer() { return *boundaryLayer_; }
   MesherPanel& mesherPanel() { return *mesherPanel_; }
   QualityPanel& qualityPanel() { return *qualityPanel_; }
@@ -63,6 +65,8 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   // Meshes now on the calling thread (the command line's --mesh).
   bool meshNow();
+  // What the Display dock's "Colour by" shows.
+  void setColouring(MeshLayer::Colouring colouring);
 
   // The mesh view alone, and the whole window.
   QImage viewImage();
@@ -114,6 +118,7 @@ class MainWindow : public QMainWindow {
   VtkView* view_;
   GridLayer* gridLayer_;
   MeshLayer* meshLayer_;
+  PartitionLayer* partitionLayer_;
   MarkerLayer* markerLayer_;
   BoundaryLayer* boundaryLayer_;
   ToolOverlayLayer* overlayLayer_;

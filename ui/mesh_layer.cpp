@@ -15,6 +15,7 @@
 #include <vtkTextProperty.h>
 #include <vtkTypeInt32Array.h>
 
+#include <QLocale>
 #include <QObject>
 #include <algorithm>
 #include <cmath>
@@ -40,12 +41,12 @@ constexpr double kMinPixelsForVertices = 10.0;
 constexpr int kColourBarPixels = 96;
 constexpr int kColourBarHeightPixels = 300;
 
-float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric) {
-  if (colouring == MeshLayer::Colouring::Tag) {
+float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric,
+                    const PartitionPalette& palette) {
+  if (colouring == MeshLayer::Colouring::Partition) {
     const int tag =
         mesh.tags.size() == mesh.triangles.size() ? mesh.tags[static_cast<size_t>(t)] : 0;
-    const int n = static_cast<int>(colours::kCategories.size());
-    return static_cast<float>(((tag % n) + n) % n);
+    return static_cast<float>(std::max(0, palette.indexOfTag(tag)));
   }
   const Triangle& tri = mesh.triangle(t);
   return static_cast<float>(
@@ -146,6 +147,7 @@ void MeshLayer::attach(VtkView& view) {
   r->AddActor(verticesActor_);
   r->AddActor(highlightActor_);
   r->AddActor2D(colourBar_);
+  legend_.addTo(r);
   applyVisibility();
 }
 
@@ -155,6 +157,7 @@ void MeshLayer::detach(VtkView& view) {
   r->RemoveActor(verticesActor_);
   r->RemoveActor(highlightActor_);
   r->RemoveActor2D(colourBar_);
+  legend_.removeFrom(r);
 }
 
 BBox MeshLayer::bounds() const {
@@ -162,6 +165,19 @@ BBox MeshLayer::bounds() const {
 }
 
 QMargins MeshLayer::fitMargins() const {
+  if (legend_.isVisible()) {
+    // The legend sits in the top right corner: keep the data beside it or below it, whichever
+    // leaves the data larger.
+    const QMargins right(0, 0, ColourLegend::width() + 16, 0);
+    const QMargins top(0, legend_.height() + 16, 0, 0);
+    const Vec2 size = bounds_.size();
+    if (!(size.x() > 0 && size.y() > 0 && viewWidth_ > 0 && viewHeight_ > 0)) return right;
+    auto scale = [&](const QMargins& m) {
+      return std::min((viewWidth_ - m.left() - m.right()) / size.x(),
+                      (viewHeight_ - m.top() - m.bottom()) / size.y());
+    };
+    return scale(top) > scale(right) ? top : right;
+  }
   return colourBar_->GetVisibility() ? QMargins(0, 0, kColourBarPixels, 0) : QMargins();
 }
 
@@ -181,6 +197,7 @@ void MeshLayer::rebuild() {
   connectivity_->SetNumberOfValues(0);
   vertexIds_->SetNumberOfValues(0);
   scalars_->SetNumberOfValues(0);
+  updatePalette();
   if (source_) appendRange(*source_, 0, 0);
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
@@ -241,7 +258,7 @@ void MeshLayer::updateScalars(int firstTriangle) {
   if (source_ && shownTriangles_ > 0) {
     float* values = scalars_->GetPointer(0);
     for (int t = firstTriangle; t < shownTriangles_; ++t)
-      values[t] = triangleValue(*source_, t, colouring_, metric_);
+      values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
   }
   scalars_->Modified();
 }
@@ -249,15 +266,16 @@ void MeshLayer::updateScalars(int firstTriangle) {
 void MeshLayer::updateLookupTable() {
   double low = 0.0;
   double high = 1.0;
-  if (colouring_ == Colouring::Tag) {
-    const int n = static_cast<int>(colours::kCategories.size());
+  if (colouring_ == Colouring::Partition) {
+    const int n = static_cast<int>(palette_.colours.size());
     lookupTable_->SetNumberOfTableValues(n);
     for (int i = 0; i < n; ++i) {
-      const QColor& c = colours::kCategories[static_cast<size_t>(i)];
+      const QColor& c = palette_.colours[static_cast<size_t>(i)];
       lookupTable_->SetTableValue(i, c.redF(), c.greenF(), c.blueF(), 1.0);
     }
-    lookupTable_->SetTableRange(0, n - 1);
-    facesMapper_->SetScalarRange(0, n - 1);
+    // Index i maps to the middle of entry i.
+    lookupTable_->SetTableRange(-0.5, n - 0.5);
+    facesMapper_->SetScalarRange(-0.5, n - 0.5);
     return;
   }
   std::tie(low, high) = metricRange(metric_);
@@ -266,6 +284,60 @@ void MeshLayer::updateLookupTable() {
   colourBar_->SetTitle(metricShortLabel(metric_).toUtf8().constData());
   colourBar_->SetLabelFormat(metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle ? "%.0f"
                                                                                         : "%.2f");
+}
+
+void MeshLayer::setPartition(std::shared_ptr<const PartitionTree> partition) {
+  if (partition == partition_) return;
+  partition_ = std::move(partition);
+  updatePalette();
+  updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::updatePalette() {
+  palette_ = source_ ? fm::ui::partitionPalette(*source_, partition_.get())
+                     : fm::ui::partitionPalette(TriMesh{}, nullptr);
+  if (colouring_ == Colouring::Partition) updateLookupTable();
+  updateLegend();
+}
+
+void MeshLayer::updateLegend() {
+  std::vector<ColourLegend::Row> rows;
+  const QLocale locale;
+  const int shown = std::min(palette_.leafColours, 4);
+  std::vector<QColor> leafSwatch(palette_.colours.begin(), palette_.colours.begin() + shown);
+  if (!palette_.fromTree) {
+    rows.push_back({leafSwatch, QObject::tr("%n tag(s)", nullptr, palette_.leaves)});
+    legend_.setContent(QObject::tr("Tag"), std::move(rows));
+    return;
+  }
+  rows.push_back({leafSwatch, QObject::tr("Leaves: %1").arg(locale.toString(palette_.leaves))});
+  // Deep trees (millions of triangles) would make a long list: the deepest merges share a row.
+  constexpr int kMaxMergeRows = 8;
+  const int depths = static_cast<int>(palette_.mergesAtDepth.size());
+  for (int d = 0; d < depths; ++d) {
+    const bool last = d == kMaxMergeRows - 1 && depths > kMaxMergeRows;
+    int count = 0;
+    for (int e = d; e < (last ? depths : d + 1); ++e)
+      count += palette_.mergesAtDepth[static_cast<size_t>(e)];
+    const QColor& tone = palette_.colours[static_cast<size_t>(palette_.leafColours + d)];
+    const QString depth = last ? QObject::tr("depth %1–%2").arg(d).arg(depths - 1)
+                               : (d == 0 ? QObject::tr("root") : QObject::tr("depth %1").arg(d));
+    rows.push_back({{tone}, QObject::tr("Merge, %1: %2").arg(depth, locale.toString(count))});
+    if (last) break;
+  }
+  legend_.setContent(QObject::tr("Partition"), std::move(rows));
+}
+
+QColor MeshLayer::triangleColour(int triangle) const {
+  if (!source_ || triangle < 0 || triangle >= shownTriangles_ || colouring_ == Colouring::Flat ||
+      stale_)
+    return {};
+  double rgbValue[3];
+  lookupTable_->GetColor(scalars_->GetValue(triangle), rgbValue);
+  return QColor::fromRgbF(static_cast<float>(rgbValue[0]), static_cast<float>(rgbValue[1]),
+                          static_cast<float>(rgbValue[2]));
 }
 
 void MeshLayer::setColouring(Colouring colouring) {
@@ -341,12 +413,15 @@ double MeshLayer::meanEdgeLength() const {
 
 void MeshLayer::viewChanged(const VtkView& view) {
   devicePixelRatio_ = view.devicePixelRatioF();
+  viewWidth_ = view.width();
+  viewHeight_ = view.height();
   const double dpr = devicePixelRatio_;
   const double w = view.width() * dpr;
   const double h = view.height() * dpr;
   const double barHeight = std::min(kColourBarHeightPixels * dpr, 0.6 * h);
   colourBar_->SetPosition(w - (kColourBarPixels - 8) * dpr, 24 * dpr);
   colourBar_->SetPosition2((kColourBarPixels - 16) * dpr, barHeight);
+  legend_.place(w - 8 * dpr, h - 8 * dpr, dpr);
   const double edge = meanEdgeLength();
   const double pixels = edge > 0 ? edge / view.worldPerPixel() : 1e9;
   const bool crossed =
@@ -385,6 +460,8 @@ void MeshLayer::updateLook() {
   highlightActor_->SetVisibility(visible && !highlight_.empty());
   colourBar_->SetVisibility(visible && colourBarWanted_ && byScalars &&
                             colouring_ == Colouring::Quality);
+  legend_.setVisible(visible && colourBarWanted_ && byScalars &&
+                     colouring_ == Colouring::Partition);
 }
 
 void MeshLayer::applyVisibility() {

@@ -6,7 +6,10 @@
 #include <vector>
 
 #include "core/mesh/tri_mesh.h"
+#include "core/partition/partition_tree.h"
 #include "core/quality/triangle_quality.h"
+#include "ui/colour_legend.h"
+#include "ui/partition_colours.h"
 #include "ui/view_layer.h"
 
 class vtkActor;
@@ -21,15 +24,18 @@ class vtkTypeInt32Array;
 
 namespace fm::ui {
 
-// The triangles of a mesh, filled (by quality, by tag, or flat) with their edges, optionally its
-// vertices, a colour bar, and a highlighted subset (a histogram bin, a picked triangle).
+// The triangles of a mesh, filled (by quality, by partition, or flat) with their edges, optionally
+// its vertices, a colour bar (quality) or legend (partition), and a highlighted subset (a
+// histogram bin, a picked triangle).
 // The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
 // gained, so a stepping mesher can redraw every step without a rebuild.
 class MeshLayer : public ViewLayer {
   Q_OBJECT
 
  public:
-  enum class Colouring { Quality, Flat, Tag };
+  // Partition: by the divide-and-conquer node that made each triangle (its tag; see
+  // PartitionPalette), or by tag when the mesh has no cut tree.
+  enum class Colouring { Quality, Flat, Partition };
 
   explicit MeshLayer(QObject* parent = nullptr);
   ~MeshLayer() override;
@@ -40,6 +46,13 @@ class MeshLayer : public ViewLayer {
   // otherwise everything is rebuilt.
   void appendFrom(const TriMesh& mesh);
   const TriMesh* mesh() const { return source_; }
+
+  // The cut tree the mesh was made with (null: none); set it before the mesh it belongs to.
+  void setPartition(std::shared_ptr<const PartitionTree> partition);
+  const PartitionPalette& partitionPalette() const { return palette_; }
+  const ColourLegend& legend() const { return legend_; }
+  // The fill colour of a triangle as drawn now (the lookup table's), invalid without one.
+  QColor triangleColour(int triangle) const;
 
   void setColouring(Colouring colouring);
   Colouring colouring() const { return colouring_; }
@@ -72,6 +85,8 @@ class MeshLayer : public ViewLayer {
   void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
   void updateScalars(int firstTriangle);
   void updateLookupTable();
+  void updatePalette();
+  void updateLegend();
   void updateLook();
   void updateEdgeColour();
   void rebuildHighlight();
@@ -106,6 +121,9 @@ class MeshLayer : public ViewLayer {
 
   vtkNew<vtkLookupTable> lookupTable_;
   vtkNew<vtkScalarBarActor> colourBar_;
+  std::shared_ptr<const PartitionTree> partition_;
+  PartitionPalette palette_;
+  ColourLegend legend_;
 
   Colouring colouring_ = Colouring::Quality;
   Metric metric_ = Metric::RadiusRatio;
@@ -115,6 +133,8 @@ class MeshLayer : public ViewLayer {
   bool colourBarWanted_ = true;
   double pixelsPerEdge_ = 1e9;
   double devicePixelRatio_ = 1.0;
+  double viewWidth_ = 0.0;  // logical pixels
+  double viewHeight_ = 0.0;
 };
 
 }  // namespace fm::ui

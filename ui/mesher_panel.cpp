@@ -26,6 +26,11 @@ namespace fm::ui {
 
 namespace {
 
+std::shared_ptr<const PartitionTree> partitionOf(MeshResult& result) {
+  return result.partition ? std::make_shared<const PartitionTree>(std::move(*result.partition))
+                          : nullptr;
+}
+
 QString algorithmTitle(Algorithm a) {
   switch (a) {
     case Algorithm::AdvancingFront:
@@ -246,8 +251,8 @@ void MesherPanel::onFinished() {
               .arg(locale.toString(mesh->numTriangles()), locale.toString(mesh->numPoints()),
                    QString::number(job_->seconds(), 'f', 2));
       result_->setText(text);
-      document_.undoStack()->push(
-          new SetMeshCommand(document_, tr("Mesh"), std::move(mesh), job_->source()));
+      document_.undoStack()->push(new SetMeshCommand(document_, tr("Mesh"), std::move(mesh),
+                                                     job_->source(), partitionOf(r)));
       emit status(tr("Meshed: %1").arg(text));
       return;
     }

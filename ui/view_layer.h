@@ -55,6 +55,7 @@ inline constexpr double kGrid = -1.0;
 inline constexpr double kMesh = 0.0;
 inline constexpr double kMeshEdges = 0.5;
 inline constexpr double kHighlight = 1.0;
+inline constexpr double kPartition = 1.25;
 inline constexpr double kBoundary = 2.0;
 // Marker colours cover the plain segments; issue marks and the selection stay on top of them.
 inline constexpr double kMarkers = 2.02;

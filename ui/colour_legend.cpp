@@ -1,0 +1,158 @@
+#include "ui/colour_legend.h"
+
+#include <vtkActor2D.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+
+#include "ui/colours.h"
+#include "ui/vtk_helpers.h"
+
+namespace fm::ui {
+
+namespace {
+// Logical pixels.
+constexpr int kWidth = 176;
+constexpr int kPadding = 8;
+constexpr int kRowHeight = 20;
+constexpr int kTitleHeight = 22;
+constexpr int kSwatchWidth = 30;
+constexpr int kSwatchHeight = 13;
+const QColor kBacking{0xff, 0xff, 0xff, 0xe0};
+
+void styleText(vtkTextProperty* p, bool bold) {
+  setColour(p, colours::kText);
+  p->ShadowOff();
+  p->ItalicOff();
+  p->SetBold(bold);
+  p->SetFontFamilyToArial();
+  useUnicodeFont(p);
+  p->SetJustificationToLeft();
+  p->SetVerticalJustificationToCentered();
+}
+}  // namespace
+
+ColourLegend::ColourLegend() {
+  colours_->SetNumberOfComponents(4);
+  data_->SetPoints(points_);
+  data_->SetPolys(cells_);
+  data_->GetCellData()->SetScalars(colours_);
+  mapper_->SetInputData(data_);
+  mapper_->SetColorModeToDirectScalars();
+  mapper_->SetScalarModeToUseCellData();
+  actor_->SetMapper(mapper_);
+}
+
+ColourLegend::~ColourLegend() = default;
+
+int ColourLegend::width() {
+  return kWidth;
+}
+
+int ColourLegend::height() const {
+  return 2 * kPadding + kTitleHeight + kRowHeight * static_cast<int>(rows_.size());
+}
+
+void ColourLegend::addTo(vtkRenderer* renderer) {
+  renderer_ = renderer;
+  renderer->AddActor2D(actor_);
+  for (const auto& t : texts_) renderer->AddActor2D(t);
+}
+
+void ColourLegend::removeFrom(vtkRenderer* renderer) {
+  renderer->RemoveActor2D(actor_);
+  for (const auto& t : texts_) renderer->RemoveActor2D(t);
+  renderer_ = nullptr;
+}
+
+void ColourLegend::setContent(const QString& title, std::vector<Row> rows) {
+  if (title == title_ && rows.size() == rows_.size()) {
+    bool same = true;
+    for (size_t i = 0; i < rows.size() && same; ++i)
+      same = rows[i].text == rows_[i].text && rows[i].swatch == rows_[i].swatch;
+    if (same) return;
+  }
+  title_ = title;
+  rows_ = std::move(rows);
+  if (renderer_)
+    for (const auto& t : texts_) renderer_->RemoveActor2D(t);
+  texts_.clear();
+  for (size_t i = 0; i <= rows_.size(); ++i) {
+    auto text = vtkSmartPointer<vtkTextActor>::New();
+    text->SetInput((i == 0 ? title_ : rows_[i - 1].text).toUtf8().constData());
+    styleText(text->GetTextProperty(), i == 0);
+    texts_.push_back(text);
+    if (renderer_) renderer_->AddActor2D(text);
+  }
+  rebuild();
+}
+
+void ColourLegend::place(double right, double top, double devicePixelRatio) {
+  right_ = right;
+  top_ = top;
+  dpr_ = devicePixelRatio;
+  rebuild();
+}
+
+void ColourLegend::setVisible(bool visible) {
+  visible_ = visible;
+  actor_->SetVisibility(visible);
+  for (const auto& t : texts_) t->SetVisibility(visible);
+}
+
+void ColourLegend::rebuild() {
+  const double s = dpr_;
+  const double left = right_ - kWidth * s;
+  const double height =
+      (2 * kPadding + kTitleHeight + kRowHeight * static_cast<int>(rows_.size())) * s;
+  points_->SetNumberOfPoints(0);
+  cells_->Reset();
+  colours_->SetNumberOfTuples(0);
+  auto quad = [&](double x0, double y0, double x1, double y1, const QColor& c) {
+    const vtkIdType first = points_->GetNumberOfPoints();
+    points_->InsertNextPoint(x0, y0, 0);
+    points_->InsertNextPoint(x1, y0, 0);
+    points_->InsertNextPoint(x1, y1, 0);
+    points_->InsertNextPoint(x0, y1, 0);
+    const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
+    cells_->InsertNextCell(4, ids);
+    const unsigned char rgba[4] = {
+        static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+        static_cast<unsigned char>(c.blue()), static_cast<unsigned char>(c.alpha())};
+    colours_->InsertNextTypedTuple(rgba);
+  };
+  quad(left, top_ - height, right_, top_, kBacking);
+  const int fontPixels = static_cast<int>(12 * s + 0.5);
+  if (!texts_.empty()) {
+    texts_[0]->GetTextProperty()->SetFontSize(static_cast<int>(13 * s + 0.5));
+    texts_[0]->SetDisplayPosition(static_cast<int>(left + kPadding * s),
+                                  static_cast<int>(top_ - (kPadding + kTitleHeight / 2.0) * s));
+  }
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    const double middle =
+        top_ - (kPadding + kTitleHeight + kRowHeight * (static_cast<double>(i) + 0.5)) * s;
+    const double x0 = left + kPadding * s;
+    const std::vector<QColor>& swatch = rows_[i].swatch;
+    const double step = kSwatchWidth * s / static_cast<double>(std::max<size_t>(1, swatch.size()));
+    for (size_t k = 0; k < swatch.size(); ++k)
+      quad(x0 + step * static_cast<double>(k), middle - kSwatchHeight * s / 2,
+           x0 + step * static_cast<double>(k + 1), middle + kSwatchHeight * s / 2, swatch[k]);
+    texts_[i + 1]->GetTextProperty()->SetFontSize(fontPixels);
+    texts_[i + 1]->SetDisplayPosition(static_cast<int>(x0 + (kSwatchWidth + 8) * s),
+                                      static_cast<int>(middle));
+  }
+  points_->Modified();
+  cells_->Modified();
+  colours_->Modified();
+  data_->Modified();
+}
+
+}  // namespace fm::ui
