@@ -27,6 +27,7 @@
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
 #include "core/sizing/domain_size_field.h"
+#include "support/test_domains.h"
 
 using namespace fm;
 
@@ -34,30 +35,6 @@ namespace {
 
 constexpr double kRadius = 0.25;
 constexpr double kArea = 1.0 - std::numbers::pi * kRadius * kRadius;
-
-Domain squareMinusCircle(double h) {
-  Domain d;
-  const int n = static_cast<int>(std::lround(1.0 / h));
-  std::vector<Vec2> outer;
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < n; ++i) {
-      const double t = double(i) / n;
-      outer.push_back(side == 0   ? Vec2(t, 0)
-                      : side == 1 ? Vec2(1, t)
-                      : side == 2 ? Vec2(1 - t, 1)
-                                  : Vec2(0, 1 - t));
-    }
-  d.addLoop(outer, 1);
-  const int m = static_cast<int>(std::lround(2 * std::numbers::pi * kRadius / h));
-  std::vector<Vec2> hole;
-  for (int i = 0; i < m; ++i) {
-    const double t = -2 * std::numbers::pi * i / m;
-    hole.push_back(Vec2(0.5 + kRadius * std::cos(t), 0.5 + kRadius * std::sin(t)));
-  }
-  d.addLoop(hole, 2);
-  d.holes.push_back(Vec2(0.5, 0.5));
-  return d;
-}
 
 // Process CPU time: with two threads it is the work done, against the wall clock's span.
 double processCpuSeconds() {
@@ -151,7 +128,7 @@ int main(int argc, char** argv) {
     std::cerr << "bench_dc: give --triangles N or --h H\n";
     return 2;
   }
-  const Domain domain = squareMinusCircle(h);
+  const Domain domain = test::squareMinusCircle(h, kRadius);
   const DomainTopology topology = analyseTopology(domain);
   SizeOptions sizeOptions;
   sizeOptions.automatic = sizing != "uniform";

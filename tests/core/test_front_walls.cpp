@@ -12,34 +12,12 @@
 #include "core/geometry/predicates.h"
 #include "core/mesh/verify_topology.h"
 #include "core/quality/triangle_quality.h"
+#include "support/test_domains.h"
 
 using namespace fm;
+using fm::test::squareMinusCircle;
 
 namespace {
-
-Domain squareMinusCircle(double h, double r = 0.25) {
-  Domain d;
-  const int n = static_cast<int>(std::lround(1.0 / h));
-  std::vector<Vec2> outer;
-  for (int side = 0; side < 4; ++side)
-    for (int i = 0; i < n; ++i) {
-      const double t = double(i) / n;
-      outer.push_back(side == 0   ? Vec2(t, 0)
-                      : side == 1 ? Vec2(1, t)
-                      : side == 2 ? Vec2(1 - t, 1)
-                                  : Vec2(0, 1 - t));
-    }
-  d.addLoop(outer, 1);
-  const int m = static_cast<int>(std::lround(2 * std::numbers::pi * r / h));
-  std::vector<Vec2> hole;
-  for (int i = 0; i < m; ++i) {
-    const double t = -2 * std::numbers::pi * i / m;
-    hole.push_back(Vec2(0.5 + r * std::cos(t), 0.5 + r * std::sin(t)));
-  }
-  d.addLoop(hole, 2);
-  d.holes.push_back(Vec2(0.5, 0.5));
-  return d;
-}
 
 bool strictlyInside(const BBox& box, const Vec2& p) {
   return p.x() > box.min.x() && p.x() < box.max.x() && p.y() > box.min.y() && p.y() < box.max.y();
