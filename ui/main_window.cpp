@@ -18,7 +18,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -46,6 +45,7 @@
 #include "ui/marker_layer.h"
 #include "ui/mesh_layer.h"
 #include "ui/mesher_panel.h"
+#include "ui/panel_dock.h"
 #include "ui/partition_layer.h"
 #include "ui/problems_panel.h"
 #include "ui/quality_colours.h"
@@ -339,18 +339,7 @@ void MainWindow::createActions() {
 void MainWindow::createDocks() {
   auto makeDock = [this](const QString& objectName, const QString& title, QWidget* content,
                          Qt::DockWidgetArea area) {
-    auto* dock = new QDockWidget(title, this);
-    dock->setObjectName(objectName);
-    // Scrolls rather than holding the window to its contents' height on small screens.
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(content);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    dock->setWidget(scroll);
-    dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
-                          Qt::BottomDockWidgetArea);
-    addDockWidget(area, dock);
-    return dock;
+    return addPanelDock(*this, objectName, title, content, area);
   };
 
   boundaryPanel_ = new BoundaryPanel(*document_, *editor_, action("actionSnap"));

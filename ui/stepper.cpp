@@ -11,7 +11,6 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QPainter>
-#include <QScrollArea>
 #include <QToolBar>
 #include <limits>
 
@@ -29,6 +28,7 @@
 #include "ui/document_commands.h"
 #include "ui/inspector_panel.h"
 #include "ui/mesh_layer.h"
+#include "ui/panel_dock.h"
 #include "ui/step_controller.h"
 #include "ui/step_explanation.h"
 #include "ui/step_legend.h"
@@ -258,17 +258,7 @@ void Stepper::createDocks(QMainWindow& window) {
   connect(debugger_, &DebuggerPanel::haltChanged, this, [this] { updateActions(); });
 
   auto makeDock = [&](const char* name, const QString& title, QWidget* content) {
-    auto* dock = new QDockWidget(title, &window);
-    dock->setObjectName(name);
-    // Scrolls rather than holding the window to its contents' height on small screens.
-    auto* scroll = new QScrollArea;
-    scroll->setWidget(content);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    dock->setWidget(scroll);
-    dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea |
-                          Qt::BottomDockWidgetArea);
-    window.addDockWidget(Qt::RightDockWidgetArea, dock);
+    QDockWidget* dock = addPanelDock(window, name, title, content, Qt::RightDockWidgetArea);
     docks_.push_back(dock);
     return dock;
   };

@@ -367,17 +367,7 @@ class TestDivideAndConquer : public QObject {
   void emptyLeavesAreSeeded() {
     // A big square with only its boundary: the inner leaves have no front and grow from a seed.
     Domain domain;
-    std::vector<Vec2> outer;
-    const int n = 60;
-    for (int side = 0; side < 4; ++side)
-      for (int i = 0; i < n; ++i) {
-        const double t = double(i) / n;
-        outer.push_back(side == 0   ? Vec2(t, 0)
-                        : side == 1 ? Vec2(1, t)
-                        : side == 2 ? Vec2(1 - t, 1)
-                                    : Vec2(0, 1 - t));
-      }
-    domain.addLoop(outer, 1);
+    domain.addLoop(test::unitSquareLoop(60), 1);
     const MeshResult result = meshDomain(domain, dcOptions(150));
     QVERIFY2(result.ok(), qPrintable(failure(result)));
     int seeded = 0;
