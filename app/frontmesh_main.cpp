@@ -13,6 +13,7 @@
 #include <QWindow>
 #include <cstdio>
 #include <optional>
+#include <string_view>
 
 #include "core/pipeline/mesh_options.h"
 #include "ui/document.h"
@@ -43,6 +44,27 @@ void settle(QWidget& window) {
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
 }
 
+// Qt's xcb platform aborts when there is no display; --help and --version need none.
+bool startsWithoutDisplay(int argc, char** argv) {
+  if (!qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") || !qEnvironmentVariableIsEmpty("DISPLAY") ||
+      !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    return false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (arg == "-platform" || arg == "--platform") return false;  // Qt's own choice of platform
+    if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" ||
+        arg == "--version") {
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+      return false;
+    }
+  }
+  std::fprintf(stderr,
+               "frontmesh: no display to open a window on (DISPLAY is not set); run it in a "
+               "desktop session, or without one under xvfb-run, e.g. xvfb-run -a frontmesh FILE "
+               "--screenshot out.png\n");
+  return true;
+}
+
 int usage(const QString& message) {
   std::fprintf(stderr, "frontmesh: %s\nTry 'frontmesh --help'.\n",
                message.toLocal8Bit().constData());
@@ -60,6 +82,7 @@ int main(int argc, char** argv) {
   format.setStencilBufferSize(8);
   QSurfaceFormat::setDefaultFormat(format);
 
+  if (startsWithoutDisplay(argc, argv)) return 1;
   QApplication app(argc, argv);
   QApplication::setApplicationName("FrontMesh");
   QApplication::setOrganizationName("FrontMesh");

@@ -17,18 +17,22 @@ class TestCommandLine : public QObject {
 
   struct Run {
     int exitCode = -1;
-    QString err;
+    QString out, err;
   };
 
-  Run frontmesh(const QStringList& arguments) {
+  // withDisplay false: as from a terminal with no X or Wayland session.
+  Run frontmesh(const QStringList& arguments, bool withDisplay = true) {
     QProcess process;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     // Saved options and layouts of whoever runs the tests stay out of it.
     env.insert("XDG_CONFIG_HOME", home_.path());
+    if (!withDisplay)
+      for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) env.remove(name);
     process.setProcessEnvironment(env);
     process.start(QCoreApplication::applicationDirPath() + "/../app/frontmesh", arguments);
     if (!process.waitForFinished(120000)) return {};
     return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+            QString::fromLocal8Bit(process.readAllStandardOutput()),
             QString::fromLocal8Bit(process.readAllStandardError())};
   }
 
@@ -66,6 +70,21 @@ class TestCommandLine : public QObject {
     const QImage image(png);
     QVERIFY(!image.isNull());
     QCOMPARE(image.size(), QSize(1000, 640));
+  }
+
+  void helpAndVersionNeedNoDisplay() {
+    const Run help = frontmesh({"--help"}, false);
+    QVERIFY2(help.exitCode == 0, qPrintable(help.err));
+    QVERIFY(help.out.contains("--screenshot"));
+    const Run version = frontmesh({"--version"}, false);
+    QCOMPARE(version.exitCode, 0);
+    QVERIFY(version.out.contains("FrontMesh"));
+  }
+
+  void noDisplayIsAnErrorNotACrash() {
+    const Run run = frontmesh({FRONTMESH_SAMPLES "/e_shape.poly"}, false);
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.err.contains("no display") && run.err.contains("xvfb-run"), qPrintable(run.err));
   }
 
   void failuresExitWithAMessage_data() {
