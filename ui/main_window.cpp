@@ -43,6 +43,7 @@
 #include "ui/grid_layer.h"
 #include "ui/improve_panel.h"
 #include "ui/marker_layer.h"
+#include "ui/mesh_failure.h"
 #include "ui/mesh_layer.h"
 #include "ui/mesher_panel.h"
 #include "ui/panel_dock.h"
@@ -399,6 +400,8 @@ void MainWindow::createDocks() {
   connect(mesherPanel_, &MesherPanel::status, this,
           [this](const QString& text) { messageLabel_->setFullText(text); });
   connect(mesherPanel_, &MesherPanel::meshingChanged, this, [this] { updateActions(); });
+  connect(mesherPanel_, &MesherPanel::failed, this,
+          [this](const MeshFailure& failure) { reportError(failure.title, failure.message); });
   connect(mesherPanel_, &MesherPanel::resampleBoundaryRequested, this,
           &MainWindow::resampleWholeBoundary);
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
@@ -860,19 +863,8 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 bool MainWindow::meshNow() {
   MeshResult result = meshDomain(document_->domain(), document_->options());
   if (!result.ok()) {
-    QString message;
-    if (result.status == MeshResult::Status::InvalidDomain) {
-      QStringList lines;
-      for (const DomainIssue& issue : result.issues)
-        if (issue.severity == DomainIssue::Severity::Error)
-          lines << QString::fromStdString(issue.message());
-      message = tr("the domain is not valid:\n%1").arg(lines.join("\n"));
-    } else if (result.status == MeshResult::Status::Failed && result.error) {
-      message = QString::fromStdString(result.error->message);
-    } else {
-      message = tr("meshing did not finish");
-    }
-    reportError(tr("Cannot mesh"), tr("Cannot mesh: %1").arg(message));
+    const MeshFailure failure = MeshFailure::describe(result);
+    reportError(failure.title, failure.message);
     return false;
   }
   const QLocale locale;

@@ -8,7 +8,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
-#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRadioButton>
@@ -20,6 +19,7 @@
 #include "core/quality/triangle_quality.h"
 #include "ui/document.h"
 #include "ui/document_commands.h"
+#include "ui/mesh_failure.h"
 #include "ui/mesh_job.h"
 
 namespace fm::ui {
@@ -47,7 +47,6 @@ double suggestedSize(const Domain& domain) {
   return diagonal > 0 ? diagonal / 40.0 : 0.05;
 }
 
-constexpr int kMaxIssuesShown = 8;
 // Boundary segments longer than this many h make the mesh grade from them, not a uniform h.
 constexpr double kCoarseBoundaryRatio = 2.0;
 
@@ -260,34 +259,17 @@ void MesherPanel::onFinished() {
       result_->setText(tr("Cancelled."));
       emit status(tr("Meshing cancelled."));
       return;
-    case MeshResult::Status::InvalidDomain: {
-      QStringList lines;
-      int errors = 0;
-      for (const DomainIssue& issue : r.issues) {
-        if (issue.severity != DomainIssue::Severity::Error) continue;
-        if (++errors <= kMaxIssuesShown) lines << QString::fromStdString(issue.message());
-      }
-      if (errors > kMaxIssuesShown)
-        lines << tr("\u2026 and %n more", nullptr, errors - kMaxIssuesShown);
+    case MeshResult::Status::InvalidDomain:
       result_->setText(tr("The domain is not valid."));
       emit status(tr("Meshing refused: the domain is not valid (see Problems)."));
-      QMessageBox::warning(
-          this, tr("Cannot mesh"),
-          tr("The domain has %n problem(s) to fix before it can be meshed:", nullptr, errors) +
-              "\n\n\u2022 " + lines.join("\n\u2022 "));
+      emit failed(MeshFailure::describe(r));
       return;
-    }
     case MeshResult::Status::Failed: {
       const QString message =
           r.error ? QString::fromStdString(r.error->message) : tr("unknown error");
-      const QString where = r.error ? tr(" near (%1, %2)")
-                                          .arg(r.error->where.x(), 0, 'g', 6)
-                                          .arg(r.error->where.y(), 0, 'g', 6)
-                                    : QString();
       result_->setText(tr("Failed: %1").arg(message));
       emit status(tr("Meshing failed: %1").arg(message));
-      QMessageBox::critical(this, tr("Meshing failed"),
-                            tr("The mesher stopped%1:\n\n%2").arg(where, message));
+      emit failed(MeshFailure::describe(r));
       return;
     }
   }

@@ -3,6 +3,7 @@
 #include <QWidget>
 
 #include "core/pipeline/mesh_options.h"
+#include "ui/mesh_failure.h"
 
 class QCheckBox;
 class QComboBox;
@@ -39,6 +40,8 @@ class MesherPanel : public QWidget {
  signals:
   void status(const QString& message);
   void meshingChanged(bool running);
+  // A run was refused or failed; the window shows it (a message box when a user is there).
+  void failed(const fm::ui::MeshFailure& failure);
   // The user asked to resample every boundary chain to this spacing (the uniform h).
   void resampleBoundaryRequested(double spacing);
 

@@ -6,6 +6,7 @@
 #include <QMimeData>
 #include <QPushButton>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -17,6 +18,7 @@
 #include "ui/document_commands.h"
 #include "ui/document_io.h"
 #include "ui/main_window.h"
+#include "ui/mesher_panel.h"
 #include "ui/problems_panel.h"
 #include "ui/quality_panel.h"
 #include "ui/vtk_view.h"
@@ -439,6 +441,41 @@ class TestEditorView : public QObject {
     QVERIFY(!window_->openFile(path));
     QCOMPARE(doc().domain().vertices.size(), size_t(4));
     QCOMPARE(doc().undoStack()->count(), 1);
+  }
+
+  // The Mesher dock's refusal is a message box for a user, and only a message without one.
+  void aRefusedRunIsAMessageBoxOnlyForAUser() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("bowtie.poly");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("4 2 0 0\n1 0 0\n2 1 1\n3 1 0\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+    file.close();
+    QVERIFY(window_->openFile(path));
+    int boxes = 0;
+    QString boxText;
+    QObject scope;
+    auto* timer = new QTimer(&scope);
+    connect(timer, &QTimer::timeout, &scope, [&] {
+      if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+        ++boxes;
+        boxText = box->text();
+        box->close();
+      }
+    });
+    timer->start(20);
+    MesherPanel& mesher = window_->mesherPanel();
+    QSignalSpy failed(&mesher, &MesherPanel::failed);
+    mesher.startMeshing();
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 30000);
+    QCOMPARE(boxes, 0);
+    QVERIFY(failed.front().front().value<MeshFailure>().message.contains("cross at (0.5, 0.5)"));
+    window_->setInteractive(true);
+    mesher.startMeshing();
+    QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 2, 30000);
+    window_->setInteractive(false);
+    QTRY_COMPARE(boxes, 1);
+    QVERIFY2(boxText.contains("cross at (0.5, 0.5)"), qPrintable(boxText));
   }
 };
 

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <QCoreApplication>
+#include <QString>
+
+#include "core/pipeline/mesh_pipeline.h"
+
+namespace fm::ui {
+
+// What a mesh run that did not succeed tells the user, the same from the Mesher dock and from
+// the command line: a title and a message that says what and where (the domain's errors, at most
+// a handful listed, or the mesher's error with its position).
+struct MeshFailure {
+  Q_DECLARE_TR_FUNCTIONS(MeshFailure)
+
+ public:
+  QString title;
+  QString message;
+
+  static MeshFailure describe(const MeshResult& result);
+};
+
+}  // namespace fm::ui
