@@ -43,7 +43,6 @@ struct DivideAndConquer::NodeResult {
   std::vector<VertexKey> freeLeft;  // isolated vertices it did not reach, handed to its parent
   std::int64_t steps = 0;
   int fallbackSteps = 0;
-  int pointOffset = -1;  // its first added vertex in the mesh, once finished
 };
 
 DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& topology,
@@ -92,7 +91,8 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
     mesh_.points.reserve(mesh_.points.size() + triangles / 2);
   }
   results_.reserve(static_cast<size_t>(n));
-  for (int id = 1; id <= n; ++id) results_.push_back(std::make_unique<NodeResult>());
+  for (int id = 1; id <= n; ++id) results_.push_back(std::make_shared<NodeResult>());
+  pointOffsets_.assign(static_cast<size_t>(n), -1);
 
   // Parents come before children (breadth-first ids).
   const double unitLimit = std::max(kUnitShare * tree_.expectedTriangles, partition.leafTriangles);
@@ -140,6 +140,12 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
 
 DivideAndConquer::~DivideAndConquer() = default;
 
+DivideAndConquer::DivideAndConquer(const DivideAndConquer& other) = default;
+
+std::unique_ptr<Operation> DivideAndConquer::clone() const {
+  return std::unique_ptr<Operation>(new DivideAndConquer(*this));
+}
+
 DivideAndConquer::VertexKey DivideAndConquer::keyOf(int node, int index) const {
   return (static_cast<VertexKey>(node) << 32) | static_cast<std::uint32_t>(index);
 }
@@ -153,7 +159,7 @@ Vec2 DivideAndConquer::position(VertexKey key) const {
 int DivideAndConquer::globalId(VertexKey key) const {
   const auto node = static_cast<size_t>(key >> 32);
   const int index = static_cast<int>(key & 0xffffffffu);
-  return node == 0 ? index : results_[node - 1]->pointOffset + index;
+  return node == 0 ? index : pointOffsets_[node - 1] + index;
 }
 
 double DivideAndConquer::progress() const {
@@ -321,13 +327,15 @@ StepEvent DivideAndConquer::step() {
 }
 
 StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
-  NodeResult& r = *results_[static_cast<size_t>(id - 1)];
+  const std::shared_ptr<NodeResult>& result = results_[static_cast<size_t>(id - 1)];
+  NodeResult& r = *result;
   // Its vertices and triangles join the mesh even when it failed: a failed run keeps the part made.
-  r.pointOffset = mesh_.numPoints();
+  const int pointOffset = mesh_.numPoints();
+  pointOffsets_[static_cast<size_t>(id - 1)] = pointOffset;
   mesh_.points.insert(mesh_.points.end(), r.added.begin(), r.added.end());
   const int k = static_cast<int>(r.inputs.size());
   auto global = [&](int v) {
-    return v < k ? globalId(r.inputs[static_cast<size_t>(v)]) : r.pointOffset + (v - k);
+    return v < k ? globalId(r.inputs[static_cast<size_t>(v)]) : pointOffset + (v - k);
   };
   const int first = mesh_.numTriangles();
   for (const Triangle& t : r.triangles)
@@ -344,16 +352,20 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   for (const auto& [a, b] : r.exposed) event.front.emplace_back(globalId(a), globalId(b));
   frontSteps_ += r.steps;
   fallbackSteps_ += r.fallbackSteps;
-  // What only this event and the parent's start needed.
-  r.triangles = {};
-  r.neighbours = {};
-  r.inputs = {};
-  r.start = {};
+  // What only this event and the parent's start needed, unless a clone still has it to come.
+  if (result.use_count() == 1) {
+    r.triangles = {};
+    r.neighbours = {};
+    r.inputs = {};
+    r.start = {};
+  }
   if (!tree_.node(id).leaf())
-    for (int c : tree_.node(id).children) {
-      results_[static_cast<size_t>(c - 1)]->exposed = {};
-      results_[static_cast<size_t>(c - 1)]->freeLeft = {};
-    }
+    for (int c : tree_.node(id).children)
+      if (const std::shared_ptr<NodeResult>& child = results_[static_cast<size_t>(c - 1)];
+          child.use_count() == 1) {
+        child->exposed = {};
+        child->freeLeft = {};
+      }
   if (r.error) {
     failed_ = true;
     OperationError error = *r.error;

@@ -45,6 +45,9 @@ class DivideAndConquer final : public Operation {
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
   std::int64_t stepsPerCheck() const override { return 1; }
+  // Cheap: the nodes' computed results are shared with the copy (they never change once made;
+  // whichever copy needs a node first computes it for all), only the assembled mesh is copied.
+  std::unique_ptr<Operation> clone() const override;
   // Moves the mesh out (after the run); the operation is then spent.
   TriMesh takeMesh() { return std::move(mesh_); }
 
@@ -63,6 +66,8 @@ class DivideAndConquer final : public Operation {
     int node;
   };
 
+  DivideAndConquer(const DivideAndConquer& other);
+
   VertexKey keyOf(int node, int index) const;
   Vec2 position(VertexKey key) const;
   int globalId(VertexKey key) const;
@@ -80,7 +85,9 @@ class DivideAndConquer final : public Operation {
   int threads_ = 0;
   PartitionTree tree_;
   std::vector<int> unitRoot_;  // per node: the subtree computed with it
-  std::vector<std::unique_ptr<NodeResult>> results_;
+  // Shared with clones; a finished node's working data is dropped only when no clone holds it.
+  std::vector<std::shared_ptr<NodeResult>> results_;
+  std::vector<int> pointOffsets_;  // per node: its first added vertex in mesh_, once finished
   std::vector<PlannedEvent> plan_;
   size_t next_ = 0;
   TriMesh mesh_;

@@ -11,6 +11,7 @@
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
 #include "core/mesh/verify_topology.h"
+#include "core/operation/step_timeline.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/triangle_quality.h"
@@ -436,6 +437,85 @@ class TestDivideAndConquer : public QObject {
     result = meshDomain(domain, dcOptions(100, 1, -2));
     QCOMPARE(result.status, MeshResult::Status::Failed);
     QVERIFY(result.error->message.find("thread") != std::string::npos);
+  }
+
+  // A clone taken at any step goes on exactly as the original did: the same events from there
+  // and the same final mesh, tags and neighbour table, whichever of them computed the nodes.
+  void clonesContinueTheSameRun() {
+    const Domain domain = readFile(samplePath("plate_with_holes.poly")).domain;
+    const DomainTopology topology = analyseTopology(domain);
+    const auto size = makeSizeField(domain, topology, SizeOptions{});
+    DivideAndConquer dc(domain, topology, size, {}, PartitionOptions{300, 1.0}, 2);
+    QVERIFY(dc.tree().leafCount() >= 8);
+    std::vector<std::unique_ptr<Operation>> clones;
+    std::vector<PartitionEvent> events;
+    std::vector<int> trianglesAt;
+    while (!dc.done()) {
+      clones.push_back(dc.clone());
+      QVERIFY(clones.back());
+      QCOMPARE(clones.back()->mesh().triangles, dc.mesh().triangles);
+      trianglesAt.push_back(dc.mesh().numTriangles());
+      StepEvent event = dc.step();
+      QVERIFY(std::holds_alternative<PartitionEvent>(event));
+      events.push_back(std::get<PartitionEvent>(event));
+    }
+    QCOMPARE(static_cast<int>(events.size()), dc.eventCount());
+    const TriMesh& whole = dc.mesh();
+    QVERIFY(verifyTopology(whole, domain).ok());
+    // Every fourth clone, from the last back (the first ones also run nodes nobody computed yet
+    // when they were taken, but the original has since).
+    for (size_t k = 0; k < clones.size(); k += 4) {
+      Operation& copy = *clones[k];
+      QCOMPARE(copy.mesh().numTriangles(), trianglesAt[k]);
+      for (size_t e = k; !copy.done(); ++e) {
+        StepEvent event = copy.step();
+        const auto* p = std::get_if<PartitionEvent>(&event);
+        QVERIFY2(p, qPrintable(QString("clone %1, event %2").arg(k).arg(e)));
+        QCOMPARE(static_cast<int>(p->kind), static_cast<int>(events[e].kind));
+        QCOMPARE(p->node, events[e].node);
+        QCOMPARE(p->triangleIds, events[e].triangleIds);
+        QCOMPARE(p->front, events[e].front);
+      }
+      QCOMPARE(copy.mesh().points, whole.points);
+      QCOMPARE(copy.mesh().triangles, whole.triangles);
+      QCOMPARE(copy.mesh().tags, whole.tags);
+      QCOMPARE(copy.mesh().neighbours, whole.neighbours);
+      QCOMPARE(copy.mesh().constrainedEdges, whole.constrainedEdges);
+      QCOMPARE(static_cast<const DivideAndConquer&>(copy).frontSteps(), dc.frontSteps());
+    }
+  }
+
+  // A clone taken before any node was computed computes them for itself, and the original then
+  // uses what it computed: a timeline scrubbing back and forth reaches the straight run's mesh.
+  void timelineScrubsThroughClones() {
+    const Domain domain = squareMinusCircle(0.02);
+    const DomainTopology topology = analyseTopology(domain);
+    const auto size = makeSizeField(domain, topology, SizeOptions{});
+    auto make = [&] {
+      return std::make_unique<DivideAndConquer>(domain, topology, size, FrontOptions{},
+                                                PartitionOptions{200, 1.0}, 1);
+    };
+    std::unique_ptr<DivideAndConquer> straight = make();
+    std::vector<TriMesh> meshes{straight->mesh()};
+    while (!straight->done()) {
+      straight->step();
+      meshes.push_back(straight->mesh());
+    }
+    const auto n = static_cast<std::int64_t>(meshes.size()) - 1;
+    QVERIFY(n >= 20);
+    StepTimeline timeline(make, TimelineOptions{1, 8});
+    timeline.seek(n);
+    QCOMPARE(timeline.position(), n);
+    QVERIFY(timeline.snapshotCount() <= 9);
+    for (std::int64_t k : {n / 2, std::int64_t{3}, n - 1, std::int64_t{0}, n / 3, n}) {
+      timeline.seek(k);
+      QCOMPARE(timeline.position(), k);
+      const TriMesh& mesh = timeline.operation().mesh();
+      QCOMPARE(mesh.points, meshes[static_cast<size_t>(k)].points);
+      QCOMPARE(mesh.triangles, meshes[static_cast<size_t>(k)].triangles);
+      QCOMPARE(mesh.tags, meshes[static_cast<size_t>(k)].tags);
+      QCOMPARE(mesh.neighbours, meshes[static_cast<size_t>(k)].neighbours);
+    }
   }
 
   void cancelStopsBetweenSteps() {
