@@ -16,7 +16,6 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <string>
 #include <vector>
 
@@ -30,15 +29,13 @@
 #include "core/sizing/domain_size_field.h"
 #ifdef FRONTMESH_HAVE_BOOST_GEOMETRY
 #include "bench/rtree_front_index.h"
-#include "support/test_domains.h"
 #endif
+#include "bench/size_arguments.h"
+#include "support/test_domains.h"
 
 using namespace fm;
 
 namespace {
-
-constexpr double kRadius = 0.25;
-constexpr double kArea = 1.0 - std::numbers::pi * kRadius * kRadius;
 
 // The same boundary for Gmsh: one line per segment, each meshed as exactly one element.
 void writeGeo(const std::string& path, const Domain& d, double h) {
@@ -97,8 +94,8 @@ double seconds(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double h = 0.0;
-  std::string index = "grid", sizing = "auto", geo, poly;
+  bench::SizeArguments target;
+  std::string index = "grid", geo, poly;
   int repeat = 1;
   bool verify = false;
   for (int i = 1; i < argc; ++i) {
@@ -110,12 +107,8 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (arg == "--triangles") {
-      h = std::sqrt(kArea / (0.4330127018922193 * std::stod(next())));
-    } else if (arg == "--h") {
-      h = std::stod(next());
-    } else if (arg == "--size") {
-      sizing = next();
+    if (target.take(arg, next)) {
+      continue;
     } else if (arg == "--index") {
       index = next();
     } else if (arg == "--repeat") {
@@ -133,11 +126,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const double h = target.h;
+  const std::string& sizing = target.sizing;
   if (!(h > 0)) {
     std::cerr << "bench_af: give --triangles N or --h H\n";
     return 2;
   }
-  const Domain domain = test::squareMinusCircle(h, kRadius);
+  const Domain domain = test::squareMinusCircle(h, bench::kRadius);
   if (!geo.empty()) writeGeo(geo, domain, h);
   if (!poly.empty()) writeFile(poly, Project{domain, std::nullopt, MeshOptions{}});
   const double baseline = peakRssBytes();

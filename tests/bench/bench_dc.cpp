@@ -16,10 +16,10 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <string>
 #include <vector>
 
+#include "bench/size_arguments.h"
 #include "core/domain/domain_topology.h"
 #include "core/front/advancing_front.h"
 #include "core/mesh/verify_topology.h"
@@ -32,9 +32,6 @@
 using namespace fm;
 
 namespace {
-
-constexpr double kRadius = 0.25;
-constexpr double kArea = 1.0 - std::numbers::pi * kRadius * kRadius;
 
 // Process CPU time: with two threads it is the work done, against the wall clock's span.
 double processCpuSeconds() {
@@ -90,8 +87,7 @@ void check(const TriMesh& mesh, const Domain& domain, bool verify, const char* w
 }  // namespace
 
 int main(int argc, char** argv) {
-  double h = 0.0;
-  std::string sizing = "auto";
+  bench::SizeArguments target;
   PartitionOptions partition;
   int repeat = 1;
   bool verify = false;
@@ -104,12 +100,8 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (arg == "--triangles") {
-      h = std::sqrt(kArea / (0.4330127018922193 * std::stod(next())));
-    } else if (arg == "--h") {
-      h = std::stod(next());
-    } else if (arg == "--size") {
-      sizing = next();
+    if (target.take(arg, next)) {
+      continue;
     } else if (arg == "--leaf-size") {
       partition.leafTriangles = std::stod(next());
     } else if (arg == "--empty-zone") {
@@ -124,11 +116,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  const double h = target.h;
+  const std::string& sizing = target.sizing;
   if (!(h > 0)) {
     std::cerr << "bench_dc: give --triangles N or --h H\n";
     return 2;
   }
-  const Domain domain = test::squareMinusCircle(h, kRadius);
+  const Domain domain = test::squareMinusCircle(h, bench::kRadius);
   const DomainTopology topology = analyseTopology(domain);
   SizeOptions sizeOptions;
   sizeOptions.automatic = sizing != "uniform";
