@@ -31,6 +31,13 @@ BucketGrid::BucketGrid(const BBox& bounds, const SizeField& size, double cellsPe
   ny_ = std::max(1, static_cast<int>(std::ceil(height / topSide_)));
   origin_ = box.min;
   nodes_.resize(static_cast<size_t>(nx_) * static_cast<size_t>(ny_));
+  // Where the size varies less than the split ratio over all the top cells none of them splits:
+  // one minSize for the grid instead of one per cell (a divide-and-conquer run builds hundreds).
+  const BBox cells{origin_, origin_ + Vec2(nx_ * topSide_, ny_ * topSide_)};
+  if (!(topSide_ > kSplitRatio * cellsPerSize * size.minSize(cells))) {
+    leaves_ = nx_ * ny_;
+    return;
+  }
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
       split(j * nx_ + i, origin_.x() + i * topSide_, origin_.y() + j * topSide_, topSide_, size,
@@ -42,7 +49,7 @@ void BucketGrid::split(int node, double x0, double y0, double side, const SizeFi
   const BBox cell{Vec2(x0, y0), Vec2(x0 + side, y0 + side)};
   const double target = cellsPerSize * size.minSize(cell);
   // Leaves end between 0.7 and 1.4 times the target side.
-  if (depth >= kMaxDepth || !(side > 1.4 * target)) {
+  if (depth >= kMaxDepth || !(side > kSplitRatio * target)) {
     ++leaves_;
     return;
   }

@@ -16,6 +16,9 @@ namespace fm {
 // lists over one entry pool, so insertions and removals do not allocate once the pool is warm.
 class BucketGrid final : public FrontIndex {
  public:
+  // A cell splits while its side exceeds this many times its target side.
+  static constexpr double kSplitRatio = 1.4;
+
   // cellsPerSize: leaf side in units of the local size (about one front edge per leaf).
   BucketGrid(const BBox& bounds, const SizeField& size, double cellsPerSize = 1.0);
 

@@ -1,6 +1,8 @@
 #include "core/partition/divide_and_conquer.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -12,6 +14,7 @@
 #include "core/front/advancing_front.h"
 #include "core/front/bucket_grid.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/huge_pages.h"
 #include "core/sizing/raster_min_size_field.h"
 
 namespace fm {
@@ -28,16 +31,38 @@ constexpr double kMergeCellsPerSize = 2.0;
 // apexes are often poor, and its parent, with the room beyond the wall, does better.
 constexpr double kWalledMinQuality = 0.5;
 
+// The mesh's assembly renumbers a node's triangles in blocks of this many per task.
+constexpr size_t kAssemblyGrain = 8192;
+
+// At most `threads` worker threads while it lives (0: oneTBB's default).
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads) {
+    if (threads > 0)
+      control_.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+  }
+
+ private:
+  std::optional<tbb::global_control> control_;
+};
+
 }  // namespace
 
 struct DivideAndConquer::NodeResult {
   bool computed = false;
   std::optional<OperationError> error;
   std::vector<VertexKey> errorVertices;
-  std::vector<VertexKey> inputs;               // its local vertices 0 .. k-1, sorted
-  std::vector<Vec2> added;                     // its local vertices k .. (a seed triangle's first)
-  std::vector<Triangle> triangles;             // in local ids
-  std::vector<std::array<int, 3>> neighbours;  // per triangle, in its local triangle ids or -1
+  std::vector<VertexKey> inputs;  // its local vertices 0 .. k-1, sorted
+  std::vector<Vec2> added;        // its local vertices k .. (a seed triangle's first)
+  // Its triangles in local vertex ids: the seed triangle (if any), then the front's, so the
+  // front's triangle i is the node's i + seeds.
+  std::optional<Triangle> seed;
+  std::vector<Triangle> triangles;             // the front's
+  std::vector<std::array<int, 3>> neighbours;  // the front's, in the front's triangle ids or -1
+  std::vector<std::uint8_t> constrained;       // per node triangle: its edges on domain segments
+  // The node's triangle edges with nothing across inside the node, (triangle, edge): their twins
+  // come with another node, or they are the domain boundary.
+  std::vector<std::pair<int, int>> open;
   std::vector<std::pair<VertexKey, VertexKey>> start;    // the front it started from
   std::vector<std::pair<VertexKey, VertexKey>> exposed;  // handed to its parent
   std::vector<VertexKey> freeLeft;  // isolated vertices it did not reach, handed to its parent
@@ -75,10 +100,12 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   }
   tree_ = buildPartitionTree(domain, topology, *size_, partition);
   const int n = tree_.size();
-  // Every node builds a front index over its box, asking minSize once per index cell: through a
-  // raster made once, that costs a few look-ups, not a descent of the size field each (the boxes
-  // of all the levels together cover the domain once per level). One node needs no raster.
-  indexSize_ = n > 1
+  // Every node builds a front index over its box, asking minSize once per index cell where the
+  // size varies enough to split cells: through a raster made once, that costs a few look-ups,
+  // not a descent of the size field each (the boxes of all the levels together cover the domain
+  // once per level). One node, or a field too even to split any cell, needs no raster.
+  const bool graded = size_->maxSize() > BucketGrid::kSplitRatio * size_->minSize(tree_.root().box);
+  indexSize_ = n > 1 && graded
                    ? std::make_shared<RasterMinSizeField>(size_, tree_.root().box, size_->maxSize())
                    : size_;
   if (tree_.expectedTriangles > 0 && tree_.expectedTriangles < 1e9) {
@@ -89,6 +116,11 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
     mesh_.neighbours.reserve(triangles);
     mesh_.constrainedEdges.reserve(triangles);
     mesh_.points.reserve(mesh_.points.size() + triangles / 2);
+    adviseHugePages(mesh_.triangles);
+    adviseHugePages(mesh_.tags);
+    adviseHugePages(mesh_.neighbours);
+    adviseHugePages(mesh_.constrainedEdges);
+    adviseHugePages(mesh_.points);
   }
   results_.reserve(static_cast<size_t>(n));
   for (int id = 1; id <= n; ++id) results_.push_back(std::make_shared<NodeResult>());
@@ -170,9 +202,7 @@ double DivideAndConquer::progress() const {
 
 void DivideAndConquer::ensureComputed(int node) {
   if (results_[static_cast<size_t>(node - 1)]->computed) return;
-  std::optional<tbb::global_control> control;
-  if (threads_ > 0)
-    control.emplace(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads_));
+  const ThreadLimit limit(threads_);
   computeSubtree(unitRoot_[static_cast<size_t>(node - 1)]);
 }
 
@@ -233,7 +263,7 @@ void DivideAndConquer::compute(int id) {
       const double angle = std::numbers::pi / 2 + 2 * std::numbers::pi * i / 3;
       points.push_back(centre + radius * Vec2(std::cos(angle), std::sin(angle)));
     }
-    r.triangles.push_back({k, k + 1, k + 2});
+    r.seed = Triangle{k, k + 1, k + 2};
     seeds.push_back({{k, k + 2}, id});
     seeds.push_back({{k + 2, k + 1}, id});
     seeds.push_back({{k + 1, k}, id});
@@ -266,15 +296,31 @@ void DivideAndConquer::compute(int id) {
   for (int v : af.freeVertices()) r.freeLeft.push_back(keyOfLocal(v));
   TriMesh made = af.takeMesh();
   r.added.assign(made.points.begin() + k, made.points.end());
-  // The front kept its neighbour table; a seed triangle comes first, so the front's ids shift.
-  const int shift = static_cast<int>(r.triangles.size());
-  r.neighbours.assign(r.triangles.size(), {-1, -1, -1});
-  r.triangles.insert(r.triangles.end(), made.triangles.begin(), made.triangles.end());
-  r.neighbours.reserve(r.triangles.size());
-  for (const std::array<int, 3>& across : made.neighbours)
-    r.neighbours.push_back({across[0] < 0 ? -1 : across[0] + shift,
-                            across[1] < 0 ? -1 : across[1] + shift,
-                            across[2] < 0 ? -1 : across[2] + shift});
+  r.triangles = std::move(made.triangles);
+  r.neighbours = std::move(made.neighbours);
+
+  // What the mesh's assembly needs besides a renumbering, found here, in parallel: the edges on
+  // domain segments (both ends domain vertices) and the edges to pair with other nodes.
+  const int seeded = r.seed ? 1 : 0;
+  const int count = seeded + static_cast<int>(r.triangles.size());
+  r.constrained.assign(static_cast<size_t>(count), 0);
+  auto isDomain = [&](int v) { return v < k && (inputs[static_cast<size_t>(v)] >> 32) == 0; };
+  auto scan = [&](int t, const Triangle& tri, const std::array<int, 3>& across) {
+    for (int i = 0; i < 3; ++i) {
+      // Edge i is opposite corner i, as in TriMesh::buildAdjacency.
+      const int a = tri[static_cast<size_t>((i + 1) % 3)],
+                b = tri[static_cast<size_t>((i + 2) % 3)];
+      if (isDomain(a) && isDomain(b) &&
+          std::binary_search(segmentKeys_.begin(), segmentKeys_.end(),
+                             undirectedEdgeKey(static_cast<int>(inputs[static_cast<size_t>(a)]),
+                                               static_cast<int>(inputs[static_cast<size_t>(b)]))))
+        r.constrained[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << i);
+      if (across[static_cast<size_t>(i)] < 0) r.open.emplace_back(t, i);
+    }
+  };
+  if (r.seed) scan(0, *r.seed, {-1, -1, -1});
+  for (size_t t = 0; t < r.triangles.size(); ++t)
+    scan(static_cast<int>(t) + seeded, r.triangles[t], r.neighbours[t]);
 }
 
 PartitionEvent DivideAndConquer::describe(const PlannedEvent& planned) const {
@@ -334,18 +380,46 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   pointOffsets_[static_cast<size_t>(id - 1)] = pointOffset;
   mesh_.points.insert(mesh_.points.end(), r.added.begin(), r.added.end());
   const int k = static_cast<int>(r.inputs.size());
-  auto global = [&](int v) {
-    return v < k ? globalId(r.inputs[static_cast<size_t>(v)]) : pointOffset + (v - k);
+  std::vector<int> inputIds(static_cast<size_t>(k));
+  for (int v = 0; v < k; ++v)
+    inputIds[static_cast<size_t>(v)] = globalId(r.inputs[static_cast<size_t>(v)]);
+  const int added = pointOffset - k;  // a local id v >= k is the mesh's vertex v + added
+  auto global = [&](const Triangle& t) {
+    Triangle out;
+    for (size_t c = 0; c < 3; ++c)
+      out[c] = t[c] < k ? inputIds[static_cast<size_t>(t[c])] : t[c] + added;
+    return out;
   };
   const int first = mesh_.numTriangles();
-  for (const Triangle& t : r.triangles)
-    mesh_.addTriangle(global(t[0]), global(t[1]), global(t[2]), id);
-  for (const std::array<int, 3>& across : r.neighbours)
-    mesh_.neighbours.push_back({across[0] < 0 ? -1 : across[0] + first,
-                                across[1] < 0 ? -1 : across[1] + first,
-                                across[2] < 0 ? -1 : across[2] + first});
-  mesh_.constrainedEdges.resize(mesh_.triangles.size(), 0);
-  stitch(first);
+  const int seeds = r.seed ? 1 : 0;
+  const int made = seeds + static_cast<int>(r.triangles.size());
+  const auto total = static_cast<size_t>(first + made);
+  mesh_.triangles.resize(total);
+  mesh_.tags.resize(total, id);
+  mesh_.neighbours.resize(total);
+  mesh_.constrainedEdges.resize(total);
+  if (r.seed) {
+    mesh_.triangles[static_cast<size_t>(first)] = global(*r.seed);
+    mesh_.neighbours[static_cast<size_t>(first)] = {-1, -1, -1};
+  }
+  // The renumbering is a pass over every triangle of the mesh: on big nodes the threads share it.
+  const int shift = first + seeds;
+  auto renumber = [&](const tbb::blocked_range<size_t>& range) {
+    for (size_t t = range.begin(); t < range.end(); ++t) {
+      const size_t to = t + static_cast<size_t>(shift);
+      mesh_.triangles[to] = global(r.triangles[t]);
+      const std::array<int, 3>& across = r.neighbours[t];
+      mesh_.neighbours[to] = {across[0] < 0 ? -1 : across[0] + shift,
+                              across[1] < 0 ? -1 : across[1] + shift,
+                              across[2] < 0 ? -1 : across[2] + shift};
+    }
+  };
+  {
+    const ThreadLimit limit(threads_);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, r.triangles.size(), kAssemblyGrain), renumber);
+  }
+  std::copy(r.constrained.begin(), r.constrained.end(), mesh_.constrainedEdges.begin() + first);
+  stitch(first, r.open);
   event.trianglesMade = static_cast<int>(r.triangles.size());
   event.triangleIds.resize(r.triangles.size());
   std::iota(event.triangleIds.begin(), event.triangleIds.end(), first);
@@ -354,8 +428,11 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   fallbackSteps_ += r.fallbackSteps;
   // What only this event and the parent's start needed, unless a clone still has it to come.
   if (result.use_count() == 1) {
+    r.seed.reset();
     r.triangles = {};
     r.neighbours = {};
+    r.constrained = {};
+    r.open = {};
     r.inputs = {};
     r.start = {};
   }
@@ -377,28 +454,20 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   return event;
 }
 
-void DivideAndConquer::stitch(int firstTriangle) {
-  for (int t = firstTriangle; t < mesh_.numTriangles(); ++t) {
+void DivideAndConquer::stitch(int firstTriangle, const std::vector<std::pair<int, int>>& open) {
+  for (const auto& [local, i] : open) {
+    const int t = firstTriangle + local;
     const Triangle& tri = mesh_.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      // Edge i is opposite corner i, as in TriMesh::buildAdjacency.
-      const int a = tri[static_cast<size_t>((i + 1) % 3)],
-                b = tri[static_cast<size_t>((i + 2) % 3)];
-      if (a < domainVertices_ && b < domainVertices_ &&
-          std::binary_search(segmentKeys_.begin(), segmentKeys_.end(), undirectedEdgeKey(a, b)))
-        mesh_.constrainedEdges[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << i);
-      int& across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(i)];
-      if (across >= 0) continue;
-      const auto twin = openEdges_.find(directedEdgeKey(b, a));
-      if (twin == openEdges_.end()) {
-        openEdges_.emplace(directedEdgeKey(a, b), std::make_pair(t, i));
-        continue;
-      }
-      const auto [u, k] = twin->second;
-      across = u;
-      mesh_.neighbours[static_cast<size_t>(u)][static_cast<size_t>(k)] = t;
-      openEdges_.erase(twin);
+    const int a = tri[static_cast<size_t>((i + 1) % 3)], b = tri[static_cast<size_t>((i + 2) % 3)];
+    const auto twin = openEdges_.find(directedEdgeKey(b, a));
+    if (twin == openEdges_.end()) {
+      openEdges_.emplace(directedEdgeKey(a, b), std::make_pair(t, i));
+      continue;
     }
+    const auto [u, k] = twin->second;
+    mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(i)] = u;
+    mesh_.neighbours[static_cast<size_t>(u)][static_cast<size_t>(k)] = t;
+    openEdges_.erase(twin);
   }
 }
 

@@ -76,7 +76,8 @@ class DivideAndConquer final : public Operation {
   void compute(int node);
   PartitionEvent describe(const PlannedEvent& planned) const;
   StepEvent finish(int node, PartitionEvent event);
-  void stitch(int firstTriangle);
+  // Pairs a node's open edges (its triangles from firstTriangle on) with the open edges so far.
+  void stitch(int firstTriangle, const std::vector<std::pair<int, int>>& open);
 
   std::vector<Vec2> domainPoints_;
   std::shared_ptr<const SizeField> size_;
