@@ -21,8 +21,9 @@ namespace fm {
 
 namespace {
 
-// The subtrees computed in one step hold about this share of the domain's expected triangles:
-// big enough that the threads stay busy, small enough to cancel a long run between steps.
+// The subtrees computed in one step (two siblings) hold about this share of the domain's expected
+// triangles each: big enough that the threads stay busy, small enough to cancel a long run
+// between steps.
 constexpr double kUnitShare = 1.0 / 8.0;
 // A merge meshes a strip along its cut but indexes its whole box: coarser cells (in local sizes)
 // make its index cheaper to build, at the price of a few more items per query.
@@ -203,7 +204,20 @@ double DivideAndConquer::progress() const {
 void DivideAndConquer::ensureComputed(int node) {
   if (results_[static_cast<size_t>(node - 1)]->computed) return;
   const ThreadLimit limit(threads_);
-  computeSubtree(unitRoot_[static_cast<size_t>(node - 1)]);
+  const int unit = unitRoot_[static_cast<size_t>(node - 1)];
+  // A sibling subtree of the same kind goes along: while one of the two merges its top (one
+  // thread's work), the other keeps the other thread busy.
+  const int parent = tree_.node(unit).parent;
+  if (parent > 0) {
+    const std::array<int, 2>& children = tree_.node(parent).children;
+    const int sibling = children[0] == unit ? children[1] : children[0];
+    if (unitRoot_[static_cast<size_t>(sibling - 1)] == sibling &&
+        !results_[static_cast<size_t>(sibling - 1)]->computed) {
+      tbb::parallel_invoke([&] { computeSubtree(unit); }, [&] { computeSubtree(sibling); });
+      return;
+    }
+  }
+  computeSubtree(unit);
 }
 
 void DivideAndConquer::computeSubtree(int node) {
