@@ -1,5 +1,5 @@
 // frontmesh: the interactive editor.
-//   frontmesh [FILE] [--mesh] [--steps N] [--algorithm af|dc] [--leaf-size N]
+//   frontmesh [FILE] [--mesh] [--steps N|end] [--algorithm af|dc] [--leaf-size N]
 //             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
@@ -12,6 +12,7 @@
 #include <QSurfaceFormat>
 #include <QWindow>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -103,7 +104,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshotOption("screenshot",
                                             "Render the whole window to PNG, then exit.", "PNG");
   const QCommandLineOption stepsOption(
-      "steps", "Step the advancing front N triangles on the file's domain and show that step.",
+      "steps",
+      "Step the mesher N steps on the file's domain and show that step (end: the whole run): "
+      "the advancing front one triangle a step, divide and conquer (--algorithm dc) one "
+      "partition event a step.",
       "N");
   const QCommandLineOption sizeOption("size", "Window size, e.g. 1600x1000.", "WxH");
   const QCommandLineOption algorithmOption(
@@ -132,8 +136,11 @@ int main(int argc, char** argv) {
   qlonglong steps = -1;
   if (parser.isSet(stepsOption)) {
     bool ok = false;
-    steps = parser.value(stepsOption).toLongLong(&ok);
-    if (!ok || steps < 0) return usage("--steps takes a number of steps, 0 or more");
+    const QString value = parser.value(stepsOption);
+    steps = value == QLatin1String("end") ? std::numeric_limits<qlonglong>::max() / 2
+                                          : value.toLongLong(&ok);
+    if (value == QLatin1String("end")) ok = true;
+    if (!ok || steps < 0) return usage("--steps takes a number of steps, 0 or more, or end");
     if (parser.isSet(meshOption)) return usage("--steps and --mesh cannot be combined");
   }
   std::optional<fm::Algorithm> algorithm;
@@ -171,16 +178,17 @@ int main(int argc, char** argv) {
     if (leafSize > 0) options.partition.leafTriangles = leafSize;
     window.document().setOptions(options);
   }
-  if (colouring) window.setColouring(*colouring);
   if (parser.isSet(meshOption) && !window.meshNow() && headless) return 1;
   if (steps >= 0) {
     fm::ui::Stepper& stepper = window.stepper();
     if (!stepper.startFromDocument()) return headless ? 1 : app.exec();
     stepper.controller().seek(steps);
-    if (stepper.controller().position() < steps)
-      std::fprintf(stderr, "frontmesh: the front closed after %lld steps\n",
+    if (stepper.controller().position() < steps && parser.value(stepsOption) != "end")
+      std::fprintf(stderr, "frontmesh: the run ended after %lld steps\n",
                    static_cast<long long>(stepper.controller().position()));
   }
+  // After the stepper, which shows a partition coloured by partition unless told otherwise.
+  if (colouring) window.setColouring(*colouring);
   if (parser.isSet(exportOption) && !window.exportTo(parser.value(exportOption))) return 1;
   if (parser.isSet(screenshotOption)) {
     settle(window);

@@ -20,7 +20,7 @@ namespace fm::ui {
 
 namespace {
 // Logical pixels.
-constexpr int kWidth = 176;
+constexpr int kWidth = 196;
 constexpr int kPadding = 8;
 constexpr int kRowHeight = 20;
 constexpr int kTitleHeight = 22;

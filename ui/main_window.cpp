@@ -139,7 +139,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   createActions();
   createDocks();
   stepper_ = new Stepper(
-      *this, *document_, *view_, *meshLayer_,
+      *this, *document_, *view_, *meshLayer_, *partitionLayer_,
       {[this](const QString& title, const QString& message) { reportError(title, message); },
        [this](const QString& message) { messageLabel_->setFullText(message); },
        [this] { return maybeSave(); }});
@@ -147,6 +147,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   createToolBars();
   createStatusBar();
   connectDocument();
+  connectStepper();
 
   validationTimer_.setSingleShot(true);
   validationTimer_.setInterval(kValidationDelayMs);
@@ -574,6 +575,31 @@ void MainWindow::connectDocument() {
     updateActions();
   });
   connect(document_->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateActions);
+}
+
+void MainWindow::connectStepper() {
+  // Animate in the Mesher dock: a new session with the dock's options, playing at once.
+  connect(mesherPanel_, &MesherPanel::animateRequested, this, [this] {
+    stepper_->endSession();
+    if (stepper_->startFromDocument()) {
+      stepper_->controller().play();
+      if (view_->isFitted()) view_->fitToData();
+    }
+  });
+  // A partition is animated coloured by partition, with its cuts; the colouring the user had
+  // comes back with the document's mesh.
+  connect(stepper_, &Stepper::sessionChanged, this, [this](bool active) {
+    const bool partition = active && stepper_->source() == Stepper::Source::Partition;
+    if (partition && !colouringBeforePartition_) {
+      colouringBeforePartition_ = meshLayer_->colouring();
+      setColouring(MeshLayer::Colouring::Partition);
+    } else if (!partition && colouringBeforePartition_) {
+      setColouring(*colouringBeforePartition_);
+      colouringBeforePartition_.reset();
+    }
+    action("actionShowPartitionCuts")->setEnabled(partition || document_->partition() != nullptr);
+    if (view_->isFitted()) view_->fitToData();
+  });
 }
 
 // --- settings --------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 #include <QTimer>
+#include <optional>
 #include <vector>
 
 #include "core/domain/domain_issue.h"
@@ -89,6 +90,7 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void createStatusBar();
   void connectDocument();
+  void connectStepper();
   void readSettings(bool restoreLayout);
   void writeSettings();
   void saveLastOptions();
@@ -146,6 +148,8 @@ class MainWindow : public QMainWindow {
   bool interactive_ = true;
   bool restoreSettings_ = true;
   bool layoutRestored_ = false;
+  // The colouring to return to when a partition animation ends.
+  std::optional<MeshLayer::Colouring> colouringBeforePartition_;
 };
 
 }  // namespace fm::ui

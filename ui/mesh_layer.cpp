@@ -218,9 +218,14 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
     rebuild();
     return;
   }
+  const int firstTriangle = shownTriangles_;
   appendRange(mesh, shownPoints_, shownTriangles_);
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
+  if (palette_.fromTree && shownTriangles_ > firstTriangle) {
+    addMade(palette_, mesh, partition_.get(), firstTriangle);
+    updateLegend();
+  }
   updateLook();
   emit changed();
 }
@@ -295,6 +300,13 @@ void MeshLayer::setPartition(std::shared_ptr<const PartitionTree> partition) {
   emit changed();
 }
 
+void MeshLayer::setCountingOutOfTree(bool on) {
+  if (on == countingOutOfTree_) return;
+  countingOutOfTree_ = on;
+  updateLegend();
+  emit changed();
+}
+
 void MeshLayer::updatePalette() {
   palette_ = source_ ? fm::ui::partitionPalette(*source_, partition_.get())
                      : fm::ui::partitionPalette(TriMesh{}, nullptr);
@@ -312,19 +324,28 @@ void MeshLayer::updateLegend() {
     legend_.setContent(QObject::tr("Tag"), std::move(rows));
     return;
   }
-  rows.push_back({leafSwatch, QObject::tr("Leaves: %1").arg(locale.toString(palette_.leaves))});
+  // While a run is animated its nodes are counted as they are made, out of the tree's.
+  auto count = [&](int made, int all) {
+    return countingOutOfTree_
+               ? QObject::tr("%1/%2").arg(locale.toString(made), locale.toString(all))
+               : locale.toString(made);
+  };
+  rows.push_back(
+      {leafSwatch, QObject::tr("Leaves: %1").arg(count(palette_.leaves, palette_.treeLeaves))});
   // Deep trees (millions of triangles) would make a long list: the deepest merges share a row.
   constexpr int kMaxMergeRows = 8;
   const int depths = static_cast<int>(palette_.mergesAtDepth.size());
   for (int d = 0; d < depths; ++d) {
     const bool last = d == kMaxMergeRows - 1 && depths > kMaxMergeRows;
-    int count = 0;
-    for (int e = d; e < (last ? depths : d + 1); ++e)
-      count += palette_.mergesAtDepth[static_cast<size_t>(e)];
+    int made = 0, all = 0;
+    for (int e = d; e < (last ? depths : d + 1); ++e) {
+      made += palette_.mergesAtDepth[static_cast<size_t>(e)];
+      all += palette_.treeMergesAtDepth[static_cast<size_t>(e)];
+    }
     const QColor& tone = palette_.colours[static_cast<size_t>(palette_.leafColours + d)];
     const QString depth = last ? QObject::tr("depth %1–%2").arg(d).arg(depths - 1)
                                : (d == 0 ? QObject::tr("root") : QObject::tr("depth %1").arg(d));
-    rows.push_back({{tone}, QObject::tr("Merge, %1: %2").arg(depth, locale.toString(count))});
+    rows.push_back({{tone}, QObject::tr("Merge, %1: %2").arg(depth, count(made, all))});
     if (last) break;
   }
   legend_.setContent(QObject::tr("Partition"), std::move(rows));
@@ -460,7 +481,8 @@ void MeshLayer::updateLook() {
   highlightActor_->SetVisibility(visible && !highlight_.empty());
   colourBar_->SetVisibility(visible && colourBarWanted_ && byScalars &&
                             colouring_ == Colouring::Quality);
-  legend_.setVisible(visible && colourBarWanted_ && byScalars &&
+  // An animated run lists its nodes from the start, before any has made a triangle.
+  legend_.setVisible(isVisible() && (any || countingOutOfTree_) && colourBarWanted_ && byScalars &&
                      colouring_ == Colouring::Partition);
 }
 

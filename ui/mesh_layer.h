@@ -50,6 +50,9 @@ class MeshLayer : public ViewLayer {
   // The cut tree the mesh was made with (null: none); set it before the mesh it belongs to.
   void setPartition(std::shared_ptr<const PartitionTree> partition);
   const PartitionPalette& partitionPalette() const { return palette_; }
+  // The legend counts the nodes made so far out of the tree's ("Leaves: 5/16"): for a run
+  // being animated.
+  void setCountingOutOfTree(bool on);
   const ColourLegend& legend() const { return legend_; }
   // The fill colour of a triangle as drawn now (the lookup table's), invalid without one.
   QColor triangleColour(int triangle) const;
@@ -128,6 +131,7 @@ class MeshLayer : public ViewLayer {
   Colouring colouring_ = Colouring::Quality;
   Metric metric_ = Metric::RadiusRatio;
   bool stale_ = false;
+  bool countingOutOfTree_ = false;
   bool edgesWanted_ = true;
   bool verticesWanted_ = false;
   bool colourBarWanted_ = true;

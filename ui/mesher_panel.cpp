@@ -92,11 +92,22 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   threads_->setSpecialValueText(tr("All cores"));
   threads_->setToolTip(tr("Threads for divide and conquer (0: all hardware threads)"));
   threadsLabel_ = new QLabel(tr("Threads"));
+  leafSize_ = new QSpinBox;
+  leafSize_->setObjectName("leafSizeBox");
+  leafSize_->setRange(1, 100000000);
+  leafSize_->setSingleStep(100);
+  leafSize_->setSuffix(tr(" triangles"));
+  leafSize_->setToolTip(
+      tr("Divide and conquer: cut the domain until a part should hold at most this many "
+         "triangles"));
+  leafSizeLabel_ = new QLabel(tr("Leaf size"));
 
   meshButton_ = new QPushButton(tr("Mesh"));
   meshButton_->setObjectName("primaryButton");
   meshButton_->setToolTip(tr("Mesh the domain (Ctrl+M)"));
   cancelButton_ = new QPushButton(QIcon(":/icons/cancel.svg"), tr("Cancel"));
+  animateButton_ = new QPushButton(tr("Animate"));
+  animateButton_->setObjectName("animateButton");
   cancelButton_->setToolTip(tr("Stop the running mesher (Esc in this panel)"));
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
@@ -127,9 +138,11 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   form->addRow(tr("Size"), automaticSize_);
   form->addRow(QString(), sizeRow);
   form->addRow(QString(), cleanup_);
+  form->addRow(leafSizeLabel_, leafSize_);
   form->addRow(threadsLabel_, threads_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(meshButton_, 1);
+  buttons->addWidget(animateButton_);
   buttons->addWidget(cancelButton_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
@@ -144,6 +157,11 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   connect(sizeH_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(cleanup_, &QCheckBox::toggled, this, [this] { readOptions(); });
   connect(threads_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(leafSize_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(animateButton_, &QPushButton::clicked, this, [this] {
+    readOptions();
+    emit animateRequested();
+  });
   connect(meshButton_, &QPushButton::clicked, this, &MesherPanel::startMeshing);
   connect(cancelButton_, &QPushButton::clicked, this, &MesherPanel::cancelMeshing);
   connect(&document_, &Document::optionsChanged, this,
@@ -172,6 +190,8 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
   cleanup_->setChecked(options.cleanup);
   threads_->setValue(options.threads);
+  leafSize_->setValue(
+      static_cast<int>(std::clamp(std::lround(options.partition.leafTriangles), 1L, 100000000L)));
   updating_ = false;
   updateEnabled();
 }
@@ -185,6 +205,9 @@ void MesherPanel::readOptions() {
   options.size.h = sizeH_->value();
   options.cleanup = cleanup_->isChecked();
   options.threads = threads_->value();
+  // The box holds whole triangles; a fractional leaf size from a file is kept until edited.
+  if (std::lround(options.partition.leafTriangles) != leafSize_->value())
+    options.partition.leafTriangles = leafSize_->value();
   document_.setOptions(options);
   updateEnabled();
 }
@@ -194,13 +217,19 @@ void MesherPanel::updateEnabled() {
   meshButton_->setEnabled(!running);
   cancelButton_->setEnabled(running);
   for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
-                                                    cleanup_, threads_})
+                                                    cleanup_, threads_, leafSize_, animateButton_})
     w->setEnabled(!running);
   sizeH_->setEnabled(!running && uniformSize_->isChecked());
   const bool dc = algorithm_->currentData().toString() ==
                   QString::fromUtf8(algorithmName(Algorithm::DivideAndConquer).data());
   threads_->setVisible(dc);
   threadsLabel_->setVisible(dc);
+  leafSize_->setVisible(dc);
+  leafSizeLabel_->setVisible(dc);
+  animateButton_->setToolTip(
+      dc ? tr("Play the divide and conquer one event at a time: the cuts in order, each leaf "
+              "filling in its colour, the merge zones last (the Step controls)")
+         : tr("Play the advancing front one triangle at a time (the Step controls)"));
   progress_->setVisible(running);
   updateSizeAdvice();
 }

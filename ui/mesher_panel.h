@@ -20,7 +20,8 @@ class Document;
 class MeshJob;
 
 // The Mesher dock: the algorithm and its options (they are the document's options), the Mesh
-// and Cancel buttons and the progress of the run on the worker thread. A finished run's mesh
+// and Cancel buttons and the progress of the run on the worker thread; Animate asks for the run
+// played step by step on the Step controls. A finished run's mesh
 // goes on the undo stack; a refused or failed run is explained in a message box. With a uniform
 // h much finer than the boundary's segments it offers to resample the boundary to h first: the
 // front starts from the boundary's edges as they are.
@@ -42,6 +43,8 @@ class MesherPanel : public QWidget {
   void meshingChanged(bool running);
   // A run was refused or failed; the window shows it (a message box when a user is there).
   void failed(const fm::ui::MeshFailure& failure);
+  // The user asked to play the mesher step by step on the document (Animate).
+  void animateRequested();
   // The user asked to resample every boundary chain to this spacing (the uniform h).
   void resampleBoundaryRequested(double spacing);
 
@@ -61,6 +64,9 @@ class MesherPanel : public QWidget {
   QCheckBox* cleanup_;
   QSpinBox* threads_;
   QLabel* threadsLabel_;
+  QSpinBox* leafSize_;
+  QLabel* leafSizeLabel_;
+  QPushButton* animateButton_;
   QPushButton* meshButton_;
   QPushButton* cancelButton_;
   QProgressBar* progress_;

@@ -31,10 +31,11 @@ PartitionPalette partitionPalette(const TriMesh& mesh, const PartitionTree* tree
   PartitionPalette palette;
   palette.colours.assign(colours::kCategories.begin(), colours::kCategories.end());
   palette.leafColours = static_cast<int>(palette.colours.size());
-  const bool tagged = mesh.tags.size() == mesh.triangles.size();
 
   if (!tree || tree->size() == 0) {
-    std::vector<int> tags = tagged ? mesh.tags : std::vector<int>(mesh.triangles.size(), 0);
+    std::vector<int> tags = mesh.tags.size() == mesh.triangles.size()
+                                ? mesh.tags
+                                : std::vector<int>(mesh.triangles.size(), 0);
     std::sort(tags.begin(), tags.end());
     palette.leaves = static_cast<int>(std::unique(tags.begin(), tags.end()) - tags.begin());
     return palette;
@@ -78,19 +79,33 @@ PartitionPalette partitionPalette(const TriMesh& mesh, const PartitionTree* tree
     palette.ofTag[static_cast<size_t>(leaf.id)] = best;
   }
 
-  std::vector<bool> made(static_cast<size_t>(n) + 1, false);
-  if (tagged)
-    for (int tag : mesh.tags)
-      if (tag >= 1 && tag <= n) made[static_cast<size_t>(tag)] = true;
   palette.mergesAtDepth.assign(static_cast<size_t>(innerDepth) + 1, 0);
+  palette.treeMergesAtDepth.assign(static_cast<size_t>(innerDepth) + 1, 0);
   for (const PartitionNode& node : tree->nodes) {
-    if (!made[static_cast<size_t>(node.id)]) continue;
+    if (node.leaf())
+      ++palette.treeLeaves;
+    else
+      ++palette.treeMergesAtDepth[static_cast<size_t>(node.depth)];
+  }
+  palette.made.assign(static_cast<size_t>(n) + 1, 0);
+  addMade(palette, mesh, tree, 0);
+  return palette;
+}
+
+void addMade(PartitionPalette& palette, const TriMesh& mesh, const PartitionTree* tree,
+             int firstTriangle) {
+  if (!palette.fromTree || !tree || mesh.tags.size() != mesh.triangles.size()) return;
+  const int n = tree->size();
+  for (int t = std::max(0, firstTriangle); t < mesh.numTriangles(); ++t) {
+    const int tag = mesh.tags[static_cast<size_t>(t)];
+    if (tag < 1 || tag > n || palette.made[static_cast<size_t>(tag)]) continue;
+    palette.made[static_cast<size_t>(tag)] = 1;
+    const PartitionNode& node = tree->node(tag);
     if (node.leaf())
       ++palette.leaves;
     else
       ++palette.mergesAtDepth[static_cast<size_t>(node.depth)];
   }
-  return palette;
 }
 
 }  // namespace fm::ui

@@ -22,6 +22,11 @@ struct PartitionPalette {
   // Nodes (or tags without a tree) that made triangles of the mesh.
   int leaves = 0;
   std::vector<int> mergesAtDepth;  // inner nodes with triangles, by depth
+  // With a tree: its leaves and inner nodes by depth, and which nodes (by id) made triangles, so
+  // a growing mesh is counted by its new triangles only (addMade).
+  int treeLeaves = 0;
+  std::vector<int> treeMergesAtDepth;
+  std::vector<char> made;
 
   // The index of a triangle's colour; -1 when its tag is unknown.
   int indexOfTag(int tag) const {
@@ -32,6 +37,11 @@ struct PartitionPalette {
 };
 
 PartitionPalette partitionPalette(const TriMesh& mesh, const PartitionTree* tree);
+
+// Counts the nodes of the triangles from firstTriangle on that were not counted yet (a mesh
+// that grew by these triangles). Only for a palette made from a tree.
+void addMade(PartitionPalette& palette, const TriMesh& mesh, const PartitionTree* tree,
+             int firstTriangle);
 
 // Leaves whose boxes touch along a side or at a corner: the partitions a viewer sees as
 // neighbours (leaves never share triangle edges: merge zones lie between them).

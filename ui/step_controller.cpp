@@ -34,7 +34,8 @@ void StepController::stop() {
 
 std::int64_t StepController::knownLength() const {
   if (!timeline_) return 0;
-  return timeline_->end() ? *timeline_->end() : timeline_->furthest();
+  if (timeline_->end()) return *timeline_->end();
+  return std::max(timeline_->furthest(), timeline_->operation().plannedSteps());
 }
 
 void StepController::setMode(Mode mode) {

@@ -38,9 +38,13 @@ class StepController : public QObject {
   StepTimeline& timeline() { return *timeline_; }
   std::int64_t position() const { return timeline_ ? timeline_->position() : 0; }
   bool done() const { return timeline_ && timeline_->done(); }
-  // The total step count once the end was reached, else the furthest step seen (for sliders).
+  // The total step count once the end was reached or when the operation plans its steps, else
+  // the furthest step seen (for sliders).
   std::int64_t knownLength() const;
-  bool lengthKnown() const { return timeline_ && timeline_->end().has_value(); }
+  bool lengthKnown() const {
+    return timeline_ &&
+           (timeline_->end().has_value() || timeline_->operation().plannedSteps() >= 0);
+  }
 
   // Called after every step of play, step N and run to k (not when seeking back); false halts.
   void setCheck(StepTimeline::StepCheck check) { check_ = std::move(check); }

@@ -22,6 +22,7 @@
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
 #include "core/io/triangle_format.h"
+#include "core/partition/divide_and_conquer.h"
 #include "core/sizing/domain_size_field.h"
 #include "ui/debugger_panel.h"
 #include "ui/document.h"
@@ -29,6 +30,8 @@
 #include "ui/inspector_panel.h"
 #include "ui/mesh_layer.h"
 #include "ui/panel_dock.h"
+#include "ui/partition_explanation.h"
+#include "ui/partition_layer.h"
 #include "ui/step_controller.h"
 #include "ui/step_explanation.h"
 #include "ui/step_legend.h"
@@ -42,6 +45,9 @@ namespace fm::ui {
 namespace {
 
 constexpr int kLegendMargin = 10;
+// A partition run has a few hundred events at most, each costing a node's assembly to replay:
+// a snapshot at every one of them (thinned as the run grows) makes scrubbing instant.
+constexpr TimelineOptions kPartitionTimeline{1, 40};
 
 QAction* makeAction(QObject* parent, const QString& name, const QString& text,
                     const QKeySequence& shortcut, const QString& tip) {
@@ -82,12 +88,13 @@ void paintCaption(QPainter& painter, const QSize& size, const QString& text) {
 }  // namespace
 
 Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLayer& meshLayer,
-                 Hooks hooks)
+                 PartitionLayer& partitionLayer, Hooks hooks)
     : QObject(&window),
       window_(window),
       document_(document),
       view_(view),
       meshLayer_(meshLayer),
+      partitionLayer_(partitionLayer),
       hooks_(std::move(hooks)),
       controller_(new StepController(this)),
       overlay_(new StepOverlayLayer(this)),
@@ -119,6 +126,15 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
                             .arg(QString::fromStdString(problems_.back().message)));
   });
   connect(controller_, &StepController::finished, this, [this] {
+    if (source_ == Source::Partition) {
+      if (hooks_.showStatus)
+        hooks_.showStatus(
+            tr("Divide and conquer is done after %1 events: %2 triangles. Keep the mesh with "
+               "Step \u203a Keep Stepped Mesh.")
+                .arg(QLocale().toString(static_cast<qlonglong>(controller_->position())))
+                .arg(QLocale().toString(controller_->operation().mesh().numTriangles())));
+      return;
+    }
     if (hooks_.showStatus)
       hooks_.showStatus(
           tr("The front is closed after %1 steps: keep the mesh with Step \u203a "
@@ -307,6 +323,7 @@ bool Stepper::startFromDocument() {
     hooks_.reportError(tr("Cannot step"), tr("The uniform size h must be positive."));
     return false;
   }
+  if (options.algorithm == Algorithm::DivideAndConquer) return startPartition(domain, options);
   auto shared = std::make_shared<const Domain>(domain);
   auto topology = std::make_shared<const DomainTopology>(analyseTopology(*shared));
   std::shared_ptr<const SizeField> size = makeSizeField(*shared, *topology, options.size);
@@ -315,8 +332,30 @@ bool Stepper::startFromDocument() {
         return std::make_unique<AdvancingFront>(*shared, *topology, size, front);
       },
       Source::Document, document_.displayName());
-  if (options.algorithm != Algorithm::AdvancingFront && hooks_.showStatus)
-    hooks_.showStatus(tr("Stepping shows the advancing front (the mesher's leaf algorithm)."));
+  return true;
+}
+
+bool Stepper::startPartition(const Domain& domain, const MeshOptions& options) {
+  if (const std::string problem = partitionOptionsProblem(options.partition); !problem.empty()) {
+    hooks_.reportError(
+        tr("Cannot animate the partition"),
+        tr("The partition options are not valid: %1").arg(QString::fromStdString(problem)));
+    return false;
+  }
+  auto shared = std::make_shared<const Domain>(domain);
+  auto topology = std::make_shared<const DomainTopology>(analyseTopology(*shared));
+  std::shared_ptr<const SizeField> size = makeSizeField(*shared, *topology, options.size);
+  StepTimeline::Factory factory = [shared, topology, size, options] {
+    return std::make_unique<DivideAndConquer>(*shared, *topology, size, options.front,
+                                              options.partition, options.threads);
+  };
+  // Every run cuts the same tree: the first one's, shared by the mesh and cut layers.
+  partitionTree_ = std::make_shared<const PartitionTree>(
+      static_cast<const DivideAndConquer&>(*factory()).tree());
+  meshLayer_.setPartition(partitionTree_);
+  meshLayer_.setCountingOutOfTree(true);
+  partitionLayer_.setTree(partitionTree_, shared->bounds());
+  start(std::move(factory), Source::Partition, document_.displayName(), kPartitionTimeline);
   return true;
 }
 
@@ -385,23 +424,37 @@ bool Stepper::startFromFrontState(const QString& path) {
   return true;
 }
 
-void Stepper::start(StepTimeline::Factory factory, Source source, const QString& what) {
+void Stepper::start(StepTimeline::Factory factory, Source source, const QString& what,
+                    const TimelineOptions& options) {
+  if (source != Source::Partition && partitionTree_) {
+    // A front session after a partition one: the layers show the document's tree again.
+    partitionTree_.reset();
+    restorePartitionLayers();
+  }
   problems_.clear();
   teachingStep_ = -1;
   checkedUpTo_ = 0;
   source_ = source;
   sourceName_ = what;
   seeking_ = true;  // the start is checked whole below
-  controller_->start(std::move(factory));
+  controller_->start(std::move(factory), options);
   seeking_ = false;
   if (const Front* front = currentFront())
     problems_ = checkFront(controller_->operation().mesh().points, front->edges());
+  // A partition's events are explained in the Teaching dock; the Inspector has front steps.
+  const char* explained = source == Source::Partition ? "teachingDock" : "inspectorDock";
   for (QDockWidget* dock : docks_)
-    if (dock->objectName() == "stepDock" || dock->objectName() == "inspectorDock") dock->raise();
+    if (dock->objectName() == "stepDock" || dock->objectName() == explained) dock->raise();
   refresh();
   emit sessionChanged(true);
   if (hooks_.showStatus) {
-    if (!problems_.empty())
+    if (source == Source::Partition)
+      hooks_.showStatus(
+          tr("Animating the divide-and-conquer partition of %1 (%2 events): P plays, Right "
+             "steps, Left goes back.")
+              .arg(what)
+              .arg(static_cast<const DivideAndConquer&>(controller_->operation()).eventCount()));
+    else if (!problems_.empty())
       hooks_.showStatus(tr("Stepping %1: the starting front already has %n problem(s).", nullptr,
                            static_cast<int>(problems_.size()))
                             .arg(what));
@@ -420,10 +473,22 @@ void Stepper::endSession() {
   inspector_->clear();
   teaching_->showStep(nullptr, nullptr);
   debugger_->showProblems({}, 0);
-  meshLayer_.setMesh(document_.mesh());
+  if (partitionTree_) {
+    partitionTree_.reset();
+    restorePartitionLayers();
+  } else {
+    meshLayer_.setMesh(document_.mesh());
+  }
   meshLayer_.setStale(document_.meshIsStale());
   refresh();
   emit sessionChanged(false);
+}
+
+void Stepper::restorePartitionLayers() {
+  meshLayer_.setCountingOutOfTree(false);
+  meshLayer_.setPartition(document_.partition());
+  meshLayer_.setMesh(document_.mesh());
+  partitionLayer_.setTree(document_.partition(), meshLayer_.bounds());
 }
 
 bool Stepper::keepMesh() {
@@ -432,9 +497,10 @@ bool Stepper::keepMesh() {
   if (!mesh->hasAdjacency()) mesh->buildAdjacency();
   const qint64 steps = controller_->position();
   closing_ = true;
+  // A partition run's mesh keeps its cut tree, so it stays coloured by partition.
   document_.undoStack()->push(
       new SetMeshCommand(document_, tr("Stepped mesh (%1 steps)").arg(steps), std::move(mesh),
-                         std::make_shared<const Domain>(document_.domain())));
+                         std::make_shared<const Domain>(document_.domain()), partitionTree_));
   closing_ = false;
   endSession();
   return true;
@@ -533,6 +599,11 @@ void Stepper::refresh() {
     if (!seeking_) recheckAfterSeek();
     const Operation& op = controller_->operation();
     meshLayer_.appendFrom(op.mesh());
+    if (source_ == Source::Partition) {
+      refreshPartition();
+      updateActions();
+      return;
+    }
     const FrontStep* step = std::get_if<FrontStep>(&controller_->lastEvent());
     const std::int64_t position = controller_->position();
     if (teachingStep_ != position) {
@@ -563,6 +634,69 @@ void Stepper::refresh() {
   updateActions();
 }
 
+void Stepper::refreshPartition() {
+  const Operation& op = controller_->operation();
+  const TriMesh& mesh = op.mesh();
+  const auto* event = std::get_if<PartitionEvent>(&controller_->lastEvent());
+  const std::int64_t position = controller_->position();
+  if (teachingStep_ != position) {
+    teachingStep_ = position;
+    inspector_->showStep(nullptr, nullptr, 0);
+    const QString caption = stepCaptionText();
+    teaching_->showText(caption);
+    if (hooks_.showStatus && position > 0) hooks_.showStatus(caption);
+  }
+  StepOverlayLayer::State state;
+  state.mesh = &mesh;
+  overlay_->setState(state);
+  debugger_->showProblems(problems_, position);
+
+  PartitionLayer::Progress progress;
+  // The cuts come first in the event stream, one per inner node.
+  int innerNodes = 0;
+  for (const PartitionNode& node : partitionTree_->nodes) innerNodes += node.leaf() ? 0 : 1;
+  progress.cuts = static_cast<int>(std::min<std::int64_t>(position, innerNodes));
+  if (event && event->kind == PartitionEvent::Kind::Cut) {
+    progress.currentCut = event->node;
+  } else if (event) {
+    progress.focus = event->box;
+    for (const auto& [a, b] : event->front)
+      if (a >= 0 && b >= 0 && a < mesh.numPoints() && b < mesh.numPoints()) {
+        progress.front.push_back(mesh.point(a));
+        progress.front.push_back(mesh.point(b));
+      }
+  }
+  partitionLayer_.setProgress(std::move(progress));
+  if (const auto* error = std::get_if<OperationError>(&controller_->lastEvent());
+      error && hooks_.showStatus)
+    hooks_.showStatus(
+        tr("Divide and conquer failed: %1").arg(QString::fromStdString(error->message)));
+}
+
+QString Stepper::stepCaptionText() const {
+  if (!controller_->active()) return {};
+  const StepEvent& last = controller_->lastEvent();
+  if (const auto* error = std::get_if<OperationError>(&last))
+    return tr("Step %1: %2")
+        .arg(controller_->position())
+        .arg(QString::fromStdString(error->message));
+  if (source_ == Source::Partition) {
+    const int events = static_cast<const DivideAndConquer&>(controller_->operation()).eventCount();
+    const auto* event = std::get_if<PartitionEvent>(&last);
+    if (!event || !partitionTree_)
+      return tr("Divide and conquer on %1: %2 leaves, %3 events")
+          .arg(sourceName_)
+          .arg(partitionTree_ ? partitionTree_->leafCount() : 0)
+          .arg(events);
+    return tr("Step %1 of %2. %3")
+        .arg(controller_->position())
+        .arg(events)
+        .arg(explainPartitionEvent(*event, *partitionTree_));
+  }
+  if (const auto* step = std::get_if<FrontStep>(&last)) return stepCaption(*step);
+  return tr("The starting front: %1").arg(sourceName_);
+}
+
 void Stepper::updateActions() {
   const bool active = controller_->active();
   const bool done = controller_->done();
@@ -577,6 +711,7 @@ void Stepper::updateActions() {
   set("actionStepBack", active && !atStart);
   set("actionStepReset", active && !atStart);
   set("actionSaveFront", active && currentFront() != nullptr);
+  set("actionShowStepLabels", source_ != Source::Partition);
   set("actionExportStepImage", active);
   set("actionKeepSteppedMesh", active && controller_->operation().mesh().numTriangles() > 0);
   set("actionEndStepping", active);
@@ -586,7 +721,8 @@ void Stepper::updateActions() {
     play->setText(controller_->playing() ? tr("Pause") : tr("Play"));
   }
   QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
-  legend_->setVisible(active && legend && legend->isChecked());
+  // The front's legend; a partition is explained by the mesh layer's own.
+  legend_->setVisible(active && source_ != Source::Partition && legend && legend->isChecked());
 }
 
 void Stepper::showProblem(int index) {
@@ -610,17 +746,9 @@ QImage Stepper::stepImage() {
   QPainter painter(&image);
   const QSize logical = image.deviceIndependentSize().toSize();
   QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
-  if (legend && legend->isChecked())
+  if (legend && legend->isChecked() && source_ != Source::Partition)
     paintStepLegend(painter, QPoint(kLegendMargin, kLegendMargin), legend_->font());
-  QString caption;
-  if (const auto* step = std::get_if<FrontStep>(&controller_->lastEvent()))
-    caption = stepCaption(*step);
-  else if (const auto* error = std::get_if<OperationError>(&controller_->lastEvent()))
-    caption =
-        tr("Step %1: %2").arg(controller_->position()).arg(QString::fromStdString(error->message));
-  else
-    caption = tr("The starting front: %1").arg(sourceName_);
-  paintCaption(painter, logical, caption);
+  paintCaption(painter, logical, stepCaptionText());
   return image;
 }
 

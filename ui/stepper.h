@@ -9,6 +9,7 @@
 
 #include "core/front/front_check.h"
 #include "core/operation/step_timeline.h"
+#include "core/pipeline/mesh_options.h"
 
 class QAction;
 class QDockWidget;
@@ -18,7 +19,8 @@ class QToolBar;
 
 namespace fm {
 class Front;
-}
+struct PartitionTree;
+}  // namespace fm
 
 namespace fm::ui {
 
@@ -26,6 +28,7 @@ class DebuggerPanel;
 class Document;
 class InspectorPanel;
 class MeshLayer;
+class PartitionLayer;
 class StepController;
 class StepLegendWidget;
 class StepOverlayLayer;
@@ -35,10 +38,11 @@ class VtkView;
 
 // The front stepper in the editor: step the advancing front one triangle at a time on the
 // document's domain, a replayed CLI trace or a saved front state, and see why each triangle was
-// chosen. It owns the StepController, the step overlay with its legend, the Step controls,
-// Inspector, Teaching and Front debugger docks, the Step toolbar and menu, and the front
-// checks that run after every step. The mesh shown while stepping is the operation's own,
-// updated incrementally.
+// chosen; or, when the document meshes by divide and conquer, animate its partition one event
+// at a time (the cuts in order, each leaf filling in its colour, the merge zones last). It owns the
+// StepController, the step overlay with its legend, the Step controls, Inspector, Teaching and
+// Front debugger docks, the Step toolbar and menu, and the front checks that run after every step.
+// The mesh shown while stepping is the operation's own, updated incrementally.
 class Stepper : public QObject {
   Q_OBJECT
 
@@ -49,10 +53,11 @@ class Stepper : public QObject {
     std::function<void(const QString& message)> showStatus;
     std::function<bool()> maySave;  // false: the user kept the document (Cancel)
   };
-  enum class Source { None, Document, Trace, FrontState };
+  // Partition: the document's domain meshed by divide and conquer, one PartitionEvent a step.
+  enum class Source { None, Document, Trace, FrontState, Partition };
 
   Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLayer& meshLayer,
-          Hooks hooks);
+          PartitionLayer& partitionLayer, Hooks hooks);
   ~Stepper() override;
 
   StepController& controller() { return *controller_; }
@@ -66,7 +71,8 @@ class Stepper : public QObject {
   void fillMenu(QMenu* menu);
   Source source() const { return source_; }
 
-  // Sessions. Each returns false after reporting why.
+  // Sessions. Each returns false after reporting why. From the document: the advancing front,
+  // or the divide-and-conquer partition when that is the document's algorithm.
   bool startFromDocument();
   bool startFromTrace(const QString& path);
   bool startFromFrontState(const QString& path);
@@ -81,6 +87,10 @@ class Stepper : public QObject {
 
   // The view with the legend and a caption of the current step.
   QImage stepImage();
+  // The current step in plain words (the caption of stepImage, the status line's text).
+  QString stepCaptionText() const;
+  // Partition sessions: the cut tree of the run (null otherwise).
+  const std::shared_ptr<const PartitionTree>& partitionTree() const { return partitionTree_; }
   // Frames of the run from step 0 to its end (or maxFrames), one every `every` steps, as
   // DIR/step_NNNNNN.png. Returns the number written, -1 after reporting a failure.
   int exportFrames(const QString& directory, int every, int maxFrames = 100000);
@@ -91,7 +101,12 @@ class Stepper : public QObject {
  private:
   void createActions();
   void createDocks(QMainWindow& window);
-  void start(StepTimeline::Factory factory, Source source, const QString& what);
+  void start(StepTimeline::Factory factory, Source source, const QString& what,
+             const TimelineOptions& options = {});
+  bool startPartition(const Domain& domain, const MeshOptions& options);
+  void refreshPartition();
+  // The mesh and cut layers back on the document's mesh and cut tree.
+  void restorePartitionLayers();
   bool ensureSession();
   bool check(const StepEvent& event);
   void recheckAfterSeek();
@@ -110,6 +125,7 @@ class Stepper : public QObject {
   Document& document_;
   VtkView& view_;
   MeshLayer& meshLayer_;
+  PartitionLayer& partitionLayer_;
   Hooks hooks_;
   StepController* controller_;
   StepOverlayLayer* overlay_;
@@ -123,6 +139,7 @@ class Stepper : public QObject {
   std::vector<QAction*> actions_;
 
   Source source_ = Source::None;
+  std::shared_ptr<const PartitionTree> partitionTree_;
   QString sourceName_;
   std::vector<FrontProblem> problems_;
   std::int64_t checkedUpTo_ = 0;    // the steps whose problems are in problems_

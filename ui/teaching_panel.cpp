@@ -93,6 +93,17 @@ void TeachingPanel::showStep(const FrontStep* step, const TriMesh* mesh) {
   setPhase(StepPhase::UpdateFront, true);
 }
 
+void TeachingPanel::showText(const QString& text) {
+  step_.reset();
+  mesh_ = nullptr;
+  phase_ = StepPhase::UpdateFront;
+  whole_ = true;
+  explanation_->setText(text.toHtmlEscaped());
+  previous_->setEnabled(false);
+  next_->setEnabled(false);
+  paint();
+}
+
 QString TeachingPanel::explanation() const {
   return explanation_->text();
 }

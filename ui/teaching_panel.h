@@ -25,6 +25,9 @@ class TeachingPanel : public QWidget {
 
   // A new step: shown whole (its last phase lit), its explanation in full.
   void showStep(const FrontStep* step, const TriMesh* mesh);
+  // Another operation's step (a divide-and-conquer event): no line of the front's code is lit,
+  // the explanation is the given plain text.
+  void showText(const QString& text);
   StepPhase phase() const { return phase_; }
   QString explanation() const;
   // The lines lit for the current phase (0-based rows of the pseudo-code list).

@@ -23,6 +23,9 @@ class Operation {
   // How often runToEnd checks for cancellation and reports progress, in steps: often enough for
   // an operation whose steps are long.
   virtual std::int64_t stepsPerCheck() const { return 1024; }
+  // The number of steps of the whole run when it is known before running it, else -1: a
+  // timeline can then offer the whole run at once.
+  virtual std::int64_t plannedSteps() const { return -1; }
   // Ask step() to fill the full event records (candidates, removed and added edges...). Batch
   // runs leave it off and do not pay for them; operations without optional records ignore it.
   virtual void setRecording(bool) {}

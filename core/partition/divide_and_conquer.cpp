@@ -195,6 +195,11 @@ int DivideAndConquer::globalId(VertexKey key) const {
   return node == 0 ? index : pointOffsets_[node - 1] + index;
 }
 
+std::int64_t DivideAndConquer::plannedSteps() const {
+  // A refused option ends the run at its first step, with the error.
+  return pendingError_ || failed_ ? -1 : static_cast<std::int64_t>(plan_.size());
+}
+
 double DivideAndConquer::progress() const {
   if (done()) return 1.0;
   if (!(tree_.expectedTriangles > 0)) return 0.0;

@@ -45,6 +45,7 @@ class DivideAndConquer final : public Operation {
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
   std::int64_t stepsPerCheck() const override { return 1; }
+  std::int64_t plannedSteps() const override;
   // Cheap: the nodes' computed results are shared with the copy (they never change once made;
   // whichever copy needs a node first computes it for all), only the assembled mesh is copied.
   std::unique_ptr<Operation> clone() const override;
