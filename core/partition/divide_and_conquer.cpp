@@ -439,8 +439,8 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   }
   std::copy(r.constrained.begin(), r.constrained.end(), mesh_.constrainedEdges.begin() + first);
   stitch(first, r.open);
-  event.trianglesMade = static_cast<int>(r.triangles.size());
-  event.triangleIds.resize(r.triangles.size());
+  event.trianglesMade = made;
+  event.triangleIds.resize(static_cast<size_t>(made));
   std::iota(event.triangleIds.begin(), event.triangleIds.end(), first);
   for (const auto& [a, b] : r.exposed) event.front.emplace_back(globalId(a), globalId(b));
   frontSteps_ += r.steps;

@@ -389,6 +389,26 @@ class TestDivideAndConquer : public QObject {
                           result.mesh.point(tri[2])) > 0.999999);
     }
     QVERIFY(seeded >= 4);
+    // Stepped, a seeded leaf's end counts its seed among the triangles it made.
+    const DomainTopology topology = analyseTopology(domain);
+    const MeshOptions options = dcOptions(150);
+    DivideAndConquer dc(domain, topology, makeSizeField(domain, topology, options.size),
+                        options.front, options.partition, 1);
+    int seededEnds = 0;
+    while (!dc.done()) {
+      const int before = dc.mesh().numTriangles();
+      const StepEvent stepped = dc.step();
+      const PartitionEvent* e = std::get_if<PartitionEvent>(&stepped);
+      QVERIFY(e);
+      if (e->kind != PartitionEvent::Kind::LeafEnd && e->kind != PartitionEvent::Kind::MergeEnd)
+        continue;
+      QCOMPARE(e->trianglesMade, dc.mesh().numTriangles() - before);
+      QCOMPARE(static_cast<int>(e->triangleIds.size()), e->trianglesMade);
+      if (e->trianglesMade > 0) QCOMPARE(e->triangleIds.front(), before);
+      if (e->seeded) ++seededEnds;
+    }
+    QCOMPARE(seededEnds, seeded);
+    QCOMPARE(dc.mesh().numTriangles(), result.mesh.numTriangles());
     const TopologyReport report = verifyTopology(result.mesh, domain);
     QVERIFY2(report.ok(), report.summary().c_str());
     const QString tags = checkTags(result.mesh, *result.partition);
