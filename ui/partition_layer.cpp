@@ -7,7 +7,8 @@
 namespace fm::ui {
 
 namespace {
-const QColor kCut{0x26, 0x32, 0x3f};
+// Blue, apart from the near-black boundary they cross and darker than the pastel leaves.
+const QColor kCut{0x25, 0x5f, 0xa0};
 // The animation's marks: the newest cut and the node at work in one warm colour, apart from the
 // pastel leaves and the grey merges; its front in a deep magenta, over the boundary it may be.
 const QColor kCurrent{0xe6, 0x55, 0x0d};
@@ -21,9 +22,9 @@ PartitionLayer::PartitionLayer(QObject* parent)
       current_(PolyActor::Kind::Lines, kCurrent, layer_depth::kPartition + 0.01),
       focus_(PolyActor::Kind::Lines, kCurrent, layer_depth::kPartition + 0.02),
       front_(PolyActor::Kind::Lines, kFront, layer_depth::kBoundary + 0.01) {
-  major_.setSize(2.5);
+  major_.setSize(2.0);
   minor_.setSize(1.5);
-  minor_.setOpacity(0.75);
+  minor_.setOpacity(0.8);
   current_.setSize(3.5);
   focus_.setSize(2.5);
   front_.setSize(2.0);

@@ -485,6 +485,8 @@ void Stepper::endSession() {
 }
 
 void Stepper::restorePartitionLayers() {
+  // The stepped mesh may be gone with its operation: let go of it before recolouring.
+  meshLayer_.setMesh(nullptr);
   meshLayer_.setCountingOutOfTree(false);
   meshLayer_.setPartition(document_.partition());
   meshLayer_.setMesh(document_.mesh());
@@ -658,7 +660,7 @@ void Stepper::refreshPartition() {
   progress.cuts = static_cast<int>(std::min<std::int64_t>(position, innerNodes));
   if (event && event->kind == PartitionEvent::Kind::Cut) {
     progress.currentCut = event->node;
-  } else if (event) {
+  } else if (event && !controller_->done()) {  // the finished run is shown plain
     progress.focus = event->box;
     for (const auto& [a, b] : event->front)
       if (a >= 0 && b >= 0 && a < mesh.numPoints() && b < mesh.numPoints()) {

@@ -190,7 +190,11 @@ class TestPartitionAnimation : public QObject {
           triangles += want.trianglesMade;
           const bool leaf = want.kind == PartitionEvent::Kind::LeafEnd;
           leavesMade += leaf && want.trianglesMade > 0 ? 1 : 0;
-          QCOMPARE(cuts.progress().focus.min, want.box.min);
+          // The node outlined, but for the last: the finished run is shown plain.
+          if (i + 1 < expected.size())
+            QCOMPARE(cuts.progress().focus.min, want.box.min);
+          else
+            QVERIFY(cuts.progress().focus.empty() && cuts.progress().front.empty());
           QVERIFY2(said.contains(QString("%1 %2: %3 triangles")
                                      .arg(leaf ? "Leaf" : "Merge")
                                      .arg(want.node)
