@@ -645,7 +645,7 @@ void Stepper::refreshPartition() {
     teachingStep_ = position;
     inspector_->showStep(nullptr, nullptr, 0);
     const QString caption = stepCaptionText();
-    teaching_->showText(caption);
+    teaching_->showPartitionEvent(event, caption);
     if (hooks_.showStatus && position > 0) hooks_.showStatus(caption);
   }
   StepOverlayLayer::State state;

@@ -17,16 +17,44 @@ namespace {
 
 const QColor kLit(0xff, 0xe0, 0x66);
 const QColor kVisited(0xfd, 0xf3, 0xd0);
+constexpr qsizetype kTagColumn = 12;  // a tagged line's text starts after its padded "@tag"
 
-std::optional<StepPhase> phaseTag(const QString& tag) {
-  static const std::pair<const char*, StepPhase> tags[] = {
-      {"select", StepPhase::SelectEdge}, {"opt", StepPhase::PlaceOpt},
-      {"gather", StepPhase::Gather},     {"reject", StepPhase::Reject},
-      {"grow", StepPhase::GrowBall},     {"score", StepPhase::Score},
-      {"emit", StepPhase::Emit},         {"update", StepPhase::UpdateFront}};
-  for (const auto& [name, phase] : tags)
-    if (tag == QLatin1String(name)) return phase;
-  return std::nullopt;
+const char* tagOf(StepPhase phase) {
+  switch (phase) {
+    case StepPhase::SelectEdge:
+      return "select";
+    case StepPhase::PlaceOpt:
+      return "opt";
+    case StepPhase::Gather:
+      return "gather";
+    case StepPhase::Reject:
+      return "reject";
+    case StepPhase::GrowBall:
+      return "grow";
+    case StepPhase::Score:
+      return "score";
+    case StepPhase::Emit:
+      return "emit";
+    case StepPhase::UpdateFront:
+      return "update";
+  }
+  return "";
+}
+
+const char* tagOf(PartitionEvent::Kind kind) {
+  switch (kind) {
+    case PartitionEvent::Kind::Cut:
+      return "cut";
+    case PartitionEvent::Kind::LeafStart:
+      return "leafstart";
+    case PartitionEvent::Kind::LeafEnd:
+      return "leafend";
+    case PartitionEvent::Kind::MergeStart:
+      return "mergestart";
+    case PartitionEvent::Kind::MergeEnd:
+      return "mergeend";
+  }
+  return "";
 }
 
 }  // namespace
@@ -41,26 +69,8 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   mono.setStyleHint(QFont::Monospace);
   mono.setPointSizeF(font().pointSizeF() * 0.95);
   code_->setFont(mono);
-  QFile file(QStringLiteral(":/teaching/advancing_front.txt"));
-  if (file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    QTextStream in(&file);
-    while (!in.atEnd()) {
-      const QString line = in.readLine();
-      if (line.startsWith('#')) continue;
-      std::optional<StepPhase> phase;
-      QString text = line;
-      if (line.startsWith('@')) {
-        const qsizetype space = line.indexOf(' ');
-        phase = phaseTag(line.mid(1, space - 1));
-        text = QStringLiteral("    ") + line.mid(space).trimmed();
-        if (line.mid(space).startsWith(QStringLiteral("        ")))
-          text = QStringLiteral("        ") + line.mid(space).trimmed();
-      }
-      code_->addItem(text);
-      linePhase_.push_back(phase);
-    }
-  }
-  code_->setMinimumHeight(code_->sizeHintForRow(0) * (code_->count() + 1) + 8);
+  frontCode_ = load(QStringLiteral(":/teaching/advancing_front.txt"));
+  partitionCode_ = load(QStringLiteral(":/teaching/divide_and_conquer.txt"));
 
   explanation_ = new QLabel;
   explanation_->setObjectName("stepExplanation");
@@ -87,13 +97,45 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   showStep(nullptr, nullptr);
 }
 
+TeachingPanel::Listing TeachingPanel::load(const QString& resource) {
+  Listing listing;
+  QFile file(resource);
+  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) return listing;
+  QTextStream in(&file);
+  while (!in.atEnd()) {
+    const QString line = in.readLine();
+    if (line.startsWith('#')) continue;
+    QString tag;
+    QString text = line;
+    if (line.startsWith('@')) {
+      const qsizetype space = line.indexOf(' ');
+      tag = line.mid(1, space - 1);
+      text = line.mid(std::min<qsizetype>(kTagColumn, line.size()));
+    }
+    listing.lines << text;
+    listing.tags << tag;
+  }
+  return listing;
+}
+
+void TeachingPanel::showListing(const Listing& listing) {
+  if (shown_ == &listing) return;
+  shown_ = &listing;
+  code_->clear();
+  code_->addItems(listing.lines);
+  code_->setMinimumHeight(code_->sizeHintForRow(0) * (code_->count() + 1) + 8);
+}
+
 void TeachingPanel::showStep(const FrontStep* step, const TriMesh* mesh) {
+  showListing(frontCode_);
   step_ = step ? std::optional<FrontStep>(*step) : std::nullopt;
   mesh_ = mesh;
   setPhase(StepPhase::UpdateFront, true);
 }
 
-void TeachingPanel::showText(const QString& text) {
+void TeachingPanel::showPartitionEvent(const PartitionEvent* event, const QString& text) {
+  showListing(partitionCode_);
+  partitionTag_ = event ? QString::fromLatin1(tagOf(event->kind)) : QString();
   step_.reset();
   mesh_ = nullptr;
   phase_ = StepPhase::UpdateFront;
@@ -155,30 +197,33 @@ void TeachingPanel::setPhase(StepPhase phase, bool whole) {
 }
 
 std::vector<int> TeachingPanel::litLines() const {
+  const QString lit = shown_ == &partitionCode_ ? partitionTag_
+                      : step_                   ? QString::fromLatin1(tagOf(phase_))
+                                                : QString();
   std::vector<int> lines;
-  if (!step_) return lines;
-  for (size_t i = 0; i < linePhase_.size(); ++i)
-    if (linePhase_[i] == phase_) lines.push_back(static_cast<int>(i));
+  if (lit.isEmpty() || !shown_) return lines;
+  for (int row = 0; row < shown_->tags.size(); ++row)
+    if (shown_->tags[row] == lit) lines.push_back(row);
   return lines;
 }
 
 void TeachingPanel::paint() {
-  std::vector<StepPhase> visited;
-  if (step_) visited = phasesOf(*step_);
+  // The front's phases the step went through (up to the current one when walking phases).
+  QStringList visited;
+  if (step_ && shown_ == &frontCode_)
+    for (StepPhase phase : phasesOf(*step_))
+      if (whole_ || static_cast<int>(phase) <= static_cast<int>(phase_))
+        visited << QString::fromLatin1(tagOf(phase));
+  const std::vector<int> lit = litLines();
   for (int row = 0; row < code_->count(); ++row) {
     QListWidgetItem* line = code_->item(row);
-    const std::optional<StepPhase>& phase = linePhase_[static_cast<size_t>(row)];
     QColor background = Qt::transparent;
     QFont font = code_->font();
-    if (step_ && phase) {
-      const bool wasVisited = std::find(visited.begin(), visited.end(), *phase) != visited.end();
-      const bool before = static_cast<int>(*phase) <= static_cast<int>(phase_);
-      if (*phase == phase_) {
-        background = kLit;
-        font.setBold(true);
-      } else if (wasVisited && (whole_ || before)) {
-        background = kVisited;
-      }
+    if (std::find(lit.begin(), lit.end(), row) != lit.end()) {
+      background = kLit;
+      font.setBold(true);
+    } else if (!shown_->tags[row].isEmpty() && visited.contains(shown_->tags[row])) {
+      background = kVisited;
     }
     line->setBackground(background);
     line->setFont(font);

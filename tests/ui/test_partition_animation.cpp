@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
 #include <QSlider>
@@ -164,6 +165,15 @@ class TestPartitionAnimation : public QObject {
       QCOMPARE(event->node, want.node);
       const QString said = stepper().teaching().explanation();
       const QString where = QString("event %1 (node %2): %3").arg(i).arg(want.node).arg(said);
+      // The partition's pseudo-code is shown with the event's lines lit.
+      static const char* const litWords[] = {"leaf size", "a leaf", "walls", "merge",
+                                             "root closes"};
+      const std::vector<int> lit = stepper().teaching().litLines();
+      QCOMPARE(lit.size(), size_t{want.kind == PartitionEvent::Kind::Cut ? 4u : 1u});
+      const auto* code = stepper().teaching().findChild<QListWidget*>("pseudoCode");
+      QVERIFY(code && code->item(lit.front()));
+      QVERIFY2(code->item(lit.front())->text().contains(litWords[static_cast<int>(want.kind)]),
+               qPrintable(code->item(lit.front())->text()));
       switch (want.kind) {
         case PartitionEvent::Kind::Cut:
           ++cutsSoFar;
