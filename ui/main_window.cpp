@@ -911,10 +911,12 @@ void MainWindow::setColouring(MeshLayer::Colouring colouring) {
 }
 
 QImage MainWindow::viewImage() {
+  view_->settle();
   return view_->grabFramebuffer();
 }
 
 QImage MainWindow::windowImage() {
+  view_->settle();
   return grab().toImage();
 }
 

@@ -1,8 +1,10 @@
 #include "ui/mesh_layer.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
@@ -19,6 +21,7 @@
 #include <QObject>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "ui/colours.h"
 #include "ui/quality_colours.h"
@@ -40,6 +43,7 @@ constexpr double kMinPixelsForVertices = 10.0;
 // The colour bar's place at the right of the view, in logical pixels.
 constexpr int kColourBarPixels = 96;
 constexpr int kColourBarHeightPixels = 300;
+constexpr int kMaxFreshTriangles = 4096;
 
 float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric,
                     const PartitionPalette& palette) {
@@ -82,6 +86,28 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   const auto edge = rgb(colours::kMeshEdge);
   faceProperty->SetEdgeColor(edge[0], edge[1], edge[2]);
   facesActor_->SetPosition(0, 0, layer_depth::kMesh);
+
+  // Drawn exactly like the faces (the same property, lookup table and depth).
+  freshPoints_->SetDataTypeToDouble();
+  fresh_->SetPoints(freshPoints_);
+  fresh_->SetPolys(freshCells_);
+  fresh_->GetCellData()->SetScalars(freshScalars_);
+  freshMapper_->SetInputData(fresh_);
+  freshMapper_->SetScalarModeToUseCellData();
+  freshMapper_->SetLookupTable(lookupTable_);
+  freshMapper_->SetColorModeToMapScalars();
+  freshActor_->SetMapper(freshMapper_);
+  freshActor_->SetProperty(faceProperty);
+  freshActor_->SetPosition(0, 0, layer_depth::kMesh);
+  // Once the faces are drawn with every triangle, the fresh ones are in that picture.
+  auto* drawn = vtkCallbackCommand::New();
+  drawn->SetClientData(this);
+  drawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<MeshLayer*>(client);
+    self->freshFrom_ = self->shownTriangles_;
+  });
+  drawObserver_ = facesMapper_->AddObserver(vtkCommand::StartEvent, drawn);
+  drawn->Delete();
 
   vertices_->SetPoints(points_);
   vertices_->SetVerts(vertexCells_);
@@ -139,11 +165,16 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   updateLook();
 }
 
-MeshLayer::~MeshLayer() = default;
+MeshLayer::~MeshLayer() {
+  facesMapper_->RemoveObserver(drawObserver_);
+}
 
 void MeshLayer::attach(VtkView& view) {
   vtkRenderer* r = view.renderer();
   r->AddActor(facesActor_);
+  r->AddActor(freshActor_);
+  view.setPropRole(facesActor_, PropRole::Growing);
+  view.setPropRole(freshActor_, PropRole::Fresh);
   r->AddActor(verticesActor_);
   r->AddActor(highlightActor_);
   r->AddActor2D(colourBar_);
@@ -154,6 +185,9 @@ void MeshLayer::attach(VtkView& view) {
 void MeshLayer::detach(VtkView& view) {
   vtkRenderer* r = view.renderer();
   r->RemoveActor(facesActor_);
+  r->RemoveActor(freshActor_);
+  view.forgetProp(facesActor_);
+  view.forgetProp(freshActor_);
   r->RemoveActor(verticesActor_);
   r->RemoveActor(highlightActor_);
   r->RemoveActor2D(colourBar_);
@@ -198,7 +232,10 @@ void MeshLayer::rebuild() {
   vertexIds_->SetNumberOfValues(0);
   scalars_->SetNumberOfValues(0);
   updatePalette();
+  freshFrom_ = std::numeric_limits<int>::max();
   if (source_) appendRange(*source_, 0, 0);
+  freshFrom_ = shownTriangles_;
+  updateFresh();
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
   rebuildHighlight();
@@ -220,6 +257,11 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
   }
   const int firstTriangle = shownTriangles_;
   appendRange(mesh, shownPoints_, shownTriangles_);
+  // The fresh triangles are drawn again every quick frame until the faces are: past a few
+  // thousand (a jump forward, a long run of steps), drawing the faces once is cheaper.
+  const bool redrawFaces = shownTriangles_ - freshFrom_ > kMaxFreshTriangles;
+  if (redrawFaces) freshFrom_ = shownTriangles_;
+  updateFresh();
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
   if (palette_.fromTree && shownTriangles_ > firstTriangle) {
@@ -227,7 +269,33 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
     updateLegend();
   }
   updateLook();
-  emit changed();
+  if (redrawFaces)
+    emit changed();
+  else
+    emit grown();
+}
+
+void MeshLayer::updateFresh() {
+  const int first = std::min(freshFrom_, shownTriangles_);
+  const int count = shownTriangles_ - first;
+  freshPoints_->SetNumberOfPoints(3 * static_cast<vtkIdType>(count));
+  vtkNew<vtkTypeInt32Array> ids;
+  ids->SetNumberOfValues(3 * static_cast<vtkIdType>(count));
+  freshScalars_->SetNumberOfValues(count);
+  for (int k = 0; k < count; ++k) {
+    const int t = first + k;
+    const Triangle& tri = source_->triangle(t);
+    for (int c = 0; c < 3; ++c) {
+      const Vec2& p = source_->point(tri[static_cast<size_t>(c)]);
+      freshPoints_->SetPoint(3 * k + c, p.x(), p.y(), 0.0);
+      ids->SetValue(3 * k + c, 3 * k + c);
+    }
+    freshScalars_->SetValue(k, scalars_->GetValue(t));
+  }
+  freshCells_->SetData(3, ids);
+  freshPoints_->Modified();
+  freshScalars_->Modified();
+  fresh_->Modified();
 }
 
 void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle) {
@@ -266,6 +334,7 @@ void MeshLayer::updateScalars(int firstTriangle) {
       values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
   }
   scalars_->Modified();
+  if (firstTriangle < freshFrom_) updateFresh();
 }
 
 void MeshLayer::updateLookupTable() {
@@ -281,11 +350,13 @@ void MeshLayer::updateLookupTable() {
     // Index i maps to the middle of entry i.
     lookupTable_->SetTableRange(-0.5, n - 0.5);
     facesMapper_->SetScalarRange(-0.5, n - 0.5);
+    freshMapper_->SetScalarRange(-0.5, n - 0.5);
     return;
   }
   std::tie(low, high) = metricRange(metric_);
   fillQualityLookupTable(lookupTable_, metric_);
   facesMapper_->SetScalarRange(low, high);
+  freshMapper_->SetScalarRange(low, high);
   colourBar_->SetTitle(metricShortLabel(metric_).toUtf8().constData());
   colourBar_->SetLabelFormat(metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle ? "%.0f"
                                                                                         : "%.2f");
@@ -469,6 +540,7 @@ void MeshLayer::updateLook() {
   vtkProperty* fp = facesActor_->GetProperty();
   const bool byScalars = !stale_ && colouring_ != Colouring::Flat;
   facesMapper_->SetScalarVisibility(byScalars);
+  freshMapper_->SetScalarVisibility(byScalars);
   setColour(fp, stale_ ? colours::kMeshStale : colours::kMeshFlat);
   fp->SetEdgeVisibility(edgesWanted_ && pixelsPerEdge_ >= kMinPixelsForEdges);
   fp->SetLineWidth(dpr);
@@ -476,6 +548,7 @@ void MeshLayer::updateLook() {
   highlightActor_->GetProperty()->SetLineWidth(1.5f * dpr);
   const bool visible = isVisible() && any;
   facesActor_->SetVisibility(visible);
+  freshActor_->SetVisibility(visible && freshFrom_ < shownTriangles_);
   verticesActor_->SetVisibility(visible && verticesWanted_ &&
                                 pixelsPerEdge_ >= kMinPixelsForVertices);
   highlightActor_->SetVisibility(visible && !highlight_.empty());

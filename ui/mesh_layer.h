@@ -28,7 +28,9 @@ namespace fm::ui {
 // its vertices, a colour bar (quality) or legend (partition), and a highlighted subset (a
 // histogram bin, a picked triangle).
 // The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
-// gained, so a stepping mesher can redraw every step without a rebuild.
+// gained, so a stepping mesher can redraw every step without a rebuild. What it gained since the
+// faces were last drawn is also drawn by a small actor of its own (PropRole::Fresh), so a view
+// drawing its quick frames from a cached image draws only that.
 class MeshLayer : public ViewLayer {
   Q_OBJECT
 
@@ -85,6 +87,7 @@ class MeshLayer : public ViewLayer {
 
  private:
   void rebuild();
+  void updateFresh();
   void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
   void updateScalars(int firstTriangle);
   void updateLookupTable();
@@ -109,6 +112,16 @@ class MeshLayer : public ViewLayer {
   vtkNew<vtkPolyData> faces_;
   vtkNew<vtkPolyDataMapper> facesMapper_;
   vtkNew<vtkActor> facesActor_;
+
+  // The triangles from freshFrom_ on: those the faces actor's last draw did not have.
+  int freshFrom_ = 0;
+  vtkNew<vtkPoints> freshPoints_;
+  vtkNew<vtkCellArray> freshCells_;
+  vtkNew<vtkFloatArray> freshScalars_;
+  vtkNew<vtkPolyData> fresh_;
+  vtkNew<vtkPolyDataMapper> freshMapper_;
+  vtkNew<vtkActor> freshActor_;
+  unsigned long drawObserver_ = 0;
 
   vtkNew<vtkTypeInt32Array> vertexIds_;
   vtkNew<vtkCellArray> vertexCells_;

@@ -123,14 +123,26 @@ std::vector<PolyActor*> StepOverlayLayer::actors() {
 
 void StepOverlayLayer::attach(VtkView& view) {
   view_ = &view;
-  for (PolyActor* a : actors()) a->addTo(view.renderer());
-  for (auto& t : textActors_) view.renderer()->AddActor2D(t);
+  for (PolyActor* a : actors()) {
+    a->addTo(view.renderer());
+    view.setPropRole(a->actor(), PropRole::Live);
+  }
+  for (auto& t : textActors_) {
+    view.renderer()->AddActor2D(t);
+    view.setPropRole(t, PropRole::Live);
+  }
   applyVisibility();
 }
 
 void StepOverlayLayer::detach(VtkView& view) {
-  for (PolyActor* a : actors()) a->removeFrom(view.renderer());
-  for (auto& t : textActors_) view.renderer()->RemoveActor2D(t);
+  for (PolyActor* a : actors()) {
+    a->removeFrom(view.renderer());
+    view.forgetProp(a->actor());
+  }
+  for (auto& t : textActors_) {
+    view.renderer()->RemoveActor2D(t);
+    view.forgetProp(t);
+  }
   view_ = nullptr;
 }
 
@@ -328,7 +340,10 @@ void StepOverlayLayer::placeLabels() {
     p->SetVerticalJustificationToBottom();
     text->GetPositionCoordinate()->SetCoordinateSystemToWorld();
     text->PickableOff();
-    if (view_) view_->renderer()->AddActor2D(text);
+    if (view_) {
+      view_->renderer()->AddActor2D(text);
+      view_->setPropRole(text, PropRole::Live);
+    }
     textActors_.push_back(text);
   }
   const double offset = kLabelOffsetPixels * worldPerPixel_;

@@ -57,6 +57,7 @@ class StepOverlayLayer : public ViewLayer {
   void detach(VtkView& view) override;
   void viewChanged(const VtkView& view) override;
   BBox bounds() const override { return bounds_; }
+  bool isLive() const override { return true; }
 
  protected:
   void applyVisibility() override;

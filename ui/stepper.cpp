@@ -108,15 +108,8 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
   controller_->setCheck([this](const StepEvent& event) { return check(event); });
   connect(controller_, &StepController::stepped, this, &Stepper::refresh);
   connect(controller_, &StepController::runningChanged, this, [this](bool running) {
-    // FXAA is most of a frame's cost on a software renderer: play and runs draw without it,
-    // and the still picture gets it back.
-    if (running) {
-      antialiasingBeforeRun_ = view_.antialiasing();
-      view_.setAntialiasing(false);
-    } else {
-      view_.setAntialiasing(antialiasingBeforeRun_);
-      view_.requestRender();
-    }
+    // The docks skipped while playing catch up with the step shown.
+    if (!running) refresh();
     updateActions();
   });
   connect(controller_, &StepController::halted, this, [this](qint64 step) {
@@ -608,7 +601,14 @@ void Stepper::refresh() {
     }
     const FrontStep* step = std::get_if<FrontStep>(&controller_->lastEvent());
     const std::int64_t position = controller_->position();
-    if (teachingStep_ != position) {
+    // Each step is drawn over the cached mesh picture; the full one follows when stepping stops.
+    view_.setMoving();
+    // While playing, the docks show about ten steps a second: more is a blur, and each costs a
+    // repaint of the window.
+    const bool docksDue =
+        !controller_->playing() || !dockClock_.isValid() || dockClock_.elapsed() >= kDockRefreshMs;
+    if (teachingStep_ != position && docksDue) {
+      dockClock_.start();
       teachingStep_ = position;
       inspector_->showStep(
           step, &op.mesh(),
@@ -743,6 +743,7 @@ void Stepper::showProblem(int index) {
 // --- images ------------------------------------------------------------------------------------
 
 QImage Stepper::stepImage() {
+  view_.settle();
   QImage image = view_.grabFramebuffer();
   if (image.isNull() || !controller_->active()) return image;
   QPainter painter(&image);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QObject>
 #include <QString>
@@ -145,8 +146,9 @@ class Stepper : public QObject {
   std::int64_t checkedUpTo_ = 0;    // the steps whose problems are in problems_
   std::int64_t teachingStep_ = -1;  // the step the Inspector and Teaching docks show
   bool seeking_ = false;
-  bool antialiasingBeforeRun_ = true;
-  bool closing_ = false;  // the session ends because of our own document change
+  static constexpr int kDockRefreshMs = 100;
+  QElapsedTimer dockClock_;  // since the Inspector and Teaching docks last showed a step
+  bool closing_ = false;     // the session ends because of our own document change
 };
 
 }  // namespace fm::ui

@@ -31,6 +31,10 @@ class ViewLayer : public QObject {
   // "fit to data" keeps the data out of (a colour bar).
   virtual QMargins fitMargins() const { return {}; }
 
+  // A live layer's props are redrawn over the view's cached scene in every quick frame (they
+  // have PropRole::Live): its changes do not redraw the scene.
+  virtual bool isLive() const { return false; }
+
   bool isVisible() const { return visible_; }
   void setVisible(bool visible) {
     if (visible == visible_) return;
@@ -41,6 +45,9 @@ class ViewLayer : public QObject {
 
  signals:
   void changed();
+  // Only geometry drawn by the layer's PropRole::Fresh props was added: redraw, the cached
+  // scene stays.
+  void grown();
 
  protected:
   virtual void applyVisibility() = 0;

@@ -62,6 +62,23 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   renderer_->GradientBackgroundOn();
   renderer_->GetActiveCamera()->ParallelProjectionOn();
   renderer_->UseFXAAOn();
+
+  settleTimer_.setSingleShot(true);
+  settleTimer_.setInterval(kSettleMs);
+  connect(&settleTimer_, &QTimer::timeout, this, &VtkView::settle);
+}
+
+void VtkView::setMoving() {
+  moving_ = true;
+  settleTimer_.start();
+  requestRender();
+}
+
+void VtkView::settle() {
+  settleTimer_.stop();
+  if (!moving_) return;
+  moving_ = false;
+  requestRender();
 }
 
 VtkView::~VtkView() {
@@ -73,6 +90,7 @@ VtkView::~VtkView() {
 void VtkView::cleanupContext() {
   if (!glReady_) return;
   // VTK frees its GL objects while the context still exists.
+  cachePass_->ReleaseGraphicsResources(renderWindow_);
   renderWindow_->Finalize();
   renderWindow_->SetReadyForRendering(false);
   glReady_ = false;
@@ -153,6 +171,9 @@ void VtkView::paintGL() {
   state->Reset();
   state->Push();
   state->vtkglDepthFunc(GL_LEQUAL);
+  // Quick frames go through the cached scene; the still picture through the renderer's own
+  // path (with FXAA when it is on).
+  renderer_->SetPass(moving_ ? static_cast<vtkRenderPass*>(cachePass_) : nullptr);
   inPaint_ = true;
   renderWindow_->Render();
   inPaint_ = false;
@@ -188,7 +209,12 @@ void VtkView::addLayer(ViewLayer* layer) {
   if (std::find(layers_.begin(), layers_.end(), layer) != layers_.end()) return;
   layers_.push_back(layer);
   layer->attach(*this);
-  connect(layer, &ViewLayer::changed, this, &VtkView::requestRender);
+  connect(layer, &ViewLayer::changed, this, [this, layer] {
+    // A live layer is drawn over the cached scene every frame anyway.
+    if (!layer->isLive()) cachePass_->invalidate();
+    requestRender();
+  });
+  connect(layer, &ViewLayer::grown, this, &VtkView::requestRender);
   connect(layer, &QObject::destroyed, this, [this, layer] {
     layers_.erase(std::remove(layers_.begin(), layers_.end(), layer), layers_.end());
   });

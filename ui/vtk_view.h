@@ -5,14 +5,17 @@
 
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <QTimer>
 #include <vector>
 
 #include "core/geometry/bbox.h"
 #include "core/geometry/vec2.h"
+#include "ui/scene_cache_pass.h"
 
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 class vtkObject;
+class vtkProp;
 
 namespace fm::ui {
 
@@ -70,6 +73,19 @@ class VtkView : public QOpenGLWidget {
   // Schedules a repaint (several requests in one event-loop pass give one render).
   void requestRender() { update(); }
 
+  // Something moves over a still scene (a step, a played frame): the frames of the next
+  // kSettleMs are drawn quickly — the scene from its cached image (SceneCachePass), without
+  // FXAA — and then one full-quality frame follows. Each call extends the quick period.
+  static constexpr int kSettleMs = 250;
+  void setMoving();
+  // Ends the quick period now (before a screenshot or an export).
+  void settle();
+  bool moving() const { return moving_; }
+  // How a prop takes part in the quick frames' cached scene (default PropRole::Cached).
+  void setPropRole(vtkProp* prop, PropRole role) { cachePass_->setRole(prop, role); }
+  void forgetProp(vtkProp* prop) { cachePass_->forget(prop); }
+  const SceneCachePass& sceneCache() const { return *cachePass_; }
+
  public slots:
   void fitToData();
   void zoomIn();
@@ -108,6 +124,9 @@ class VtkView : public QOpenGLWidget {
 
   vtkNew<vtkGenericOpenGLRenderWindow> renderWindow_;
   vtkNew<vtkRenderer> renderer_;
+  vtkNew<SceneCachePass> cachePass_;
+  QTimer settleTimer_;
+  bool moving_ = false;
   std::vector<unsigned long> observerIds_;
   std::vector<ViewLayer*> layers_;
   ViewTool* tool_ = nullptr;

@@ -133,6 +133,52 @@ class TestStepper : public QObject {
     stepper().endSession();
   }
 
+  void quickFramesMatchAFullRedraw() {
+    open("plate_with_holes.poly");
+    QVERIFY(stepper().startFromDocument());
+    controller().stepMany(40);
+    ui::VtkView& view = window_->view();
+    QVERIFY(view.moving());
+    (void)view.grabFramebuffer();  // draws the mesh into the cache
+    const long redraws = view.sceneCache().cacheRedraws();
+    const long cached = view.sceneCache().cachedFrames();
+    QImage quick;
+    for (int i = 0; i < 25; ++i) {
+      controller().step();
+      view.setMoving();  // a slow machine may have settled the view between two steps
+      quick = view.grabFramebuffer();
+    }
+    // Every step was drawn from the cache: only its new triangle and the overlay were drawn.
+    QCOMPARE(view.sceneCache().cacheRedraws(), redraws);
+    QCOMPARE(view.sceneCache().cachedFrames(), cached + 25);
+    // The same scene drawn whole (a new mesh redraws the cache).
+    window_->meshLayer().setMesh(std::make_shared<TriMesh>(steppedMesh()));
+    const QImage whole = view.grabFramebuffer();
+    QCOMPARE(view.sceneCache().cacheRedraws(), redraws + 1);
+    const test::ImageDifference d = test::compareImages(quick, whole);
+    QVERIFY2(
+        d.mean == 0.0,
+        qPrintable(
+            QString("%1% of pixels differ, mean %2").arg(100 * d.differingFraction).arg(d.mean)));
+    // And as the renderer's own path draws it without FXAA (but for the colour bar, which lays
+    // its labels out again when the renderer changes and may land a pixel or two apart).
+    window_->meshLayer().setColourBarVisible(false);
+    view.setMoving();
+    const QImage quickWithoutBar = view.grabFramebuffer();
+    const bool fxaa = view.antialiasing();
+    view.setAntialiasing(false);
+    view.settle();
+    const QImage still = view.grabFramebuffer();
+    view.setAntialiasing(fxaa);
+    window_->meshLayer().setColourBarVisible(true);
+    const test::ImageDifference s = test::compareImages(quickWithoutBar, still);
+    QVERIFY2(
+        s.mean == 0.0,
+        qPrintable(
+            QString("%1% of pixels differ, mean %2").arg(100 * s.differingFraction).arg(s.mean)));
+    stepper().endSession();
+  }
+
   void backThenForwardIsExact() {
     open("plate_with_holes.poly");
     QVERIFY(stepper().startFromDocument());

@@ -4,21 +4,37 @@
 // append, VTK render), play at full speed (several steps per frame), and seeks backwards.
 // Prints one JSON line. Run under xvfb-run; llvmpipe renders on the CPU.
 //
-//   bench_stepper [--triangles N] [--steps S] [--size WxH]
+//   bench_stepper [--triangles N] [--steps S] [--size WxH] [--profile]
+//
+// --profile adds a second JSON line: where an unchanged frame's time goes (each figure the median
+// of several frames, each frame finished with glFinish): the VTK render against the blit and
+// Qt's composition of the window, and the render with each layer or pass switched off.
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QWindow>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "support/test_domains.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
+#include "ui/mesh_layer.h"
 #include "ui/step_controller.h"
+#include "ui/step_overlay_layer.h"
 #include "ui/stepper.h"
 #include "ui/theme.h"
 #include "ui/vtk_view.h"
@@ -27,6 +43,155 @@ namespace {
 
 double seconds(const QElapsedTimer& clock) {
   return static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Times of one frame's parts, in ms: the render window's Render() (from its start to its end,
+// the GPU finished at both ends) and the whole repaint (paintGL, blit, composition, swap).
+struct FrameProfile {
+  double renderMs = 0;
+  double frameMs = 0;
+};
+
+class FrameTimer {
+ public:
+  explicit FrameTimer(fm::ui::VtkView& view) : view_(view) {
+    auto* command = vtkCallbackCommand::New();
+    command->SetClientData(this);
+    command->SetCallback([](vtkObject*, unsigned long id, void* client, void*) {
+      auto* self = static_cast<FrameTimer*>(client);
+      QOpenGLContext::currentContext()->functions()->glFinish();
+      if (id == vtkCommand::StartEvent)
+        self->renderStart_ = self->clock_.nsecsElapsed();
+      else
+        self->renderNs_ = self->clock_.nsecsElapsed() - self->renderStart_;
+    });
+    for (unsigned long id : {vtkCommand::StartEvent, vtkCommand::EndEvent})
+      observers_.push_back(view.renderWindow()->AddObserver(id, command));
+    command->Delete();
+    clock_.start();
+  }
+  ~FrameTimer() {
+    for (unsigned long id : observers_) view_.renderWindow()->RemoveObserver(id);
+  }
+  // One frame as the event loop paints it (repaint() of a QOpenGLWidget is not always
+  // synchronous in Qt 6: it may leave the frame to the next update request).
+  FrameProfile frame() {
+    const qint64 start = clock_.nsecsElapsed();
+    renderNs_ = -1;
+    view_.update();
+    while (renderNs_ < 0) QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+    view_.makeCurrent();
+    view_.context()->functions()->glFinish();
+    view_.doneCurrent();
+    return {static_cast<double>(renderNs_) * 1e-6,
+            static_cast<double>(clock_.nsecsElapsed() - start) * 1e-6};
+  }
+  // Medians of n frames, quick ones (VtkView::setMoving) or still ones.
+  FrameProfile frames(int n, bool quick = false) {
+    std::vector<double> render, total;
+    for (int i = 0; i < n; ++i) {
+      if (quick)
+        view_.setMoving();
+      else
+        view_.settle();
+      const FrameProfile f = frame();
+      render.push_back(f.renderMs);
+      total.push_back(f.frameMs);
+    }
+    return {median(render), median(total)};
+  }
+
+ private:
+  fm::ui::VtkView& view_;
+  QElapsedTimer clock_;
+  qint64 renderStart_ = 0;
+  qint64 renderNs_ = -1;
+  std::vector<unsigned long> observers_;
+};
+
+std::string profileFrames(fm::ui::MainWindow& window) {
+  constexpr int kFrames = 9;
+  fm::ui::VtkView& view = window.view();
+  fm::ui::MeshLayer& mesh = window.meshLayer();
+  fm::ui::StepOverlayLayer& overlay = window.stepper().overlay();
+  std::string out = "{";
+  auto add = [&out](const char* name, double ms) {
+    char buffer[96];
+    std::snprintf(buffer, sizeof buffer, "%s\"%s\": %.1f", out.size() > 1 ? ", " : "", name, ms);
+    out += buffer;
+  };
+  QElapsedTimer clock;
+  std::vector<double> status;
+  for (int i = 0; i < kFrames; ++i) {
+    clock.restart();
+    window.statusBar()->repaint();
+    status.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+  }
+  add("status_bar_repaint_ms", median(status));
+  FrameTimer timer(view);
+  timer.frames(2, true);  // fills the cached scene
+  const long redraws = view.sceneCache().cacheRedraws();
+  const FrameProfile quick = timer.frames(kFrames, true);
+  add("quick_frame_ms", quick.frameMs);
+  add("quick_vtk_render_ms", quick.renderMs);
+  add("quick_frames_redrawing_the_cache",
+      static_cast<double>(view.sceneCache().cacheRedraws() - redraws));
+  {
+    // A step and its quick frame, with the docks it updated painted in the same pass.
+    std::vector<double> stepFrames;
+    for (int i = 0; i < kFrames; ++i) {
+      clock.restart();
+      window.stepper().controller().step();
+      timer.frame();
+      stepFrames.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    }
+    add("quick_step_and_frame_ms", median(stepFrames));
+  }
+  // The still picture, drawn by the renderer's own path.
+  const FrameProfile all = timer.frames(kFrames);
+  add("frame_ms", all.frameMs);
+  add("vtk_render_ms", all.renderMs);
+  add("blit_compose_swap_ms", all.frameMs - all.renderMs);
+  const bool fxaa = view.antialiasing();
+  view.setAntialiasing(false);
+  add("render_without_fxaa_ms", timer.frames(kFrames).renderMs);
+  mesh.setEdgesVisible(false);
+  add("render_without_fxaa_edges_ms", timer.frames(kFrames).renderMs);
+  mesh.setVisible(false);
+  add("render_without_fxaa_mesh_ms", timer.frames(kFrames).renderMs);
+  overlay.setVisible(false);
+  add("render_without_fxaa_mesh_overlay_ms", timer.frames(kFrames).renderMs);
+  std::vector<bool> shown;
+  for (vtkRenderer* r : {view.renderer()}) {
+    vtkPropCollection* props = r->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp()) {
+      shown.push_back(prop->GetVisibility());
+      prop->SetVisibility(false);
+    }
+  }
+  const FrameProfile empty = timer.frames(kFrames);
+  add("empty_frame_ms", empty.frameMs);
+  add("empty_render_ms", empty.renderMs);
+  view.renderer()->GradientBackgroundOff();
+  add("empty_render_flat_background_ms", timer.frames(kFrames).renderMs);
+  view.renderer()->GradientBackgroundOn();
+  {
+    vtkPropCollection* props = view.renderer()->GetViewProps();
+    props->InitTraversal();
+    size_t i = 0;
+    while (vtkProp* prop = props->GetNextProp()) prop->SetVisibility(shown[i++]);
+  }
+  overlay.setVisible(true);
+  mesh.setVisible(true);
+  mesh.setEdgesVisible(true);
+  view.setAntialiasing(fxaa);
+  return out + "}";
 }
 
 }  // namespace
@@ -44,10 +209,17 @@ int main(int argc, char** argv) {
   long triangles = 100000;
   int steps = 300;
   int width = 1600, height = 1000;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--triangles")) triangles = std::stol(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--steps")) steps = std::stoi(argv[i + 1]);
-    if (!std::strcmp(argv[i], "--size")) std::sscanf(argv[i + 1], "%dx%d", &width, &height);
+  bool profile = false;
+  for (int i = 1; i < argc; ++i) {
+    const bool value = i + 1 < argc;
+    if (!std::strcmp(argv[i], "--profile"))
+      profile = true;
+    else if (value && !std::strcmp(argv[i], "--triangles"))
+      triangles = std::stol(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--steps"))
+      steps = std::stoi(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--size"))
+      std::sscanf(argv[++i], "%dx%d", &width, &height);
   }
   const double area = 1.0 - std::numbers::pi * 0.0625;
   const double h = std::sqrt(area / (0.4330127 * 1.25 * static_cast<double>(triangles)));
@@ -77,6 +249,13 @@ int main(int argc, char** argv) {
   window.view().repaint();
   QCoreApplication::processEvents();
 
+  std::string frameProfile;
+  if (profile) {
+    wait.restart();
+    while (wait.elapsed() < 500) QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    frameProfile = profileFrames(window);
+  }
+
   // The parts: a step with its panels and overlay updated but no render, and a render of an
   // unchanged scene.
   clock.restart();
@@ -101,6 +280,14 @@ int main(int argc, char** argv) {
     (void)window.view().grabFramebuffer();
   }
   const double perFinishedRedraw = seconds(clock);
+  // As the editor runs: a step, then the event loop paints whatever changed (the view, the
+  // docks) in one composition of the window.
+  clock.restart();
+  for (int i = 0; i < steps; ++i) {
+    controller.step();
+    QCoreApplication::processEvents();
+  }
+  const double perWindowRedraw = seconds(clock);
 
   // Play at the top speed for two seconds: the timer batches steps per frame.
   controller.setSpeed(fm::ui::StepController::kMaxSpeed);
@@ -131,11 +318,14 @@ int main(int argc, char** argv) {
       "{\"triangles\": %d, \"h\": %.6g, \"view\": [%d, %d], \"fast_forward_s\": %.3f, "
       "\"step_without_render_s\": %.4f, \"render_unchanged_s\": %.4f, "
       "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_finished_redraw\": %.1f, "
+      "\"steps_per_s_with_window_redraw\": %.1f, "
       "\"play_steps_per_s\": %.0f, \"play_frames_per_s\": %.1f, \"seek_half_back_s\": %.4f, "
       "\"seek_forward_s\": %.4f, \"back_one_s\": %.4f, \"snapshots\": %d}\n",
       controller.operation().mesh().numTriangles(), h, window.view().width(),
       window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw,
-      (steps / 3) / perFinishedRedraw, static_cast<double>(playSteps) / played, playFrames / played,
-      seekHalf, seekForward, back, controller.timeline().snapshotCount());
+      (steps / 3) / perFinishedRedraw, steps / perWindowRedraw,
+      static_cast<double>(playSteps) / played, playFrames / played, seekHalf, seekForward, back,
+      controller.timeline().snapshotCount());
+  if (profile) std::printf("%s\n", frameProfile.c_str());
   return 0;
 }
