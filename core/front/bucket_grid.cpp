@@ -123,7 +123,17 @@ void BucketGrid::visitNode(int node, double x0, double y0, double side, const BB
 }
 
 template <BucketGrid::Action action>
-void BucketGrid::visit(const BBox& box, int item, std::vector<int>* out) {
+void BucketGrid::visit(const BBox& given, int item, std::vector<int>* out) {
+  // Boxes beyond the grid belong to its border cells: clamped, they also reach the leaves below
+  // a split border cell. The margin, half the finest leaf, keeps a clamped side inside the
+  // border leaves whatever the rounding of the cells' sides.
+  BBox box = given;
+  if (nodes_.size() > static_cast<size_t>(nx_) * static_cast<size_t>(ny_)) {
+    const double margin = std::ldexp(topSide_, -kMaxDepth - 1);
+    const Vec2 lo = origin_ + Vec2(margin, margin);
+    const Vec2 hi = origin_ + Vec2(nx_ * topSide_ - margin, ny_ * topSide_ - margin);
+    box = BBox{given.min.cwiseMax(lo).cwiseMin(hi), given.max.cwiseMax(lo).cwiseMin(hi)};
+  }
   const double inv = 1.0 / topSide_;
   const int i0 = clampIndex((box.min.x() - origin_.x()) * inv, nx_);
   const int i1 = clampIndex((box.max.x() - origin_.x()) * inv, nx_);

@@ -14,6 +14,7 @@ namespace fm {
 // a flat grid (one lookup per cell); on a graded one (an airfoil 100x finer than the far field)
 // every leaf still holds O(1) items. Items are stored in every leaf their box meets, in linked
 // lists over one entry pool, so insertions and removals do not allocate once the pool is warm.
+// Items and queries beyond the bounds go to the border cells: correct, and cheap while few.
 class BucketGrid final : public FrontIndex {
  public:
   // A cell splits while its side exceeds this many times its target side.

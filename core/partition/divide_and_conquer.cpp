@@ -25,9 +25,9 @@ namespace {
 // triangles each: big enough that the threads stay busy, small enough to cancel a long run
 // between steps.
 constexpr double kUnitShare = 1.0 / 8.0;
-// A merge meshes a strip along its cut but indexes its whole box: coarser cells (in local sizes)
-// make its index cheaper to build, at the price of a few more items per query.
-constexpr double kMergeCellsPerSize = 2.0;
+// A merge meshes a strip along its cut, its children's empty zones and a few layers of triangles
+// beside them; its index covers that strip (what lies beyond goes to the border cells).
+constexpr double kMergeStripLayers = 4.0;
 // A walled node exposes an edge rather than make a worse triangle: near its walls the only valid
 // apexes are often poor, and its parent, with the room beyond the wall, does better.
 constexpr double kWalledMinQuality = 0.5;
@@ -46,6 +46,15 @@ class ThreadLimit {
  private:
   std::optional<tbb::global_control> control_;
 };
+
+BBox mergeStrip(const PartitionNode& node, const SizeField& size) {
+  BBox strip = node.box;
+  const int axis = node.axis;
+  const double half = node.zoneWidth + kMergeStripLayers * size.maxSize();
+  strip.min[axis] = std::max(strip.min[axis], node.cut - half);
+  strip.max[axis] = std::min(strip.max[axis], node.cut + half);
+  return strip;
+}
 
 }  // namespace
 
@@ -297,7 +306,7 @@ void DivideAndConquer::compute(int id) {
   }
   AdvancingFront af(
       std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
-      std::make_unique<BucketGrid>(node.box, *indexSize_, node.leaf() ? 1.0 : kMergeCellsPerSize),
+      std::make_unique<BucketGrid>(node.leaf() ? node.box : mergeStrip(node, *size_), *indexSize_),
       std::move(wall));
   const RunOutcome outcome = runToEnd(af);
   r.steps = af.stepsTaken();

@@ -81,8 +81,10 @@ class TestFront : public QObject {
       removed.insert(i);
     }
     std::vector<int> found;
-    for (int k = 0; k < 300; ++k) {
-      const Vec2 p(rng.uniform(0, 10), rng.uniform(0, 5));
+    for (int k = 0; k < 600; ++k) {
+      // Half the queries reach beyond the bounds, where items beyond them are kept too.
+      const Vec2 p = k % 2 ? Vec2(rng.uniform(0, 10), rng.uniform(0, 5))
+                           : Vec2(rng.uniform(-1.5, 11), rng.uniform(-1.5, 6));
       const BBox query{p, p + Vec2(rng.uniform(0, 1), rng.uniform(0, 1))};
       found.clear();
       grid.query(query, found);
