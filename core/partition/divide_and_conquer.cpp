@@ -4,8 +4,10 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -59,7 +61,8 @@ BBox mergeStrip(const PartitionNode& node, const SizeField& size) {
 }  // namespace
 
 struct DivideAndConquer::NodeResult {
-  bool computed = false;
+  bool computed = false;           // claimed by the batch that computes it
+  std::atomic<bool> ready{false};  // its results are complete (read without waiting)
   std::optional<OperationError> error;
   std::vector<VertexKey> errorVertices;
   std::vector<VertexKey> inputs;  // its local vertices 0 .. k-1, sorted
@@ -180,11 +183,40 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   }
 }
 
-DivideAndConquer::~DivideAndConquer() = default;
+class DivideAndConquer::Ahead {
+ public:
+  ~Ahead() { wait(); }
+  template <class Work>
+  void run(int threads, Work&& work) {
+    limit_.emplace(threads);
+    group_.run(std::forward<Work>(work));
+    pending_ = true;
+  }
+  void wait() {
+    if (!pending_) return;
+    pending_ = false;
+    group_.wait();
+    limit_.reset();
+  }
+
+ private:
+  tbb::task_group group_;
+  std::optional<ThreadLimit> limit_;  // as long as the work runs
+  bool pending_ = false;
+};
+
+DivideAndConquer::AheadSlot::AheadSlot() : ahead_(std::make_unique<Ahead>()) {}
+DivideAndConquer::AheadSlot::AheadSlot(const AheadSlot&) : ahead_(std::make_unique<Ahead>()) {}
+DivideAndConquer::AheadSlot::~AheadSlot() = default;
+
+DivideAndConquer::~DivideAndConquer() {
+  (*ahead_).wait();  // it works on the members
+}
 
 DivideAndConquer::DivideAndConquer(const DivideAndConquer& other) = default;
 
 std::unique_ptr<Operation> DivideAndConquer::clone() const {
+  (*ahead_).wait();  // the copy shares the node results: they must be complete
   return std::unique_ptr<Operation>(new DivideAndConquer(*this));
 }
 
@@ -216,8 +248,29 @@ double DivideAndConquer::progress() const {
 }
 
 void DivideAndConquer::ensureComputed(int node) {
-  if (results_[static_cast<size_t>(node - 1)]->computed) return;
-  const ThreadLimit limit(threads_);
+  if (results_[static_cast<size_t>(node - 1)]->ready.load(std::memory_order_acquire)) return;
+  (*ahead_).wait();
+  if (!results_[static_cast<size_t>(node - 1)]->computed) {
+    const ThreadLimit limit(threads_);
+    computeBatch(node);
+  }
+  if (threads_ != 1) startNextBatch();
+}
+
+void DivideAndConquer::startNextBatch() {
+  for (size_t e = next_; e < plan_.size(); ++e) {
+    const PlannedEvent& planned = plan_[e];
+    if (planned.kind != PartitionEvent::Kind::LeafEnd &&
+        planned.kind != PartitionEvent::Kind::MergeEnd)
+      continue;
+    if (results_[static_cast<size_t>(planned.node - 1)]->computed) continue;
+    const int node = planned.node;
+    (*ahead_).run(threads_, [this, node] { computeBatch(node); });
+    return;
+  }
+}
+
+void DivideAndConquer::computeBatch(int node) {
   const int unit = unitRoot_[static_cast<size_t>(node - 1)];
   // A sibling subtree of the same kind goes along: while one of the two merges its top (one
   // thread's work), the other keeps the other thread busy.
@@ -253,6 +306,7 @@ void DivideAndConquer::compute(int id) {
       NodeResult& child = *results_[static_cast<size_t>(c - 1)];
       if (child.error) {  // reported at the child's end; nothing to merge
         r.error = child.error;
+        r.ready.store(true, std::memory_order_release);
         return;
       }
       r.start.insert(r.start.end(), child.exposed.begin(), child.exposed.end());
@@ -349,6 +403,7 @@ void DivideAndConquer::compute(int id) {
   if (r.seed) scan(0, *r.seed, {-1, -1, -1});
   for (size_t t = 0; t < r.triangles.size(); ++t)
     scan(static_cast<int>(t) + seeded, r.triangles[t], r.neighbours[t]);
+  r.ready.store(true, std::memory_order_release);
 }
 
 PartitionEvent DivideAndConquer::describe(const PlannedEvent& planned) const {

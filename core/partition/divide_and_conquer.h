@@ -73,6 +73,8 @@ class DivideAndConquer final : public Operation {
   Vec2 position(VertexKey key) const;
   int globalId(VertexKey key) const;
   void ensureComputed(int node);
+  void computeBatch(int node);
+  void startNextBatch();
   void computeSubtree(int node);
   void compute(int node);
   PartitionEvent describe(const PlannedEvent& planned) const;
@@ -87,6 +89,21 @@ class DivideAndConquer final : public Operation {
   int threads_ = 0;
   PartitionTree tree_;
   std::vector<int> unitRoot_;  // per node: the subtree computed with it
+  // With more than one thread, the next batch of subtrees is computed while the events of the
+  // last one add its triangles to the mesh. A copy starts with no such work (clone waits for it).
+  class Ahead;
+  class AheadSlot {
+   public:
+    AheadSlot();
+    AheadSlot(const AheadSlot&);
+    AheadSlot& operator=(const AheadSlot&) = delete;
+    ~AheadSlot();
+    Ahead& operator*() const { return *ahead_; }
+
+   private:
+    std::unique_ptr<Ahead> ahead_;
+  };
+  mutable AheadSlot ahead_;
   // Shared with clones; a finished node's working data is dropped only when no clone holds it.
   std::vector<std::shared_ptr<NodeResult>> results_;
   std::vector<int> pointOffsets_;  // per node: its first added vertex in mesh_, once finished
