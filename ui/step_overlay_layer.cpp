@@ -6,6 +6,8 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <QFont>
+#include <QFontMetricsF>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -22,6 +24,7 @@ namespace {
 constexpr int kCircleSegments = 96;
 constexpr double kTickFraction = 0.22;  // inward tick length, in units of its edge's length
 constexpr double kLabelOffsetPixels = 9.0;
+constexpr int kLabelFontPixels = 13;
 
 using namespace step_colours;
 
@@ -144,6 +147,10 @@ void StepOverlayLayer::detach(VtkView& view) {
     view.forgetProp(t);
   }
   view_ = nullptr;
+}
+
+QMargins StepOverlayLayer::fitMargins() const {
+  return isVisible() ? legendRoom_ : QMargins();
 }
 
 void StepOverlayLayer::viewChanged(const VtkView& view) {
@@ -331,7 +338,7 @@ void StepOverlayLayer::placeLabels() {
   while (textActors_.size() < wanted) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
     vtkTextProperty* p = text->GetTextProperty();
-    p->SetFontSize(13);
+    p->SetFontSize(kLabelFontPixels);
     p->BoldOn();
     p->ShadowOff();
     p->SetFontFamilyToArial();
@@ -346,7 +353,14 @@ void StepOverlayLayer::placeLabels() {
     }
     textActors_.push_back(text);
   }
-  const double offset = kLabelOffsetPixels * worldPerPixel_;
+  // Labels in priority order (A, B, Opt, then the candidates by rank) each take the first free
+  // corner around their point; one that finds none is left out (the Inspector lists them all).
+  labelBoxes_.clear();
+  QFont font;
+  font.setBold(true);
+  font.setPixelSize(kLabelFontPixels);
+  const QFontMetricsF metrics(font);
+  const double s = worldPerPixel_ > 0 ? worldPerPixel_ : 1.0;
   for (size_t i = 0; i < textActors_.size(); ++i) {
     vtkTextActor* text = textActors_[i];
     if (i >= wanted) {
@@ -354,10 +368,45 @@ void StepOverlayLayer::placeLabels() {
       continue;
     }
     const Label& label = labels_[i];
+    // Logical pixels, y down, relative to the world origin: only differences matter.
+    const QPointF at(label.at.x() / s, -label.at.y() / s);
+    const QSizeF size(metrics.horizontalAdvance(label.text) + 4, metrics.height() + 2);
+    std::optional<QRectF> placed;
+    bool right = true, above = true;
+    for (const auto& [r, a] :
+         {std::pair{true, true}, {false, true}, {true, false}, {false, false}}) {
+      const QPointF corner(
+          r ? at.x() + kLabelOffsetPixels : at.x() - kLabelOffsetPixels - size.width(),
+          a ? at.y() - kLabelOffsetPixels - size.height() : at.y() + kLabelOffsetPixels);
+      const QRectF box(corner, size);
+      if (std::none_of(labelBoxes_.begin(), labelBoxes_.end(),
+                       [&box](const QRectF& b) { return b.intersects(box); })) {
+        placed = box;
+        right = r;
+        above = a;
+        break;
+      }
+    }
+    if (!placed) {
+      text->SetVisibility(false);
+      continue;
+    }
+    labelBoxes_.push_back(*placed);
     text->SetInput(label.text.toUtf8().constData());
-    setColour(text->GetTextProperty(), label.colour.darker(115));
-    text->GetTextProperty()->SetFontSize(static_cast<int>(std::lround(13 * dpr_)));
-    text->GetPositionCoordinate()->SetValue(label.at.x() + offset, label.at.y() + offset, 6.0);
+    vtkTextProperty* p = text->GetTextProperty();
+    setColour(p, label.colour.darker(115));
+    p->SetFontSize(static_cast<int>(std::lround(kLabelFontPixels * dpr_)));
+    if (right)
+      p->SetJustificationToLeft();
+    else
+      p->SetJustificationToRight();
+    if (above)
+      p->SetVerticalJustificationToBottom();
+    else
+      p->SetVerticalJustificationToTop();
+    const double dx = (right ? 1 : -1) * kLabelOffsetPixels * s;
+    const double dy = (above ? 1 : -1) * kLabelOffsetPixels * s;
+    text->GetPositionCoordinate()->SetValue(label.at.x() + dx, label.at.y() + dy, 6.0);
     text->SetVisibility(true);
   }
 }

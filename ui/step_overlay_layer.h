@@ -3,6 +3,8 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <QMargins>
+#include <QRectF>
 #include <array>
 #include <memory>
 #include <vector>
@@ -47,6 +49,9 @@ class StepOverlayLayer : public ViewLayer {
   // The candidate drawn with a ring, -1 when none (what the Inspector's click selected).
   int selectedCandidate() const { return selected_; }
   int labelCount() const { return static_cast<int>(labels_.size()); }
+  // The labels drawn, as boxes in logical pixels (relative positions only): those that would
+  // have covered a label of higher priority are left out.
+  const std::vector<QRectF>& labelBoxes() const { return labelBoxes_; }
   // Points where a rejected candidate's sides cross the front, as drawn.
   int crossingMarks() const { return crossingMarks_; }
 
@@ -57,7 +62,12 @@ class StepOverlayLayer : public ViewLayer {
   void detach(VtkView& view) override;
   void viewChanged(const VtkView& view) override;
   BBox bounds() const override { return bounds_; }
+  QMargins fitMargins() const override;
   bool isLive() const override { return true; }
+  // The room beside or below the step legend in the view's top-left corner (null: no legend),
+  // which "fit to data" keeps the data out of.
+  void setLegendRoom(const QMargins& room) { legendRoom_ = room; }
+  const QMargins& legendRoom() const { return legendRoom_; }
 
  protected:
   void applyVisibility() override;
@@ -89,12 +99,14 @@ class StepOverlayLayer : public ViewLayer {
   PolyActor problemPoints_;
 
   std::vector<Label> labels_;
+  std::vector<QRectF> labelBoxes_;
   std::vector<vtkSmartPointer<vtkTextActor>> textActors_;
   VtkView* view_ = nullptr;
   int selected_ = -1;
   int crossingMarks_ = 0;
   double worldPerPixel_ = 0.0;
   double dpr_ = 1.0;
+  QMargins legendRoom_;
   bool labelsWanted_ = true;
   bool frontWanted_ = true;
   BBox bounds_;

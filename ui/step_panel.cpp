@@ -1,6 +1,7 @@
 #include "ui/step_panel.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -36,7 +37,8 @@ int tickFor(double speed) {
 
 }  // namespace
 
-StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions, QWidget* parent)
+StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
+                     const QList<QAction*>& toggles, QWidget* parent)
     : QWidget(parent), controller_(controller) {
   auto* buttons = new QGridLayout;
   int column = 0;
@@ -97,6 +99,15 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(buttons);
+  for (QAction* a : toggles) {
+    auto* box = new QCheckBox(a->text().remove('&'));
+    box->setObjectName(a->objectName() + "Box");
+    box->setToolTip(a->toolTip());
+    box->setChecked(a->isChecked());
+    connect(box, &QCheckBox::toggled, a, &QAction::setChecked);
+    connect(a, &QAction::toggled, box, &QCheckBox::setChecked);
+    layout->addWidget(box);
+  }
   layout->addLayout(form);
   layout->addWidget(new QLabel(tr("Timeline")));
   layout->addWidget(timeline_);

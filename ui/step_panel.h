@@ -18,8 +18,10 @@ class StepPanel : public QWidget {
   Q_OBJECT
 
  public:
-  // actions: step, stepMany, play, back, reset, runToEnd, in that order.
-  StepPanel(StepController& controller, const QList<QAction*>& actions, QWidget* parent = nullptr);
+  // actions: step, stepMany, play, back, reset, runToEnd, in that order; toggles: checkable
+  // actions shown as check boxes under the buttons ("Follow the step").
+  StepPanel(StepController& controller, const QList<QAction*>& actions,
+            const QList<QAction*>& toggles = {}, QWidget* parent = nullptr);
 
   int stepCount() const;
   QSlider* timeline() const { return timeline_; }

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -11,6 +12,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QPainter>
+#include <QTimer>
 #include <QToolBar>
 #include <limits>
 
@@ -100,6 +102,7 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
       overlay_(new StepOverlayLayer(this)),
       legend_(new StepLegendWidget(&view)) {
   view_.addLayer(overlay_);
+  view_.installEventFilter(this);
   legend_->move(kLegendMargin, kLegendMargin);
   legend_->hide();
   createActions();
@@ -156,6 +159,16 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
 }
 
 Stepper::~Stepper() = default;
+
+bool Stepper::eventFilter(QObject* watched, QEvent* event) {
+  // Docks raised or the window resized: the step may have left the view's free part. After the
+  // layout has settled.
+  if (watched == &view_ && event->type() == QEvent::Resize && controller_->active())
+    QTimer::singleShot(0, this, [this] {
+      if (controller_->active()) followStep();
+    });
+  return QObject::eventFilter(watched, event);
+}
 
 void Stepper::createActions() {
   auto add = [this](QAction* a) {
@@ -224,6 +237,14 @@ void Stepper::createActions() {
   legend->setCheckable(true);
   legend->setChecked(true);
   connect(legend, &QAction::toggled, this, [this] { updateActions(); });
+  auto* follow = add(makeAction(this, "actionFollowStep", tr("&Follow the Step"), {},
+                                tr("Pan and zoom to each step's neighbourhood (not while play "
+                                   "takes several steps a frame)")));
+  follow->setCheckable(true);
+  follow->setChecked(true);
+  connect(follow, &QAction::toggled, this, [this](bool on) {
+    if (on && controller_->active()) followStep();
+  });
   auto* labels = add(makeAction(this, "actionShowStepLabels", tr("Step L&abels"), {},
                                 tr("Number the candidates and name A, B and Opt in the view")));
   labels->setCheckable(true);
@@ -250,6 +271,7 @@ void Stepper::fillMenu(QMenu* menu) {
   menu->addSeparator();
   menu->addAction(action("actionShowStepLegend"));
   menu->addAction(action("actionShowStepLabels"));
+  menu->addAction(action("actionFollowStep"));
   menu->addSeparator();
   menu->addAction(action("actionKeepSteppedMesh"));
   menu->addAction(action("actionEndStepping"));
@@ -257,9 +279,10 @@ void Stepper::fillMenu(QMenu* menu) {
 
 void Stepper::createDocks(QMainWindow& window) {
   auto action = [this](const char* name) { return window_.findChild<QAction*>(name); };
-  panel_ = new StepPanel(
-      *controller_, {action("actionStepReset"), action("actionStepBack"), action("actionStep"),
-                     action("actionStepMany"), action("actionPlay"), action("actionRunToEnd")});
+  panel_ = new StepPanel(*controller_,
+                         {action("actionStepReset"), action("actionStepBack"), action("actionStep"),
+                          action("actionStepMany"), action("actionPlay"), action("actionRunToEnd")},
+                         {action("actionFollowStep")});
   inspector_ = new InspectorPanel;
   teaching_ = new TeachingPanel;
   debugger_ = new DebuggerPanel(
@@ -616,6 +639,7 @@ void Stepper::refresh() {
       teaching_->showStep(step, &op.mesh());  // emits phaseChanged, which refreshes again
       return;
     }
+    followStep();
     StepOverlayLayer::State state;
     state.mesh = &op.mesh();
     if (const Front* front = currentFront()) state.front = front->edges();
@@ -699,6 +723,85 @@ QString Stepper::stepCaptionText() const {
   return tr("The starting front: %1").arg(sourceName_);
 }
 
+void Stepper::updateLegend() {
+  const QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
+  // The front's legend; a partition is explained by the mesh layer's own.
+  const bool show =
+      controller_->active() && source_ != Source::Partition && legend && legend->isChecked();
+  legend_->setVisible(show);
+  if (show == !overlay_->legendRoom().isNull()) return;
+  QMargins room;
+  if (show) {
+    // Fitted views keep the data beside the legend or below it, whichever leaves the domain
+    // larger; the side stays for the session, so following the step does not jump.
+    const QSize legendSize = legend_->sizeHint() + QSize(2, 2) * kLegendMargin;
+    const QMargins left(legendSize.width(), 0, 0, 0);
+    const QMargins top(0, legendSize.height(), 0, 0);
+    const Vec2 size = view_.dataBounds().size();
+    auto scale = [&](const QMargins& m) {
+      return std::min((view_.width() - m.left()) / std::max(size.x(), 1e-300),
+                      (view_.height() - m.top()) / std::max(size.y(), 1e-300));
+    };
+    room = scale(top) > scale(left) ? top : left;
+  }
+  overlay_->setLegendRoom(room);
+  if (view_.isFitted()) view_.fitToData();
+}
+
+void Stepper::followStep() {
+  const QAction* follow = window_.findChild<QAction*>("actionFollowStep");
+  if (!follow || !follow->isChecked() || source_ == Source::Partition) return;
+  // Play that batches steps into frames would pan the view every frame.
+  if (controller_->running() && controller_->lastFrameSteps() > 1) return;
+  const TriMesh& mesh = controller_->operation().mesh();
+  auto valid = [&mesh](int v) { return v >= 0 && v < mesh.numPoints(); };
+  BBox box;
+  double length = 0.0;
+  if (const auto* step = std::get_if<FrontStep>(&controller_->lastEvent());
+      step && valid(step->base.first) && valid(step->base.second)) {
+    const Vec2 a = mesh.point(step->base.first), b = mesh.point(step->base.second);
+    length = (b - a).norm();
+    box.extend(a);
+    box.extend(b);
+    box.extend(step->apex);
+    box.extend(step->opt);
+    for (const Candidate& c : step->candidates) box.extend(c.position);
+    if (!step->radii.empty()) {
+      const double r = *std::max_element(step->radii.begin(), step->radii.end());
+      box.extend(step->opt - Vec2(r, r));
+      box.extend(step->opt + Vec2(r, r));
+    }
+  } else if (const DirectedEdge head = queueHead(); valid(head.first) && valid(head.second)) {
+    // Before the first step: where the next one starts.
+    box.extend(mesh.point(head.first));
+    box.extend(mesh.point(head.second));
+    length = box.diagonal();
+  }
+  if (box.empty() || !(length > 0)) return;
+  // The step and enough of the front around it to see where it sits: about eight base edges
+  // across, more when its candidates reach further.
+  const Vec2 centre = box.center();
+  const double half = std::max(0.65 * std::max(box.size().x(), box.size().y()), 4.0 * length);
+  BBox wanted;
+  wanted.extend(centre - Vec2(half, half));
+  wanted.extend(centre + Vec2(half, half));
+  updateLegend();
+  // The part of the view the legend and the colour bar leave free.
+  const BBox free = view_.unobstructedBox();
+  const Vec2 seen = free.size();
+  const bool fits = free.contains(wanted.min) && free.contains(wanted.max);
+  // Zoom when the whole domain is shown, when the step does not fit, or when it would be a
+  // speck; otherwise keep the zoom and pan only when the step leaves the middle of the view,
+  // so that most steps draw over the same cached picture.
+  if (view_.isFitted() || !fits || 2 * half < std::min(seen.x(), seen.y()) / 12) {
+    view_.fitTo(wanted);
+    return;
+  }
+  const BBox middle = free.inflated(-0.2 * std::min(seen.x(), seen.y()));
+  if (!middle.contains(box.min) || !middle.contains(box.max))
+    view_.setView(view_.viewCenter() + (centre - free.center()), view_.worldPerPixel());
+}
+
 void Stepper::updateActions() {
   const bool active = controller_->active();
   const bool done = controller_->done();
@@ -722,9 +825,7 @@ void Stepper::updateActions() {
     play->setChecked(controller_->playing());
     play->setText(controller_->playing() ? tr("Pause") : tr("Play"));
   }
-  QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
-  // The front's legend; a partition is explained by the mesh layer's own.
-  legend_->setVisible(active && source_ != Source::Partition && legend && legend->isChecked());
+  updateLegend();
 }
 
 void Stepper::showProblem(int index) {

@@ -99,6 +99,9 @@ class Stepper : public QObject {
  signals:
   void sessionChanged(bool active);
 
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   void createActions();
   void createDocks(QMainWindow& window);
@@ -112,6 +115,10 @@ class Stepper : public QObject {
   bool check(const StepEvent& event);
   void recheckAfterSeek();
   void refresh();
+  // "Follow the step": brings the current step's neighbourhood into view.
+  void followStep();
+  // Shows or hides the step legend and keeps a fitted view clear of it.
+  void updateLegend();
   void updateActions();
   const Front* currentFront() const;
   DirectedEdge queueHead();

@@ -296,8 +296,7 @@ void VtkView::setView(const Vec2& center, double worldPerPixel) {
   notifyViewChanged();
 }
 
-void VtkView::fitTo(const BBox& box) {
-  if (box.empty()) return;
+QMargins VtkView::reservedMargins() const {
   QMargins reserved;
   for (const ViewLayer* layer : layers_)
     if (layer->isVisible()) {
@@ -307,17 +306,40 @@ void VtkView::fitTo(const BBox& box) {
                    std::max(reserved.right(), m.right()), std::max(reserved.bottom(), m.bottom()));
     }
   // Keep at least half the view for the data, whatever the layers ask for.
-  const int w = std::max(width() / 2, width() - reserved.left() - reserved.right());
-  const int h = std::max(height() / 2, height() - reserved.top() - reserved.bottom());
+  auto shrink = [](int& a, int& b, int most) {
+    if (a + b <= most) return;
+    const double f = static_cast<double>(most) / (a + b);
+    a = static_cast<int>(a * f);
+    b = static_cast<int>(b * f);
+  };
+  int l = reserved.left(), r = reserved.right(), t = reserved.top(), b = reserved.bottom();
+  shrink(l, r, width() / 2);
+  shrink(t, b, height() / 2);
+  return {l, t, r, b};
+}
+
+BBox VtkView::unobstructedBox() const {
+  const QMargins m = reservedMargins();
+  BBox box;
+  box.extend(toWorld(QPointF(m.left(), m.top())));
+  box.extend(toWorld(QPointF(width() - m.right(), height() - m.bottom())));
+  return box;
+}
+
+void VtkView::fitTo(const BBox& box) {
+  if (box.empty()) return;
+  const QMargins reserved = reservedMargins();
+  const int w = std::max(1, width() - reserved.left() - reserved.right());
+  const int h = std::max(1, height() - reserved.top() - reserved.bottom());
   const Vec2 size = box.size();
-  double extent = std::max(size.x() / std::max(1, w), size.y() / std::max(1, h));
+  double extent = std::max(size.x() / w, size.y() / h);
   // A single point or a degenerate box still gets a sensible zoom.
   if (!(extent > 0)) extent = std::max(1e-9, std::max(std::abs(box.min.x()), 1.0)) * 1e-3;
   hasFitted_ = width() > 1 && height() > 1;
   const double s = extent * (1.0 + 2.0 * kFitMargin);
   // The box's centre goes to the middle of the area left free.
-  const double dx = 0.5 * (reserved.left() - reserved.right()) * (w < width() ? 1.0 : 0.0);
-  const double dy = 0.5 * (reserved.top() - reserved.bottom()) * (h < height() ? 1.0 : 0.0);
+  const double dx = 0.5 * (reserved.left() - reserved.right());
+  const double dy = 0.5 * (reserved.top() - reserved.bottom());
   setView(box.center() - Vec2(dx * s, -dy * s), s);
 }
 

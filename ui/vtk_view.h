@@ -3,6 +3,7 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <QMargins>
 #include <QOpenGLWidget>
 #include <QPointF>
 #include <QTimer>
@@ -57,6 +58,9 @@ class VtkView : public QOpenGLWidget {
   double worldPerPixel() const;
   Vec2 viewCenter() const;
   BBox visibleBox() const;
+  // The visible box less the room the layers' screen-fixed parts take (a legend, a colour bar).
+  BBox unobstructedBox() const;
+  QMargins reservedMargins() const;
 
   void setView(const Vec2& center, double worldPerPixel);
   void fitTo(const BBox& box);

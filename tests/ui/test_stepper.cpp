@@ -68,6 +68,11 @@ class TestStepper : public QObject {
     QVERIFY(window_->openFile(QStringLiteral(FRONTMESH_SAMPLES "/") + sample));
   }
   const TriMesh& steppedMesh() { return controller().operation().mesh(); }
+  void setFollow(bool on) {
+    QAction* a = window_->findChild<QAction*>("actionFollowStep");
+    QVERIFY(a);
+    a->setChecked(on);
+  }
 
  private slots:
   void initTestCase() {
@@ -135,6 +140,7 @@ class TestStepper : public QObject {
 
   void quickFramesMatchAFullRedraw() {
     open("plate_with_holes.poly");
+    setFollow(false);  // the camera stays: every step can be drawn from the cache
     QVERIFY(stepper().startFromDocument());
     controller().stepMany(40);
     ui::VtkView& view = window_->view();
@@ -176,6 +182,66 @@ class TestStepper : public QObject {
         s.mean == 0.0,
         qPrintable(
             QString("%1% of pixels differ, mean %2").arg(100 * s.differingFraction).arg(s.mean)));
+    stepper().endSession();
+    setFollow(true);
+  }
+
+  void followingZoomsToTheStep() {
+    open("e_shape.poly");
+    ui::VtkView& view = window_->view();
+    view.fitToData();
+    const double fitted = view.worldPerPixel();
+    QVERIFY(stepper().startFromDocument());
+    controller().seek(30);
+    QTest::qWait(20);
+    const auto* step = std::get_if<FrontStep>(&controller().lastEvent());
+    QVERIFY(step);
+    const Vec2 a = steppedMesh().point(step->base.first);
+    const Vec2 b = steppedMesh().point(step->base.second);
+    // The base edge is in the part of the view the legend and the colour bar leave free, and
+    // drawn several times larger than in the whole-domain view.
+    const BBox free = view.unobstructedBox();
+    QVERIFY(free.contains(a) && free.contains(b));
+    const double pixels = (b - a).norm() / view.worldPerPixel();
+    QVERIFY2(pixels > 2.5 * (b - a).norm() / fitted && pixels > 25,
+             qPrintable(QString("the base edge is %1 pixels long").arg(pixels)));
+    // The next step close by keeps the zoom.
+    const double zoom = view.worldPerPixel();
+    controller().step();
+    QCOMPARE(view.worldPerPixel(), zoom);
+    // Not following: the view stays where the user put it.
+    setFollow(false);
+    view.fitToData();
+    const Vec2 centre = view.viewCenter();
+    controller().step();
+    QCOMPARE(view.viewCenter(), centre);
+    setFollow(true);
+    stepper().endSession();
+  }
+
+  void labelsDoNotCollide() {
+    open("narrow_slit.poly");
+    setFollow(false);
+    QVERIFY(stepper().startFromDocument());
+    window_->view().fitToData();
+    // A step with several candidates, so several labels about one spot.
+    const ui::StepOverlayLayer& overlay = stepper().overlay();
+    while (overlay.labelCount() < 5 && !controller().done()) controller().step();
+    QVERIFY(overlay.labelCount() >= 5);
+    auto overlapping = [](const std::vector<QRectF>& boxes) {
+      for (size_t i = 0; i < boxes.size(); ++i)
+        for (size_t j = i + 1; j < boxes.size(); ++j)
+          if (boxes[i].intersects(boxes[j])) return true;
+      return false;
+    };
+    // The whole domain: the step is a few pixels across, so labels are left out.
+    QVERIFY(!overlay.labelBoxes().empty());
+    QVERIFY(static_cast<int>(overlay.labelBoxes().size()) < overlay.labelCount());
+    QVERIFY(!overlapping(overlay.labelBoxes()));
+    // Following the step: all of them, still apart.
+    setFollow(true);
+    QCOMPARE(static_cast<int>(overlay.labelBoxes().size()), overlay.labelCount());
+    QVERIFY(!overlapping(overlay.labelBoxes()));
     stepper().endSession();
   }
 
