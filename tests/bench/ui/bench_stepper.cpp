@@ -5,10 +5,16 @@
 // Prints one JSON line. Run under xvfb-run; llvmpipe renders on the CPU.
 //
 //   bench_stepper [--triangles N] [--steps S] [--size WxH] [--profile]
+//   bench_stepper --snapshot-memory [--no-snapshots] [--triangles N]
 //
-// --profile adds a second JSON line: where an unchanged frame's time goes (each figure the median
-// of several frames, each frame finished with glFinish): the VTK render against the blit and
-// Qt's composition of the window, and the render with each layer or pass switched off.
+// --snapshot-memory runs the advancing front to its end through the stepper's timeline, without
+// a window, and prints the resident memory before and after the run, with the snapshots the
+// timeline kept (or none with --no-snapshots, for the run's own memory).
+// --profile adds a second JSON line: where a frame's time goes (each figure the median of several
+// frames, each finished with glFinish), for a quick frame (drawn from the cached scene, as while
+// stepping) and a still one (the renderer's own path, with FXAA): the VTK render against the
+// blit, Qt's composition of the window and the swap, and the still render with each layer or
+// pass switched off.
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -18,7 +24,6 @@
 #include <QElapsedTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
-#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QWindow>
 #include <algorithm>
@@ -29,6 +34,10 @@
 #include <string>
 #include <vector>
 
+#include "core/domain/domain_topology.h"
+#include "core/front/advancing_front.h"
+#include "core/operation/step_timeline.h"
+#include "core/sizing/domain_size_field.h"
 #include "support/test_domains.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
@@ -43,6 +52,49 @@ namespace {
 
 double seconds(const QElapsedTimer& clock) {
   return static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+}
+
+// Resident memory of this process, bytes.
+long residentBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  long pages = 0, resident = 0;
+  if (f) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * 4096;
+}
+
+int snapshotMemory(double h, bool snapshots) {
+  const long before = residentBytes();
+  auto domain = std::make_shared<const fm::Domain>(fm::test::squareMinusCircle(h));
+  auto topology = std::make_shared<const fm::DomainTopology>(fm::analyseTopology(*domain));
+  fm::SizeOptions sizeOptions;
+  sizeOptions.automatic = false;
+  sizeOptions.h = h;
+  std::shared_ptr<const fm::SizeField> size = fm::makeSizeField(*domain, *topology, sizeOptions);
+  fm::TimelineOptions options;
+  if (!snapshots) {
+    options.snapshotInterval = std::int64_t{1} << 40;
+    options.maxSnapshots = 1;
+  }
+  fm::StepTimeline timeline(
+      [domain, topology, size] {
+        return std::make_unique<fm::AdvancingFront>(*domain, *topology, size, fm::FrontOptions{});
+      },
+      options);
+  QElapsedTimer clock;
+  clock.start();
+  while (!timeline.done()) timeline.advance(100000);
+  const double seconds = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+  const long after = residentBytes();
+  std::printf(
+      "{\"triangles\": %d, \"steps\": %lld, \"snapshots\": %d, \"rss_before_mb\": %.1f, "
+      "\"rss_after_mb\": %.1f, \"rss_growth_mb\": %.1f, \"run_s\": %.2f}\n",
+      timeline.operation().mesh().numTriangles(), static_cast<long long>(timeline.position()),
+      timeline.snapshotCount(), static_cast<double>(before) / 1e6, static_cast<double>(after) / 1e6,
+      static_cast<double>(after - before) / 1e6, seconds);
+  return 0;
 }
 
 double median(std::vector<double> v) {
@@ -126,13 +178,6 @@ std::string profileFrames(fm::ui::MainWindow& window) {
     out += buffer;
   };
   QElapsedTimer clock;
-  std::vector<double> status;
-  for (int i = 0; i < kFrames; ++i) {
-    clock.restart();
-    window.statusBar()->repaint();
-    status.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
-  }
-  add("status_bar_repaint_ms", median(status));
   FrameTimer timer(view);
   timer.frames(2, true);  // fills the cached scene
   const long redraws = view.sceneCache().cacheRedraws();
@@ -210,10 +255,16 @@ int main(int argc, char** argv) {
   int steps = 300;
   int width = 1600, height = 1000;
   bool profile = false;
+  bool memory = false;
+  bool snapshots = true;
   for (int i = 1; i < argc; ++i) {
     const bool value = i + 1 < argc;
     if (!std::strcmp(argv[i], "--profile"))
       profile = true;
+    else if (!std::strcmp(argv[i], "--snapshot-memory"))
+      memory = true;
+    else if (!std::strcmp(argv[i], "--no-snapshots"))
+      snapshots = false;
     else if (value && !std::strcmp(argv[i], "--triangles"))
       triangles = std::stol(argv[++i]);
     else if (value && !std::strcmp(argv[i], "--steps"))
@@ -223,6 +274,7 @@ int main(int argc, char** argv) {
   }
   const double area = 1.0 - std::numbers::pi * 0.0625;
   const double h = std::sqrt(area / (0.4330127 * 1.25 * static_cast<double>(triangles)));
+  if (memory) return snapshotMemory(h, snapshots);
 
   fm::ui::MainWindow window(false);
   window.setInteractive(false);
@@ -256,38 +308,36 @@ int main(int argc, char** argv) {
     frameProfile = profileFrames(window);
   }
 
-  // The parts: a step with its panels and overlay updated but no render, and a render of an
-  // unchanged scene.
+  // The parts: a step with its panels and overlay updated but no render, and a frame of an
+  // unchanged scene. A frame is what the event loop paints after update(): the view and any
+  // dock a step changed, in one composition of the window (QWidget::repaint() of a
+  // QOpenGLWidget is not reliably synchronous in Qt 6).
   clock.restart();
   for (int i = 0; i < 20; ++i) controller.step();
   const double stepOnly = seconds(clock) / 20;
-  clock.restart();
-  for (int i = 0; i < 20; ++i) window.view().repaint();
-  const double renderOnly = seconds(clock) / 20;
-
-  // One step, one redraw: repaint() renders synchronously; grabbing the framebuffer waits for
-  // the GPU (here the CPU rasteriser) to finish the frame.
+  double renderOnly = 0.0;
+  double perRedraw = 0.0;
+  double perGrab = 0.0;
+  {
+    FrameTimer timer(window.view());
+    clock.restart();
+    for (int i = 0; i < 20; ++i) timer.frame();
+    renderOnly = seconds(clock) / 20;
+    // One step, one frame.
+    clock.restart();
+    for (int i = 0; i < steps; ++i) {
+      controller.step();
+      timer.frame();
+    }
+    perRedraw = seconds(clock);
+  }
+  // The view's frame alone, into its framebuffer, without the window's composition.
   clock.restart();
   for (int i = 0; i < steps; ++i) {
     controller.step();
-    window.view().repaint();
-  }
-  const double perRedraw = seconds(clock);
-  clock.restart();
-  for (int i = 0; i < steps / 3; ++i) {
-    controller.step();
-    window.view().repaint();
     (void)window.view().grabFramebuffer();
   }
-  const double perFinishedRedraw = seconds(clock);
-  // As the editor runs: a step, then the event loop paints whatever changed (the view, the
-  // docks) in one composition of the window.
-  clock.restart();
-  for (int i = 0; i < steps; ++i) {
-    controller.step();
-    QCoreApplication::processEvents();
-  }
-  const double perWindowRedraw = seconds(clock);
+  perGrab = seconds(clock);
 
   // Play at the top speed for two seconds: the timer batches steps per frame.
   controller.setSpeed(fm::ui::StepController::kMaxSpeed);
@@ -317,13 +367,11 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"triangles\": %d, \"h\": %.6g, \"view\": [%d, %d], \"fast_forward_s\": %.3f, "
       "\"step_without_render_s\": %.4f, \"render_unchanged_s\": %.4f, "
-      "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_finished_redraw\": %.1f, "
-      "\"steps_per_s_with_window_redraw\": %.1f, "
+      "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_view_grab\": %.1f, "
       "\"play_steps_per_s\": %.0f, \"play_frames_per_s\": %.1f, \"seek_half_back_s\": %.4f, "
       "\"seek_forward_s\": %.4f, \"back_one_s\": %.4f, \"snapshots\": %d}\n",
       controller.operation().mesh().numTriangles(), h, window.view().width(),
-      window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw,
-      (steps / 3) / perFinishedRedraw, steps / perWindowRedraw,
+      window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw, steps / perGrab,
       static_cast<double>(playSteps) / played, playFrames / played, seekHalf, seekForward, back,
       controller.timeline().snapshotCount());
   if (profile) std::printf("%s\n", frameProfile.c_str());
