@@ -165,7 +165,7 @@ bool Stepper::eventFilter(QObject* watched, QEvent* event) {
   // layout has settled.
   if (watched == &view_ && event->type() == QEvent::Resize && controller_->active())
     QTimer::singleShot(0, this, [this] {
-      if (controller_->active()) followStep();
+      if (controller_->active()) followStep(true);
     });
   return QObject::eventFilter(watched, event);
 }
@@ -748,7 +748,7 @@ void Stepper::updateLegend() {
   if (view_.isFitted()) view_.fitToData();
 }
 
-void Stepper::followStep() {
+void Stepper::followStep(bool zoom) {
   const QAction* follow = window_.findChild<QAction*>("actionFollowStep");
   if (!follow || !follow->isChecked() || source_ == Source::Partition) return;
   // Play that batches steps into frames would pan the view every frame.
@@ -793,7 +793,7 @@ void Stepper::followStep() {
   // Zoom when the whole domain is shown, when the step does not fit, or when it would be a
   // speck; otherwise keep the zoom and pan only when the step leaves the middle of the view,
   // so that most steps draw over the same cached picture.
-  if (view_.isFitted() || !fits || 2 * half < std::min(seen.x(), seen.y()) / 12) {
+  if (zoom || view_.isFitted() || !fits || 2 * half < std::min(seen.x(), seen.y()) / 3) {
     view_.fitTo(wanted);
     return;
   }

@@ -115,8 +115,9 @@ class Stepper : public QObject {
   bool check(const StepEvent& event);
   void recheckAfterSeek();
   void refresh();
-  // "Follow the step": brings the current step's neighbourhood into view.
-  void followStep();
+  // "Follow the step": brings the current step's neighbourhood into view (zoom: at the
+  // neighbourhood's zoom even when it is in view already).
+  void followStep(bool zoom = false);
   // Shows or hides the step legend and keeps a fitted view clear of it.
   void updateLegend();
   void updateActions();
