@@ -20,6 +20,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
@@ -317,19 +318,35 @@ int main(int argc, char** argv) {
   const double stepOnly = seconds(clock) / 20;
   double renderOnly = 0.0;
   double perRedraw = 0.0;
+  double perFollowedRedraw = 0.0;
+  long followRedraws = 0;
   double perGrab = 0.0;
   {
     FrameTimer timer(window.view());
     clock.restart();
     for (int i = 0; i < 20; ++i) timer.frame();
     renderOnly = seconds(clock) / 20;
-    // One step, one frame.
+    // One step, one frame, the whole domain in view; then following the step, which moves the
+    // camera (and redraws the cached mesh) whenever the step leaves the middle of the view.
+    QAction* follow = window.findChild<QAction*>("actionFollowStep");
+    follow->setChecked(false);
+    window.view().fitToData();
+    timer.frame();
     clock.restart();
     for (int i = 0; i < steps; ++i) {
       controller.step();
       timer.frame();
     }
     perRedraw = seconds(clock);
+    follow->setChecked(true);
+    const long redrawsBefore = window.view().sceneCache().cacheRedraws();
+    clock.restart();
+    for (int i = 0; i < steps; ++i) {
+      controller.step();
+      timer.frame();
+    }
+    perFollowedRedraw = seconds(clock);
+    followRedraws = window.view().sceneCache().cacheRedraws() - redrawsBefore;
   }
   // The view's frame alone, into its framebuffer, without the window's composition.
   clock.restart();
@@ -367,11 +384,13 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"triangles\": %d, \"h\": %.6g, \"view\": [%d, %d], \"fast_forward_s\": %.3f, "
       "\"step_without_render_s\": %.4f, \"render_unchanged_s\": %.4f, "
-      "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_view_grab\": %.1f, "
+      "\"steps_per_s_with_redraw\": %.1f, \"steps_per_s_with_redraw_following\": %.1f, "
+      "\"following_cache_redraws\": %ld, \"steps_per_s_with_view_grab\": %.1f, "
       "\"play_steps_per_s\": %.0f, \"play_frames_per_s\": %.1f, \"seek_half_back_s\": %.4f, "
       "\"seek_forward_s\": %.4f, \"back_one_s\": %.4f, \"snapshots\": %d}\n",
       controller.operation().mesh().numTriangles(), h, window.view().width(),
-      window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw, steps / perGrab,
+      window.view().height(), fastForward, stepOnly, renderOnly, steps / perRedraw,
+      steps / perFollowedRedraw, followRedraws, steps / perGrab,
       static_cast<double>(playSteps) / played, playFrames / played, seekHalf, seekForward, back,
       controller.timeline().snapshotCount());
   if (profile) std::printf("%s\n", frameProfile.c_str());
