@@ -889,7 +889,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 bool MainWindow::meshNow() {
   MeshResult result = meshDomain(document_->domain(), document_->options());
   if (!result.ok()) {
-    const MeshFailure failure = MeshFailure::describe(result);
+    const MeshFailure failure = MeshFailure::describe(result, document_->domain().idBase);
     reportError(failure.title, failure.message);
     return false;
   }
@@ -982,13 +982,13 @@ void MainWindow::validateNow() {
   issues_ =
       document_->domain().empty() ? std::vector<DomainIssue>{} : validate(document_->domain());
   boundaryLayer_->setIssues(issues_);
-  problemsPanel_->setIssues(issues_);
+  problemsPanel_->setIssues(issues_, document_->domain().idBase);
   int errors = 0;
   const DomainIssue* first = nullptr;
   for (const DomainIssue& issue : issues_)
     if (issue.severity == DomainIssue::Severity::Error && errors++ == 0) first = &issue;
   if (first) {
-    const QString message = QString::fromStdString(first->message());
+    const QString message = QString::fromStdString(first->message(document_->domain().idBase));
     problemLabel_->setFullText(errors == 1
                                    ? tr("\u26a0 %1").arg(message)
                                    : tr("\u26a0 %1 (+%2 more)").arg(message).arg(errors - 1));
@@ -1017,7 +1017,7 @@ void MainWindow::showIssue(const DomainIssue& issue) {
   if (!box.empty())
     view_->fitTo(box.inflated(std::max(box.diagonal(), 0.05 * d.bounds().diagonal())));
   editor_->setSelection(selection);
-  messageLabel_->setFullText(QString::fromStdString(issue.message()));
+  messageLabel_->setFullText(QString::fromStdString(issue.message(document_->domain().idBase)));
 }
 
 void MainWindow::zoomToTriangle(int triangle) {

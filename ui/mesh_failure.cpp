@@ -1,6 +1,6 @@
 #include "ui/mesh_failure.h"
 
-#include <QStringList>
+#include <algorithm>
 
 namespace fm::ui {
 
@@ -8,17 +8,25 @@ namespace {
 constexpr int kMaxIssuesShown = 8;
 }  // namespace
 
-MeshFailure MeshFailure::describe(const MeshResult& result) {
+QStringList domainErrorLines(const std::vector<DomainIssue>& issues, int idBase) {
+  QStringList lines;
+  int errors = 0;
+  for (const DomainIssue& issue : issues) {
+    if (issue.severity != DomainIssue::Severity::Error) continue;
+    if (++errors <= kMaxIssuesShown) lines << QString::fromStdString(issue.message(idBase));
+  }
+  if (errors > kMaxIssuesShown)
+    lines << MeshFailure::tr("\u2026 and %1 more").arg(errors - kMaxIssuesShown);
+  return lines;
+}
+
+MeshFailure MeshFailure::describe(const MeshResult& result, int idBase) {
   switch (result.status) {
     case MeshResult::Status::InvalidDomain: {
-      QStringList lines;
-      int errors = 0;
-      for (const DomainIssue& issue : result.issues) {
-        if (issue.severity != DomainIssue::Severity::Error) continue;
-        if (++errors <= kMaxIssuesShown) lines << QString::fromStdString(issue.message());
-      }
-      if (errors > kMaxIssuesShown)
-        lines << tr("\u2026 and %n more", nullptr, errors - kMaxIssuesShown);
+      const int errors =
+          static_cast<int>(std::count_if(result.issues.begin(), result.issues.end(),
+                                         [](const DomainIssue& issue) { return issue.isError(); }));
+      const QStringList lines = domainErrorLines(result.issues, idBase);
       return {tr("Cannot mesh"),
               (errors == 1
                    ? tr("The domain has a problem to fix before it can be meshed:")

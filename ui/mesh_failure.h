@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 #include <QString>
+#include <QStringList>
+#include <vector>
 
 #include "core/pipeline/mesh_pipeline.h"
 
@@ -17,7 +19,11 @@ struct MeshFailure {
   QString title;
   QString message;
 
-  static MeshFailure describe(const MeshResult& result);
+  // idBase: the domain's (Domain::idBase), so that ids read as in the file it came from.
+  static MeshFailure describe(const MeshResult& result, int idBase);
 };
+
+// The domain's errors, one per line, at most a handful and then how many more.
+QStringList domainErrorLines(const std::vector<DomainIssue>& issues, int idBase);
 
 }  // namespace fm::ui

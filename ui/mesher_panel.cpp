@@ -291,14 +291,14 @@ void MesherPanel::onFinished() {
     case MeshResult::Status::InvalidDomain:
       result_->setText(tr("The domain is not valid."));
       emit status(tr("Meshing refused: the domain is not valid (see Problems)."));
-      emit failed(MeshFailure::describe(r));
+      emit failed(MeshFailure::describe(r, document_.domain().idBase));
       return;
     case MeshResult::Status::Failed: {
       const QString message =
           r.error ? QString::fromStdString(r.error->message) : tr("unknown error");
       result_->setText(tr("Failed: %1").arg(message));
       emit status(tr("Meshing failed: %1").arg(message));
-      emit failed(MeshFailure::describe(r));
+      emit failed(MeshFailure::describe(r, document_.domain().idBase));
       return;
     }
   }

@@ -28,7 +28,7 @@ int ProblemsPanel::count() const {
   return static_cast<int>(issues_.size());
 }
 
-void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues) {
+void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues, int idBase) {
   issues_ = issues;
   std::stable_sort(issues_.begin(), issues_.end(), [](const DomainIssue& a, const DomainIssue& b) {
     return a.severity == DomainIssue::Severity::Error && b.severity != DomainIssue::Severity::Error;
@@ -40,7 +40,7 @@ void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues) {
     const bool error = issue.severity == DomainIssue::Severity::Error;
     errors += error;
     auto* item = new QListWidgetItem(QIcon(error ? ":/icons/problems.svg" : ":/icons/marker.svg"),
-                                     QString::fromStdString(issue.message()));
+                                     QString::fromStdString(issue.message(idBase)));
     item->setData(Qt::UserRole, static_cast<int>(i));
     if (!error) item->setForeground(QColor(0x8a, 0x5a, 0x00));
     list_->addItem(item);

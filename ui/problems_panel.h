@@ -17,7 +17,8 @@ class ProblemsPanel : public QWidget {
  public:
   explicit ProblemsPanel(QWidget* parent = nullptr);
 
-  void setIssues(const std::vector<DomainIssue>& issues);
+  // idBase: the domain's, so that ids read as in its file.
+  void setIssues(const std::vector<DomainIssue>& issues, int idBase = 0);
   int count() const;
 
  signals:

@@ -95,11 +95,12 @@ bool SceneCachePass::ensureCache(vtkOpenGLRenderWindow* window, int width, int h
   return ok;
 }
 
-void SceneCachePass::copyRenderToCache(vtkOpenGLRenderWindow* window) {
+void SceneCachePass::copyWhole(vtkOpenGLRenderWindow* window, vtkOpenGLFramebufferObject* from,
+                               vtkOpenGLFramebufferObject* to) const {
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
-  window->GetRenderFramebuffer()->Bind(GL_READ_FRAMEBUFFER);
-  cache_->Bind(GL_DRAW_FRAMEBUFFER);
+  from->Bind(GL_READ_FRAMEBUFFER);
+  to->Bind(GL_DRAW_FRAMEBUFFER);
   const int extent[4] = {0, width_ - 1, 0, height_ - 1};
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   state->vtkglDisable(GL_SCISSOR_TEST);
@@ -108,17 +109,12 @@ void SceneCachePass::copyRenderToCache(vtkOpenGLRenderWindow* window) {
   state->PopFramebufferBindings();
 }
 
+void SceneCachePass::copyRenderToCache(vtkOpenGLRenderWindow* window) {
+  copyWhole(window, window->GetRenderFramebuffer(), cache_);
+}
+
 void SceneCachePass::copyCacheToRender(vtkOpenGLRenderWindow* window) {
-  vtkOpenGLState* state = window->GetState();
-  state->PushFramebufferBindings();
-  cache_->Bind(GL_READ_FRAMEBUFFER);
-  window->GetRenderFramebuffer()->Bind(GL_DRAW_FRAMEBUFFER);
-  const int extent[4] = {0, width_ - 1, 0, height_ - 1};
-  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  vtkOpenGLFramebufferObject::Blit(extent, extent, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT,
-                                   GL_NEAREST);
-  state->PopFramebufferBindings();
+  copyWhole(window, cache_, window->GetRenderFramebuffer());
 }
 
 bool SceneCachePass::cacheStillValid(const vtkRenderState* state,

@@ -74,6 +74,9 @@ class SceneCachePass : public vtkRenderPass {
                           const vtkRenderState& sub);
   void copyRenderToCache(vtkOpenGLRenderWindow* window);
   void copyCacheToRender(vtkOpenGLRenderWindow* window);
+  // Colour and depth of the whole view, from one framebuffer to the other.
+  void copyWhole(vtkOpenGLRenderWindow* window, vtkOpenGLFramebufferObject* from,
+                 vtkOpenGLFramebufferObject* to) const;
 
   vtkNew<vtkCameraPass> geometry_;  // camera → lights, opaque, translucent
   vtkNew<vtkSequencePass> geometrySteps_;

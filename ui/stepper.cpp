@@ -30,6 +30,7 @@
 #include "ui/document.h"
 #include "ui/document_commands.h"
 #include "ui/inspector_panel.h"
+#include "ui/mesh_failure.h"
 #include "ui/mesh_layer.h"
 #include "ui/panel_dock.h"
 #include "ui/partition_explanation.h"
@@ -324,14 +325,11 @@ bool Stepper::startFromDocument() {
   }
   const std::vector<DomainIssue> issues = validate(domain);
   if (hasErrors(issues)) {
-    QStringList lines;
-    for (const DomainIssue& issue : issues)
-      if (issue.severity == DomainIssue::Severity::Error)
-        lines << QString::fromStdString(issue.message());
+    const QStringList lines = domainErrorLines(issues, domain.idBase);
     hooks_.reportError(tr("Cannot step"),
                        tr("The domain is not valid (see the Problems dock):\n%1\n\nTo step a "
                           "broken front on purpose, use Step \u203a Load Front.")
-                           .arg(lines.mid(0, 6).join('\n')));
+                           .arg(lines.join('\n')));
     return false;
   }
   const MeshOptions options = document_.options();

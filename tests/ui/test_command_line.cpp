@@ -89,14 +89,11 @@ class TestCommandLine : public QObject {
 
   void anInvalidDomainSaysWhatAndWhere() {
     QTemporaryDir dir;
-    const QString bowtie = dir.filePath("bowtie.poly");
-    QFile file(bowtie);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("4 2 0 0\n1 0 0\n2 1 1\n3 1 0\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
-    file.close();
-    const Run run = frontmesh({bowtie, "--mesh", "--export", dir.filePath("out.msh")});
+    const Run run = frontmesh(
+        {FRONTMESH_TEST_DATA "/bowtie.poly", "--mesh", "--export", dir.filePath("out.msh")});
     QCOMPARE(run.exitCode, 1);
-    QVERIFY2(run.err.contains("a problem to fix") && run.err.contains("cross at (0.5, 0.5)"),
+    QVERIFY2(run.err.contains("a problem to fix") &&
+                 run.err.contains("segments 1 and 3 cross at (0.5, 0.5)"),
              qPrintable(run.err));
     QVERIFY(!QFileInfo::exists(dir.filePath("out.msh")));
   }

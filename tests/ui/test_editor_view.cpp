@@ -445,13 +445,8 @@ class TestEditorView : public QObject {
 
   // The Mesher dock's refusal is a message box for a user, and only a message without one.
   void aRefusedRunIsAMessageBoxOnlyForAUser() {
-    QTemporaryDir dir;
-    const QString path = dir.filePath("bowtie.poly");
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("4 2 0 0\n1 0 0\n2 1 1\n3 1 0\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
-    file.close();
-    QVERIFY(window_->openFile(path));
+    // Numbered from 1 in its file, so the message numbers the segments from 1 too.
+    QVERIFY(window_->openFile(FRONTMESH_TEST_DATA "/bowtie.poly"));
     int boxes = 0;
     QString boxText;
     QObject scope;
@@ -469,13 +464,14 @@ class TestEditorView : public QObject {
     mesher.startMeshing();
     QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 30000);
     QCOMPARE(boxes, 0);
-    QVERIFY(failed.front().front().value<MeshFailure>().message.contains("cross at (0.5, 0.5)"));
+    QVERIFY(failed.front().front().value<MeshFailure>().message.contains(
+        "segments 1 and 3 cross at (0.5, 0.5)"));
     window_->setInteractive(true);
     mesher.startMeshing();
     QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 2, 30000);
     window_->setInteractive(false);
     QTRY_COMPARE(boxes, 1);
-    QVERIFY2(boxText.contains("cross at (0.5, 0.5)"), qPrintable(boxText));
+    QVERIFY2(boxText.contains("segments 1 and 3 cross at (0.5, 0.5)"), qPrintable(boxText));
   }
 };
 
