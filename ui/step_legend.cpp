@@ -17,7 +17,7 @@ struct Entry {
   QString text;
 };
 
-std::vector<Entry> entries() {
+std::vector<Entry> entries(const StepLegendContent& content) {
   using namespace step_colours;
   const char* context = "StepLegend";
   auto tr = [context](const char* text) { return QCoreApplication::translate(context, text); };
@@ -34,10 +34,13 @@ std::vector<Entry> entries() {
   for (Verdict v : {Verdict::Accepted, Verdict::LowerScore, Verdict::CrossesFront,
                     Verdict::Inverted, Verdict::ContainsNode, Verdict::TooCloseToFront,
                     Verdict::TooCloseToNode, Verdict::IsBaseVertex, Verdict::OutsideWall})
-    list.push_back({Mark::Dot, verdictColour(v), verdictTitle(v)});
-  list.push_back({Mark::Cross, kCrossing, tr("where a rejected side crosses the front")});
-  list.push_back({Mark::ThickLine, kProblem, tr("front problem")});
-  list.push_back({Mark::Ring, kSelected, tr("candidate picked in the Inspector")});
+    if (content.verdicts[static_cast<size_t>(v)])
+      list.push_back({Mark::Dot, verdictColour(v), verdictTitle(v)});
+  if (content.crossing)
+    list.push_back({Mark::Cross, kCrossing, tr("where a rejected side crosses the front")});
+  if (content.problem) list.push_back({Mark::ThickLine, kProblem, tr("front problem")});
+  if (content.picked)
+    list.push_back({Mark::Ring, kSelected, tr("candidate picked in the Inspector")});
   return list;
 }
 
@@ -46,27 +49,41 @@ constexpr int kSwatch = 24;
 
 }  // namespace
 
-QSize stepLegendSize(const QFont& font) {
+StepLegendContent StepLegendContent::full() {
+  StepLegendContent all;
+  all.verdicts.fill(true);
+  all.crossing = all.problem = all.picked = true;
+  return all;
+}
+
+QStringList stepLegendTexts(const StepLegendContent& content) {
+  QStringList texts;
+  for (const Entry& e : entries(content)) texts.push_back(e.text);
+  return texts;
+}
+
+QSize stepLegendSize(const QFont& font, const StepLegendContent& content) {
   const QFontMetrics metrics(font);
   int width = 0;
-  const auto list = entries();
+  const auto list = entries(content);
   for (const Entry& e : list) width = std::max(width, metrics.horizontalAdvance(e.text));
   const int row = std::max(metrics.height(), 14);
   return {2 * kPadding + kSwatch + 6 + width, 2 * kPadding + row * static_cast<int>(list.size())};
 }
 
-void paintStepLegend(QPainter& painter, const QPoint& topLeft, const QFont& font) {
+void paintStepLegend(QPainter& painter, const QPoint& topLeft, const QFont& font,
+                     const StepLegendContent& content) {
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing);
   painter.setFont(font);
-  const QSize size = stepLegendSize(font);
+  const QSize size = stepLegendSize(font, content);
   painter.setPen(QColor(0xc8, 0xd0, 0xd8));
   painter.setBrush(QColor(255, 255, 255, 225));
   painter.drawRoundedRect(QRect(topLeft, size), 5, 5);
   const QFontMetrics metrics(font);
   const int row = std::max(metrics.height(), 14);
   int y = topLeft.y() + kPadding;
-  for (const Entry& e : entries()) {
+  for (const Entry& e : entries(content)) {
     const QPointF centre(topLeft.x() + kPadding + kSwatch / 2.0, y + row / 2.0);
     const QPointF left = centre - QPointF(kSwatch / 2.0 - 2, 0);
     const QPointF right = centre + QPointF(kSwatch / 2.0 - 2, 0);
@@ -135,12 +152,19 @@ StepLegendWidget::StepLegendWidget(QWidget* parent) : QWidget(parent) {
 }
 
 QSize StepLegendWidget::sizeHint() const {
-  return stepLegendSize(font());
+  return stepLegendSize(font(), content_);
+}
+
+void StepLegendWidget::setContent(const StepLegendContent& content) {
+  if (content == content_) return;
+  content_ = content;
+  resize(sizeHint());
+  update();
 }
 
 void StepLegendWidget::paintEvent(QPaintEvent*) {
   QPainter painter(this);
-  paintStepLegend(painter, QPoint(0, 0), font());
+  paintStepLegend(painter, QPoint(0, 0), font(), content_);
 }
 
 }  // namespace fm::ui

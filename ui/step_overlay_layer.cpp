@@ -178,6 +178,7 @@ void StepOverlayLayer::clearAll() {
   bounds_ = BBox();
   selected_ = -1;
   crossingMarks_ = 0;
+  legendContent_ = {};
   placeLabels();
   emit changed();
 }
@@ -327,6 +328,13 @@ void StepOverlayLayer::setState(const State& state) {
   }
   show(problemEdges_, problemEdges);
   show(problemPoints_, problemPoints);
+
+  legendContent_ = {};
+  for (size_t v = 0; v < byVerdict.size(); ++v)
+    legendContent_.verdicts[v] = !byVerdict[v].ids.empty();
+  legendContent_.crossing = crossingMarks_ > 0;
+  legendContent_.problem = !problemPoints.ids.empty();
+  legendContent_.picked = selected_ >= 0;
 
   applyVisibility();
   placeLabels();

@@ -14,6 +14,7 @@
 #include "core/operation/step_event.h"
 #include "ui/front_step_phase.h"
 #include "ui/poly_actor.h"
+#include "ui/step_legend.h"
 #include "ui/view_layer.h"
 
 class vtkTextActor;
@@ -54,6 +55,8 @@ class StepOverlayLayer : public ViewLayer {
   const std::vector<QRectF>& labelBoxes() const { return labelBoxes_; }
   // Points where a rejected candidate's sides cross the front, as drawn.
   int crossingMarks() const { return crossingMarks_; }
+  // The legend's entries for what is drawn.
+  const StepLegendContent& legendContent() const { return legendContent_; }
 
   void setLabelsVisible(bool visible);
   void setFrontVisible(bool visible);
@@ -104,6 +107,7 @@ class StepOverlayLayer : public ViewLayer {
   VtkView* view_ = nullptr;
   int selected_ = -1;
   int crossingMarks_ = 0;
+  StepLegendContent legendContent_;
   double worldPerPixel_ = 0.0;
   double dpr_ = 1.0;
   QMargins legendRoom_;

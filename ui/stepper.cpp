@@ -648,6 +648,7 @@ void Stepper::refresh() {
     for (const FrontProblem& p : problems_)
       if (p.step < 0 || p.step == position - 1) state.problems.push_back(p);
     overlay_->setState(state);
+    legend_->setContent(overlay_->legendContent());
     debugger_->showProblems(problems_, position);
     if (const auto* error = std::get_if<OperationError>(&controller_->lastEvent());
         error && hooks_.showStatus)
@@ -731,8 +732,10 @@ void Stepper::updateLegend() {
   QMargins room;
   if (show) {
     // Fitted views keep the data beside the legend or below it, whichever leaves the domain
-    // larger; the side stays for the session, so following the step does not jump.
-    const QSize legendSize = legend_->sizeHint() + QSize(2, 2) * kLegendMargin;
+    // larger. The room is the full legend's and the side stays for the session, so following
+    // the step does not jump as the legend lengthens and shortens with the steps.
+    const QSize legendSize =
+        stepLegendSize(legend_->font(), StepLegendContent::full()) + QSize(2, 2) * kLegendMargin;
     const QMargins left(legendSize.width(), 0, 0, 0);
     const QMargins top(0, legendSize.height(), 0, 0);
     const Vec2 size = view_.dataBounds().size();
@@ -849,7 +852,8 @@ QImage Stepper::stepImage() {
   const QSize logical = image.deviceIndependentSize().toSize();
   QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
   if (legend && legend->isChecked() && source_ != Source::Partition)
-    paintStepLegend(painter, QPoint(kLegendMargin, kLegendMargin), legend_->font());
+    paintStepLegend(painter, QPoint(kLegendMargin, kLegendMargin), legend_->font(),
+                    legend_->content());
   paintCaption(painter, logical, stepCaptionText());
   return image;
 }

@@ -63,6 +63,7 @@ class Stepper : public QObject {
 
   StepController& controller() { return *controller_; }
   StepOverlayLayer& overlay() { return *overlay_; }
+  StepLegendWidget& legend() { return *legend_; }
   InspectorPanel& inspector() { return *inspector_; }
   TeachingPanel& teaching() { return *teaching_; }
   DebuggerPanel& debugger() { return *debugger_; }

@@ -23,6 +23,7 @@
 #include "ui/main_window.h"
 #include "ui/mesh_layer.h"
 #include "ui/step_controller.h"
+#include "ui/step_legend.h"
 #include "ui/step_overlay_layer.h"
 #include "ui/step_panel.h"
 #include "ui/stepper.h"
@@ -346,6 +347,70 @@ class TestStepper : public QObject {
     stepper().endSession();
   }
 
+  void theLegendListsWhatTheStepShows() {
+    open("e_shape.poly");
+    setFollow(false);
+    QVERIFY(stepper().startFromDocument());
+    window_->view().fitToData();
+    const ui::StepLegendWidget& legend = stepper().legend();
+    auto listed = [&legend] { return ui::stepLegendTexts(legend.content()); };
+    const QString crossingMark = "where a rejected side crosses the front";
+    const QString picked = "candidate picked in the Inspector";
+    // A step whose only candidate is Opt, accepted.
+    auto optOnly = [](const FrontStep& s) {
+      return s.candidates.size() == 1 && s.candidates.front().vertex < 0 &&
+             s.candidates.front().verdict == Verdict::Accepted;
+    };
+    const FrontStep* step = nullptr;
+    while (!controller().done()) {
+      controller().step();
+      step = std::get_if<FrontStep>(&controller().lastEvent());
+      if (step && optOnly(*step)) break;
+    }
+    QVERIFY2(step && optOnly(*step), "no step of the e shape has Opt as its only candidate");
+    QVERIFY(listed().contains(ui::verdictTitle(Verdict::Accepted)));
+    for (int v = 0; v < ui::kVerdictCount; ++v)
+      if (static_cast<Verdict>(v) != Verdict::Accepted)
+        QVERIFY2(!listed().contains(ui::verdictTitle(static_cast<Verdict>(v))),
+                 qPrintable(ui::verdictTitle(static_cast<Verdict>(v))));
+    QVERIFY(!listed().contains(crossingMark));
+    QVERIFY(!listed().contains(picked));
+    QVERIFY(!listed().contains("front problem"));
+    // The fixed entries, in the full legend's order.
+    const QStringList full = ui::stepLegendTexts(ui::StepLegendContent::full());
+    QCOMPARE(listed(), full.mid(0, 8) + QStringList{ui::verdictTitle(Verdict::Accepted)});
+    // Short on such a step; the fit keeps the full legend's room whatever the step lists, so
+    // the camera does not move as the legend lengthens.
+    QVERIFY(legend.isVisible());
+    const QSize fullSize = ui::stepLegendSize(legend.font(), ui::StepLegendContent::full());
+    QCOMPARE(legend.size(), ui::stepLegendSize(legend.font(), legend.content()));
+    QVERIFY(legend.height() < fullSize.height() / 2);
+    const QMargins room = stepper().overlay().fitMargins();
+    QVERIFY(room.left() >= fullSize.width() || room.top() >= fullSize.height());
+    const double zoom = window_->view().worldPerPixel();
+    const Vec2 centre = window_->view().viewCenter();
+    const int shortHeight = legend.height();
+    while (legend.height() == shortHeight && !controller().done()) controller().step();
+    QVERIFY(legend.height() > shortHeight);
+    QCOMPARE(stepper().overlay().fitMargins(), room);
+    QCOMPARE(window_->view().worldPerPixel(), zoom);
+    QCOMPARE(window_->view().viewCenter(), centre);
+    stepper().endSession();
+
+    // A rejected candidate's side crosses the front: its verdict and the crossing mark, in the
+    // full legend's order.
+    open("narrow_slit.poly");
+    QVERIFY(stepper().startFromDocument());
+    while (stepper().overlay().crossingMarks() == 0 && !controller().done()) controller().step();
+    QVERIFY(stepper().overlay().crossingMarks() > 0);
+    QVERIFY(listed().contains("crosses the front"));
+    QVERIFY(listed().contains(crossingMark));
+    QVERIFY(listed().indexOf("crosses the front") < listed().indexOf(crossingMark));
+    QVERIFY(!listed().contains(picked));
+    stepper().endSession();
+    setFollow(true);
+  }
+
   void clickingACandidateHighlightsIt() {
     open("e_shape.poly");
     QVERIFY(stepper().startFromDocument());
@@ -357,11 +422,14 @@ class TestStepper : public QObject {
     QTableWidget* table = stepper().inspector().table();
     QVERIFY(table->rowCount() >= 2);
     QCOMPARE(stepper().overlay().selectedCandidate(), -1);
+    const QString picked = "candidate picked in the Inspector";
+    QVERIFY(!ui::stepLegendTexts(stepper().legend().content()).contains(picked));
     stepper().inspector().parentWidget()->parentWidget()->show();
     const QRect cell = table->visualItemRect(table->item(1, 4));
     QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
     QCOMPARE(stepper().inspector().selectedCandidate(), 1);
     QCOMPARE(stepper().overlay().selectedCandidate(), 1);
+    QVERIFY(ui::stepLegendTexts(stepper().legend().content()).contains(picked));
     stepper().endSession();
   }
 
@@ -399,6 +467,7 @@ class TestStepper : public QObject {
       QCOMPARE(p.step, std::int64_t{-1});
     }
     QCOMPARE(stepper().debugger().list()->count(), 2);
+    QVERIFY(ui::stepLegendTexts(stepper().legend().content()).contains("front problem"));
     // The mesher cannot close such a front: the run halts where it stalls, and says why.
     stepper().setHaltOnProblem(true);
     QSignalSpy halted(&controller(), &ui::StepController::halted);
