@@ -6,7 +6,10 @@
 // and whether 1 and 2 threads made the very same mesh. tests/bench/compare_dc.sh runs the sizes.
 //
 //   bench_dc --triangles N | --h H  [--size auto|uniform] [--leaf-size L] [--empty-zone W]
-//            [--repeat R] [--verify]
+//            [--repeat R] [--verify] [--only af|dc1|dc2]
+//
+// --only runs that one alone (for a profile of it) and prints its timing without the comparison.
+#include <sys/resource.h>
 #include <time.h>
 
 #include <algorithm>
@@ -40,6 +43,14 @@ double processCpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// Minor page faults of the process so far: first touches of fresh memory, a large share of the
+// time of filling big arrays on a virtual machine.
+double minorFaults() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_minflt);
+}
+
 double seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -63,7 +74,7 @@ std::uint64_t meshHash(const TriMesh& mesh) {
 }
 
 struct Run {
-  std::vector<double> wall, cpu;
+  std::vector<double> wall, cpu, faults;
   nlohmann::ordered_json summary;
   std::uint64_t hash = 0;
 };
@@ -91,6 +102,7 @@ int main(int argc, char** argv) {
   PartitionOptions partition;
   int repeat = 1;
   bool verify = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto next = [&]() -> std::string {
@@ -110,9 +122,15 @@ int main(int argc, char** argv) {
       repeat = std::max(1, std::stoi(next()));
     } else if (arg == "--verify") {
       verify = true;
+    } else if (arg == "--only") {
+      only = next();
+      if (only != "af" && only != "dc1" && only != "dc2") {
+        std::cerr << "bench_dc: --only takes af, dc1 or dc2, not " << only << "\n";
+        return 2;
+      }
     } else {
       std::cerr << "usage: bench_dc --triangles N | --h H [--size auto|uniform] [--leaf-size L] "
-                   "[--empty-zone W] [--repeat R] [--verify]\n";
+                   "[--empty-zone W] [--repeat R] [--verify] [--only af|dc1|dc2]\n";
       return 2;
     }
   }
@@ -130,14 +148,16 @@ int main(int argc, char** argv) {
   const std::shared_ptr<const SizeField> size = makeSizeField(domain, topology, sizeOptions);
 
   Run af, dc[2];
+  auto runs = [&only](const char* what) { return only.empty() || only == what; };
   for (int r = 0; r < repeat; ++r) {
-    {
+    if (runs("af")) {
       const auto start = std::chrono::steady_clock::now();
-      const double cpuStart = processCpuSeconds();
+      const double cpuStart = processCpuSeconds(), faultsStart = minorFaults();
       AdvancingFront mesher(domain, topology, size, FrontOptions{});
       const RunOutcome outcome = runToEnd(mesher);
       af.wall.push_back(seconds(start));
       af.cpu.push_back(processCpuSeconds() - cpuStart);
+      af.faults.push_back(minorFaults() - faultsStart);
       if (!outcome.ok()) fail("the advancing front failed: " + outcome.error->message);
       if (r == 0) {
         const TriMesh& mesh = mesher.mesh();
@@ -146,13 +166,15 @@ int main(int argc, char** argv) {
       }
     }
     for (int threads = 1; threads <= 2; ++threads) {
+      if (!runs(threads == 1 ? "dc1" : "dc2")) continue;
       Run& run = dc[threads - 1];
       const auto start = std::chrono::steady_clock::now();
-      const double cpuStart = processCpuSeconds();
+      const double cpuStart = processCpuSeconds(), faultsStart = minorFaults();
       DivideAndConquer mesher(domain, topology, size, FrontOptions{}, partition, threads);
       const RunOutcome outcome = runToEnd(mesher);
       run.wall.push_back(seconds(start));
       run.cpu.push_back(processCpuSeconds() - cpuStart);
+      run.faults.push_back(minorFaults() - faultsStart);
       if (!outcome.ok()) fail("divide and conquer failed: " + outcome.error->message);
       if (r > 0) continue;
       const TriMesh& mesh = mesher.mesh();
@@ -164,6 +186,7 @@ int main(int argc, char** argv) {
       for (size_t t = 0; t < rho.size(); ++t)
         (tree.node(mesh.tags[t]).leaf() ? leaf : merge).push_back(rho[t]);
       run.summary = rhoSummary(rho);
+      run.summary["mesh_hash"] = std::to_string(run.hash);
       run.summary["nodes"] = tree.size();
       run.summary["leaves"] = tree.leafCount();
       run.summary["leaf_zones"] = rhoSummary(leaf);
@@ -176,8 +199,16 @@ int main(int argc, char** argv) {
     out["seconds"] = median(run.wall);
     out["cpu_seconds"] = median(run.cpu);
     out["seconds_all"] = run.wall;
+    out["cpu_seconds_all"] = run.cpu;
+    out["page_faults_all"] = run.faults;
     return out;
   };
+  if (!only.empty()) {
+    const Run& run = only == "af" ? af : dc[only == "dc1" ? 0 : 1];
+    std::cout << nlohmann::ordered_json{{"h", h}, {"only", only}, {only, timing(run)}}.dump()
+              << std::endl;
+    return 0;
+  }
   const double af1 = median(af.wall), dc1 = median(dc[0].wall), dc2 = median(dc[1].wall);
   const nlohmann::ordered_json out = {
       {"h", h},
