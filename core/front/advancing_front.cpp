@@ -8,6 +8,7 @@
 #include "core/front/bucket_grid.h"
 #include "core/geometry/predicates.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/huge_pages.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
@@ -214,13 +215,29 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   const double hLow = size_->minSize(bounds), hHigh = size_->maxSize();
   if (!walled_ && hLow > 0 && hHigh <= 1.1 * hLow && totalArea_ > 0) {
     const double expected = totalArea_ / (kEquilateralAreaFactor * hLow * hLow);
-    if (expected < 1e9) {
-      const auto triangles = static_cast<size_t>(1.05 * expected) + edges.size();
-      mesh_.triangles.reserve(triangles);
-      mesh_.tags.reserve(triangles);
-      mesh_.points.reserve(static_cast<size_t>(n) + triangles / 2 + 16);
-    }
+    if (expected < 1e9) reserve(static_cast<size_t>(1.05 * expected) + edges.size());
   }
+}
+
+void AdvancingFront::reserve(std::size_t triangles) {
+  const size_t t = mesh_.triangles.size() + triangles;
+  mesh_.triangles.reserve(t);
+  mesh_.tags.reserve(t);
+  mesh_.neighbours.reserve(t);
+  mesh_.constrainedEdges.reserve(t);
+  // About one new vertex per two triangles.
+  const size_t v = mesh_.points.size() + triangles / 2 + 16;
+  mesh_.points.reserve(v);
+  gatherStamp_.reserve(v);
+  evalStamp_.reserve(v);
+  freeSlot_.reserve(v);
+  adviseHugePages(mesh_.triangles);
+  adviseHugePages(mesh_.tags);
+  adviseHugePages(mesh_.neighbours);
+  adviseHugePages(mesh_.points);
+  adviseHugePages(gatherStamp_);
+  adviseHugePages(evalStamp_);
+  adviseHugePages(freeSlot_);
 }
 
 void AdvancingFront::growVertexArrays() {

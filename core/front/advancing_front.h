@@ -71,6 +71,12 @@ class AdvancingFront final : public Operation {
   void setRecording(bool on) override { recording_ = on; }
   bool recording() const { return recording_; }
 
+  // Room for this many more triangles (and their new vertices) before any array grows: a run
+  // whose size is known ahead (a divide and conquer leaf) then fills its arrays in place, instead
+  // of copying them at every doubling into fresh memory, whose first touch costs most of that on
+  // a virtual machine.
+  void reserve(std::size_t triangles);
+
   // A snapshot: a copy of the whole state, with its own index (the size field is shared); null
   // only when the index cannot be copied.
   std::unique_ptr<Operation> clone() const override;

@@ -66,7 +66,10 @@ struct DivideAndConquer::NodeResult {
   std::optional<OperationError> error;
   std::vector<VertexKey> errorVertices;
   std::vector<VertexKey> inputs;  // its local vertices 0 .. k-1, sorted
-  std::vector<Vec2> added;        // its local vertices k .. (a seed triangle's first)
+  // Its front's points: the inputs' positions, then from firstAdded on its own vertices (a seed
+  // triangle's first), kept whole rather than copied out.
+  std::vector<Vec2> points;
+  size_t firstAdded = 0;
   // Its triangles in local vertex ids: the seed triangle (if any), then the front's, so the
   // front's triangle i is the node's i + seeds.
   std::optional<Triangle> seed;
@@ -227,7 +230,9 @@ DivideAndConquer::VertexKey DivideAndConquer::keyOf(int node, int index) const {
 Vec2 DivideAndConquer::position(VertexKey key) const {
   const auto node = static_cast<size_t>(key >> 32);
   const auto index = static_cast<size_t>(key & 0xffffffffu);
-  return node == 0 ? domainPoints_[index] : results_[node - 1]->added[index];
+  if (node == 0) return domainPoints_[index];
+  const NodeResult& r = *results_[node - 1];
+  return r.points[r.firstAdded + index];
 }
 
 int DivideAndConquer::globalId(VertexKey key) const {
@@ -362,6 +367,9 @@ void DivideAndConquer::compute(int id) {
       std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
       std::make_unique<BucketGrid>(node.leaf() ? node.box : mergeStrip(node, *size_), *indexSize_),
       std::move(wall));
+  // A leaf meshes about its box's expected count (a merge only a strip of its box).
+  if (node.leaf() && node.expectedTriangles > 0 && node.expectedTriangles < 1e9)
+    af.reserve(static_cast<size_t>(1.05 * node.expectedTriangles));
   const RunOutcome outcome = runToEnd(af);
   r.steps = af.stepsTaken();
   r.fallbackSteps = af.fallbackSteps();
@@ -377,7 +385,8 @@ void DivideAndConquer::compute(int id) {
   for (const auto& [a, b] : af.exposedEdges()) r.exposed.emplace_back(keyOfLocal(a), keyOfLocal(b));
   for (int v : af.freeVertices()) r.freeLeft.push_back(keyOfLocal(v));
   TriMesh made = af.takeMesh();
-  r.added.assign(made.points.begin() + k, made.points.end());
+  r.points = std::move(made.points);
+  r.firstAdded = static_cast<size_t>(k);
   r.triangles = std::move(made.triangles);
   r.neighbours = std::move(made.neighbours);
 
@@ -461,7 +470,8 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   // Its vertices and triangles join the mesh even when it failed: a failed run keeps the part made.
   const int pointOffset = mesh_.numPoints();
   pointOffsets_[static_cast<size_t>(id - 1)] = pointOffset;
-  mesh_.points.insert(mesh_.points.end(), r.added.begin(), r.added.end());
+  mesh_.points.insert(mesh_.points.end(),
+                      r.points.begin() + static_cast<std::ptrdiff_t>(r.firstAdded), r.points.end());
   const int k = static_cast<int>(r.inputs.size());
   std::vector<int> inputIds(static_cast<size_t>(k));
   for (int v = 0; v < k; ++v)
