@@ -434,7 +434,7 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
     if (attempt == 0) {
       const Verdict verdict = checkNewPoint(a, b, opt, s, base);
       const double score = radiusRatio(A, B, opt);
-      if (verdict == Verdict::Accepted) pending_.push_back({-1, score, -1});
+      if (verdict == Verdict::Accepted) pending_.push_back({-1, score, score, -1});
       if (record) {
         if (!pending_.empty())
           pending_.back().recordIndex = static_cast<int>(record->candidates.size());
@@ -460,14 +460,17 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
         if (record) record->candidates.push_back({v, p, Verdict::Inverted, 0.0});
         continue;
       }
-      const double score = radiusRatio(A, B, p) * options_.existingNodeBonus;
-      pending_.push_back({v, score, record ? static_cast<int>(record->candidates.size()) : -1});
+      const double rho = radiusRatio(A, B, p);
+      const double score = rho * options_.existingNodeBonus;
+      pending_.push_back(
+          {v, score, rho, record ? static_cast<int>(record->candidates.size()) : -1});
       if (record) record->candidates.push_back({v, p, Verdict::LowerScore, score});
     }
     std::sort(pending_.begin(), pending_.end(), [](const Scored& x, const Scored& y) {
       return x.score > y.score || (x.score == y.score && x.vertex < y.vertex);
     });
     std::optional<Apex> chosen;
+    double chosenRho = 0.0;
     for (const Scored& candidate : pending_) {
       Verdict verdict = Verdict::Accepted;  // the new point was checked above
       const Vec2 p = candidate.vertex < 0 ? opt : mesh_.point(candidate.vertex);
@@ -477,14 +480,14 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
           verdict = Verdict::LowerScore;
         } else {
           chosen = Apex{candidate.vertex, p, false};
+          chosenRho = candidate.rho;
         }
       }
       if (record) record->candidates[static_cast<size_t>(candidate.recordIndex)].verdict = verdict;
       if (chosen && !record) break;
     }
     // The edge is exposed, and the step's record dropped, like any a walled run cannot advance.
-    if (chosen && walled_ && radiusRatio(A, B, chosen->position) < wallMinQuality_)
-      return std::nullopt;
+    if (chosen && walled_ && chosenRho < wallMinQuality_) return std::nullopt;
     if (chosen) return chosen;
   }
   if (walled_) return std::nullopt;

@@ -109,6 +109,7 @@ class AdvancingFront final : public Operation {
   struct Scored {
     int vertex;  // -1 for the new point
     double score;
+    double rho;       // its triangle's radius ratio (the score less the existing-node bonus)
     int recordIndex;  // its entry in the step record, when recording
   };
 
