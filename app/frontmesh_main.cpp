@@ -9,7 +9,6 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSurfaceFormat>
 #include <QWindow>
 #include <cstdio>
 #include <limits>
@@ -22,6 +21,7 @@
 #include "ui/step_controller.h"
 #include "ui/stepper.h"
 #include "ui/theme.h"
+#include "ui/vtk_surface_format.h"
 
 namespace {
 
@@ -75,13 +75,7 @@ int usage(const QString& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // VTK needs a core-profile 3.2 context with a depth buffer; set before the application exists.
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(format);
+  fm::ui::useVtkSurfaceFormat();
 
   if (startsWithoutDisplay(argc, argv)) return 1;
   QApplication app(argc, argv);

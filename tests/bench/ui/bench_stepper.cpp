@@ -25,7 +25,6 @@
 #include <QElapsedTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
-#include <QSurfaceFormat>
 #include <QWindow>
 #include <algorithm>
 #include <cmath>
@@ -47,6 +46,7 @@
 #include "ui/step_overlay_layer.h"
 #include "ui/stepper.h"
 #include "ui/theme.h"
+#include "ui/vtk_surface_format.h"
 #include "ui/vtk_view.h"
 
 namespace {
@@ -243,12 +243,7 @@ std::string profileFrames(fm::ui::MainWindow& window) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat format;
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  format.setStencilBufferSize(8);
-  QSurfaceFormat::setDefaultFormat(format);
+  fm::ui::useVtkSurfaceFormat();
   QApplication app(argc, argv);
   fm::ui::applyLightTheme(app);
 
