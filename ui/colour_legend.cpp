@@ -12,6 +12,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "ui/colours.h"
 #include "ui/vtk_helpers.h"
@@ -20,12 +21,14 @@ namespace fm::ui {
 
 namespace {
 // Logical pixels.
-constexpr int kWidth = 196;
 constexpr int kPadding = 8;
 constexpr int kRowHeight = 20;
 constexpr int kTitleHeight = 22;
 constexpr int kSwatchWidth = 30;
 constexpr int kSwatchHeight = 13;
+constexpr int kSwatchGap = 8;
+constexpr int kTitleFontSize = 13;
+constexpr int kRowFontSize = 12;
 const QColor kBacking{0xff, 0xff, 0xff, 0xe0};
 
 void styleText(vtkTextProperty* p, bool bold) {
@@ -52,14 +55,6 @@ ColourLegend::ColourLegend() {
 }
 
 ColourLegend::~ColourLegend() = default;
-
-int ColourLegend::width() {
-  return kWidth;
-}
-
-int ColourLegend::height() const {
-  return 2 * kPadding + kTitleHeight + kRowHeight * static_cast<int>(rows_.size());
-}
 
 void ColourLegend::addTo(vtkRenderer* renderer) {
   renderer_ = renderer;
@@ -89,15 +84,19 @@ void ColourLegend::setContent(const QString& title, std::vector<Row> rows) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->SetInput((i == 0 ? title_ : rows_[i - 1].text).toUtf8().constData());
     styleText(text->GetTextProperty(), i == 0);
+    // Points: the render window's dots per inch carry the device pixel ratio.
+    text->GetTextProperty()->SetFontSize(i == 0 ? kTitleFontSize : kRowFontSize);
     texts_.push_back(text);
     if (renderer_) renderer_->AddActor2D(text);
   }
   rebuild();
 }
 
-void ColourLegend::place(double right, double top, double devicePixelRatio) {
-  right_ = right;
-  top_ = top;
+void ColourLegend::layOut(double viewWidth, double viewHeight, double devicePixelRatio) {
+  // Called on every pan and zoom: only a new size lays it out again.
+  if (viewWidth == viewWidth_ && viewHeight == viewHeight_ && devicePixelRatio == dpr_) return;
+  viewWidth_ = viewWidth;
+  viewHeight_ = viewHeight;
   dpr_ = devicePixelRatio;
   rebuild();
 }
@@ -109,10 +108,19 @@ void ColourLegend::setVisible(bool visible) {
 }
 
 void ColourLegend::rebuild() {
+  double textWidth = 0.0;
+  for (size_t i = 0; i < texts_.size(); ++i) {
+    const double w =
+        textSize(texts_[i]->GetTextProperty(), i == 0 ? title_ : rows_[i - 1].text, dpr_).width();
+    textWidth = std::max(textWidth, i == 0 ? w : kSwatchWidth + kSwatchGap + w);
+  }
+  const double width = std::ceil(2 * kPadding + textWidth);
+  const double height = 2 * kPadding + kTitleHeight + kRowHeight * static_cast<int>(rows_.size());
+  box_ = QRectF(viewWidth_ - kMargin - width, kMargin, width, height);
   const double s = dpr_;
-  const double left = right_ - kWidth * s;
-  const double height =
-      (2 * kPadding + kTitleHeight + kRowHeight * static_cast<int>(rows_.size())) * s;
+  const double left = std::round(box_.left() * s);
+  const double right = std::round(box_.right() * s);
+  const double top = std::round((viewHeight_ - box_.top()) * s);
   points_->SetNumberOfPoints(0);
   cells_->Reset();
   colours_->SetNumberOfTuples(0);
@@ -129,24 +137,20 @@ void ColourLegend::rebuild() {
         static_cast<unsigned char>(c.blue()), static_cast<unsigned char>(c.alpha())};
     colours_->InsertNextTypedTuple(rgba);
   };
-  quad(left, top_ - height, right_, top_, kBacking);
-  const int fontPixels = static_cast<int>(12 * s + 0.5);
-  if (!texts_.empty()) {
-    texts_[0]->GetTextProperty()->SetFontSize(static_cast<int>(13 * s + 0.5));
+  quad(left, top - std::round(height * s), right, top, kBacking);
+  if (!texts_.empty())
     texts_[0]->SetDisplayPosition(static_cast<int>(left + kPadding * s),
-                                  static_cast<int>(top_ - (kPadding + kTitleHeight / 2.0) * s));
-  }
+                                  static_cast<int>(top - (kPadding + kTitleHeight / 2.0) * s));
   for (size_t i = 0; i < rows_.size(); ++i) {
     const double middle =
-        top_ - (kPadding + kTitleHeight + kRowHeight * (static_cast<double>(i) + 0.5)) * s;
+        top - (kPadding + kTitleHeight + kRowHeight * (static_cast<double>(i) + 0.5)) * s;
     const double x0 = left + kPadding * s;
     const std::vector<QColor>& swatch = rows_[i].swatch;
     const double step = kSwatchWidth * s / static_cast<double>(std::max<size_t>(1, swatch.size()));
     for (size_t k = 0; k < swatch.size(); ++k)
       quad(x0 + step * static_cast<double>(k), middle - kSwatchHeight * s / 2,
            x0 + step * static_cast<double>(k + 1), middle + kSwatchHeight * s / 2, swatch[k]);
-    texts_[i + 1]->GetTextProperty()->SetFontSize(fontPixels);
-    texts_[i + 1]->SetDisplayPosition(static_cast<int>(x0 + (kSwatchWidth + 8) * s),
+    texts_[i + 1]->SetDisplayPosition(static_cast<int>(x0 + (kSwatchWidth + kSwatchGap) * s),
                                       static_cast<int>(middle));
   }
   points_->Modified();

@@ -4,6 +4,7 @@
 #include <vtkSmartPointer.h>
 
 #include <QColor>
+#include <QRectF>
 #include <QString>
 #include <vector>
 
@@ -19,7 +20,8 @@ class vtkUnsignedCharArray;
 namespace fm::ui {
 
 // A small screen-fixed legend of colour swatches and labels (the partition colouring's, in place
-// of the colour bar): a title, then one row per entry, on a light backing.
+// of the colour bar) in the view's top right corner: a title, then one row per entry, on a light
+// backing as wide as its longest text needs.
 class ColourLegend {
  public:
   struct Row {
@@ -36,13 +38,14 @@ class ColourLegend {
   void removeFrom(vtkRenderer* renderer);
   void setContent(const QString& title, std::vector<Row> rows);
   const std::vector<Row>& rows() const { return rows_; }
-  // Puts the legend's top right corner at (right, top), device pixels from the bottom left.
-  void place(double right, double top, double devicePixelRatio);
+  // Lays the legend out for a view of this size (logical pixels).
+  void layOut(double viewWidth, double viewHeight, double devicePixelRatio);
   void setVisible(bool visible);
   bool isVisible() const { return visible_; }
-  // Its size in logical pixels.
-  static int width();
-  int height() const;
+  // The backing, in widget coordinates (logical pixels, origin top left).
+  QRectF box() const { return box_; }
+  // The gap between the backing and the view's edges, logical pixels.
+  static constexpr double kMargin = 8.0;
 
  private:
   void rebuild();
@@ -57,9 +60,10 @@ class ColourLegend {
   vtkNew<vtkActor2D> actor_;
   std::vector<vtkSmartPointer<vtkTextActor>> texts_;  // the title, then one per row
   vtkRenderer* renderer_ = nullptr;
-  double right_ = 0.0;
-  double top_ = 0.0;
+  double viewWidth_ = 0.0;
+  double viewHeight_ = 0.0;
   double dpr_ = 1.0;
+  QRectF box_;
   bool visible_ = true;
 };
 

@@ -11,10 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkProperty2D.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
-#include <vtkTextProperty.h>
 #include <vtkTypeInt32Array.h>
 
 #include <QLocale>
@@ -40,9 +37,9 @@ constexpr double kMinPixelsForEdges = 5.0;
 constexpr double kFullEdgePixels = 18.0;
 const QColor kFaintEdge(0xa8, 0xb4, 0xc0);
 constexpr double kMinPixelsForVertices = 10.0;
-// The colour bar's place at the right of the view, in logical pixels.
-constexpr int kColourBarPixels = 96;
-constexpr int kColourBarHeightPixels = 300;
+// The most of the view's width or height the partition legend may take beside or above the
+// data, as the colour bar.
+constexpr double kLegendMostOfView = ColourBar::kMostOfWidth;
 constexpr int kMaxFreshTriangles = 4096;
 
 float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric,
@@ -132,35 +129,6 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   hp->SetEdgeColor(hedge[0], hedge[1], hedge[2]);
   highlightActor_->SetPosition(0, 0, layer_depth::kHighlight);
 
-  colourBar_->SetLookupTable(lookupTable_);
-  colourBar_->SetOrientationToVertical();
-  colourBar_->SetNumberOfLabels(6);
-  colourBar_->SetLabelFormat("%.2f");
-  colourBar_->SetBarRatio(0.3);
-  // Placed in device pixels at the view's right edge by viewChanged().
-  colourBar_->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-  colourBar_->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
-  colourBar_->SetTextPositionToPrecedeScalarBar();
-  colourBar_->UnconstrainedFontSizeOn();
-  for (vtkTextProperty* text :
-       {colourBar_->GetTitleTextProperty(), colourBar_->GetLabelTextProperty()}) {
-    setColour(text, colours::kText);
-    text->ShadowOff();
-    text->ItalicOff();
-    text->SetFontFamilyToArial();
-    text->SetFontSize(12);
-  }
-  colourBar_->GetTitleTextProperty()->BoldOn();
-  colourBar_->GetTitleTextProperty()->SetFontSize(13);
-  useUnicodeFont(colourBar_->GetTitleTextProperty());
-  useUnicodeFont(colourBar_->GetLabelTextProperty());
-  colourBar_->GetLabelTextProperty()->BoldOff();
-  colourBar_->SetVerticalTitleSeparation(14);
-  // Keeps the labels readable where the bar lies over a mesh (a view not fitted to the data).
-  colourBar_->DrawBackgroundOn();
-  setColour(colourBar_->GetBackgroundProperty(), QColor(Qt::white));
-  colourBar_->GetBackgroundProperty()->SetOpacity(0.85);
-
   updateLookupTable();
   updateLook();
 }
@@ -177,7 +145,7 @@ void MeshLayer::attach(VtkView& view) {
   view.setPropRole(freshActor_, PropRole::Fresh);
   r->AddActor(verticesActor_);
   r->AddActor(highlightActor_);
-  r->AddActor2D(colourBar_);
+  colourBar_.addTo(r);
   legend_.addTo(r);
   applyVisibility();
 }
@@ -190,7 +158,7 @@ void MeshLayer::detach(VtkView& view) {
   view.forgetProp(freshActor_);
   r->RemoveActor(verticesActor_);
   r->RemoveActor(highlightActor_);
-  r->RemoveActor2D(colourBar_);
+  colourBar_.removeFrom(r);
   legend_.removeFrom(r);
 }
 
@@ -198,21 +166,40 @@ BBox MeshLayer::bounds() const {
   return bounds_;
 }
 
+bool MeshLayer::legendFitsBeside() const {
+  const QRectF box = legend_.box();
+  const double m = ColourLegend::kMargin;
+  return box.width() + 2 * m <= kLegendMostOfView * viewWidth_ &&
+         box.height() + 2 * m <= viewHeight_;
+}
+
+bool MeshLayer::legendFitsAbove() const {
+  const QRectF box = legend_.box();
+  const double m = ColourLegend::kMargin;
+  return box.height() + 2 * m <= kLegendMostOfView * viewHeight_ &&
+         box.width() + 2 * m <= viewWidth_;
+}
+
 QMargins MeshLayer::fitMargins() const {
   if (legend_.isVisible()) {
     // The legend sits in the top right corner: keep the data beside it or below it, whichever
     // leaves the data larger.
-    const QMargins right(0, 0, ColourLegend::width() + 16, 0);
-    const QMargins top(0, legend_.height() + 16, 0, 0);
+    const QRectF box = legend_.box();
+    const double m = ColourLegend::kMargin;
+    const QMargins right(0, 0, static_cast<int>(std::ceil(box.width() + 2 * m)), 0);
+    const QMargins top(0, static_cast<int>(std::ceil(box.height() + 2 * m)), 0, 0);
+    if (!legendFitsAbove()) return right;
+    if (!legendFitsBeside()) return top;
     const Vec2 size = bounds_.size();
-    if (!(size.x() > 0 && size.y() > 0 && viewWidth_ > 0 && viewHeight_ > 0)) return right;
-    auto scale = [&](const QMargins& m) {
-      return std::min((viewWidth_ - m.left() - m.right()) / size.x(),
-                      (viewHeight_ - m.top() - m.bottom()) / size.y());
+    if (!(size.x() > 0 && size.y() > 0)) return right;
+    auto scale = [&](const QMargins& margins) {
+      return std::min((viewWidth_ - margins.left() - margins.right()) / size.x(),
+                      (viewHeight_ - margins.top() - margins.bottom()) / size.y());
     };
     return scale(top) > scale(right) ? top : right;
   }
-  return colourBar_->GetVisibility() ? QMargins(0, 0, kColourBarPixels, 0) : QMargins();
+  if (!colourBar_.isShown()) return {};
+  return {0, 0, static_cast<int>(std::ceil(colourBar_.box().width() + 2 * ColourBar::kMargin)), 0};
 }
 
 void MeshLayer::setMesh(std::shared_ptr<const TriMesh> mesh) {
@@ -357,9 +344,8 @@ void MeshLayer::updateLookupTable() {
   fillQualityLookupTable(lookupTable_, metric_);
   facesMapper_->SetScalarRange(low, high);
   freshMapper_->SetScalarRange(low, high);
-  colourBar_->SetTitle(metricShortLabel(metric_).toUtf8().constData());
-  colourBar_->SetLabelFormat(metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle ? "%.0f"
-                                                                                        : "%.2f");
+  const bool degrees = metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle;
+  colourBar_.setScale(lookupTable_, low, high, degrees ? 0 : 2, metricShortLabel(metric_));
 }
 
 void MeshLayer::setPartition(std::shared_ptr<const PartitionTree> partition) {
@@ -375,6 +361,7 @@ void MeshLayer::setCountingOutOfTree(bool on) {
   if (on == countingOutOfTree_) return;
   countingOutOfTree_ = on;
   updateLegend();
+  updateLook();
   emit changed();
 }
 
@@ -507,13 +494,10 @@ void MeshLayer::viewChanged(const VtkView& view) {
   devicePixelRatio_ = view.devicePixelRatioF();
   viewWidth_ = view.width();
   viewHeight_ = view.height();
-  const double dpr = devicePixelRatio_;
-  const double w = view.width() * dpr;
-  const double h = view.height() * dpr;
-  const double barHeight = std::min(kColourBarHeightPixels * dpr, 0.6 * h);
-  colourBar_->SetPosition(w - (kColourBarPixels - 8) * dpr, 24 * dpr);
-  colourBar_->SetPosition2((kColourBarPixels - 16) * dpr, barHeight);
-  legend_.place(w - 8 * dpr, h - 8 * dpr, dpr);
+  const bool barFitted = colourBar_.fits();
+  const bool legendFitted = legendFitsBeside() || legendFitsAbove();
+  colourBar_.layOut(viewWidth_, viewHeight_, devicePixelRatio_);
+  legend_.layOut(viewWidth_, viewHeight_, devicePixelRatio_);
   const double edge = meanEdgeLength();
   const double pixels = edge > 0 ? edge / view.worldPerPixel() : 1e9;
   const bool crossed =
@@ -521,7 +505,10 @@ void MeshLayer::viewChanged(const VtkView& view) {
       (pixels >= kMinPixelsForVertices) != (pixelsPerEdge_ >= kMinPixelsForVertices);
   pixelsPerEdge_ = pixels;
   updateEdgeColour();
-  if (crossed) updateLook();
+  // A view too small for the legends beside the data does not show them.
+  if (crossed || barFitted != colourBar_.fits() ||
+      legendFitted != (legendFitsBeside() || legendFitsAbove()))
+    updateLook();
 }
 
 void MeshLayer::updateEdgeColour() {
@@ -552,11 +539,12 @@ void MeshLayer::updateLook() {
   verticesActor_->SetVisibility(visible && verticesWanted_ &&
                                 pixelsPerEdge_ >= kMinPixelsForVertices);
   highlightActor_->SetVisibility(visible && !highlight_.empty());
-  colourBar_->SetVisibility(visible && colourBarWanted_ && byScalars &&
-                            colouring_ == Colouring::Quality);
+  colourBar_.setVisible(visible && colourBarWanted_ && byScalars &&
+                        colouring_ == Colouring::Quality);
   // An animated run lists its nodes from the start, before any has made a triangle.
   legend_.setVisible(isVisible() && (any || countingOutOfTree_) && colourBarWanted_ && byScalars &&
-                     colouring_ == Colouring::Partition);
+                     colouring_ == Colouring::Partition &&
+                     (legendFitsBeside() || legendFitsAbove()));
 }
 
 void MeshLayer::applyVisibility() {

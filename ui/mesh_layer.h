@@ -8,6 +8,7 @@
 #include "core/mesh/tri_mesh.h"
 #include "core/partition/partition_tree.h"
 #include "core/quality/triangle_quality.h"
+#include "ui/colour_bar.h"
 #include "ui/colour_legend.h"
 #include "ui/partition_colours.h"
 #include "ui/view_layer.h"
@@ -19,7 +20,6 @@ class vtkLookupTable;
 class vtkPoints;
 class vtkPolyData;
 class vtkPolyDataMapper;
-class vtkScalarBarActor;
 class vtkTypeInt32Array;
 
 namespace fm::ui {
@@ -56,6 +56,7 @@ class MeshLayer : public ViewLayer {
   // being animated.
   void setCountingOutOfTree(bool on);
   const ColourLegend& legend() const { return legend_; }
+  const ColourBar& colourBar() const { return colourBar_; }
   // The fill colour of a triangle as drawn now (the lookup table's), invalid without one.
   QColor triangleColour(int triangle) const;
 
@@ -93,6 +94,9 @@ class MeshLayer : public ViewLayer {
   void updateLookupTable();
   void updatePalette();
   void updateLegend();
+  // Whether the legend leaves the data most of the view, beside it or above it.
+  bool legendFitsBeside() const;
+  bool legendFitsAbove() const;
   void updateLook();
   void updateEdgeColour();
   void rebuildHighlight();
@@ -136,7 +140,7 @@ class MeshLayer : public ViewLayer {
   std::vector<int> highlight_;
 
   vtkNew<vtkLookupTable> lookupTable_;
-  vtkNew<vtkScalarBarActor> colourBar_;
+  ColourBar colourBar_;
   std::shared_ptr<const PartitionTree> partition_;
   PartitionPalette palette_;
   ColourLegend legend_;

@@ -2,10 +2,14 @@
 
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
+#include <vtkStdString.h>
 #include <vtkTextProperty.h>
+#include <vtkTextRenderer.h>
 
 #include <QColor>
 #include <QFileInfo>
+#include <QSizeF>
+#include <QString>
 #include <array>
 
 // Small conversions between Qt colours and VTK properties.
@@ -32,6 +36,17 @@ inline void useUnicodeFont(vtkTextProperty* p) {
   if (!QFileInfo::exists(file)) return;
   p->SetFontFamily(VTK_FONT_FILE);
   p->SetFontFile(file);
+}
+
+// The room `text` takes drawn with `p`, in logical pixels: font sizes are in points, and the view's
+// render window has 72 dots per inch per device pixel ratio (a point is a logical pixel).
+inline QSizeF textSize(vtkTextProperty* p, const QString& text, double devicePixelRatio) {
+  int box[4] = {0, 0, 0, 0};
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  const int dpi = static_cast<int>(72.0 * devicePixelRatio + 0.5);
+  if (!renderer || !renderer->GetBoundingBox(p, vtkStdString(text.toStdString()), box, dpi))
+    return {};
+  return {(box[1] - box[0] + 1) / devicePixelRatio, (box[3] - box[2] + 1) / devicePixelRatio};
 }
 
 }  // namespace fm::ui

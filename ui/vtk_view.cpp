@@ -156,6 +156,9 @@ void VtkView::updateRenderWindowSize() {
 void VtkView::resizeGL(int, int) {
   updateRenderWindowSize();
   if ((!hasFitted_ || fitted_) && cameraInteraction_) {
+    // The layers lay their screen-fixed parts out for the new size first: the fit keeps clear
+    // of them.
+    for (ViewLayer* layer : layers_) layer->viewChanged(*this);
     fitToData();
   } else {
     applyCamera();
