@@ -69,6 +69,8 @@ namespace {
 constexpr int kMaxRecentFiles = 10;
 constexpr int kValidationDelayMs = 60;
 constexpr QSize kDefaultWindowSize(1480, 920);
+// The default layout keeps at least this share of the window's width for the view.
+constexpr double kLeastViewShare = 0.4;
 
 QIcon icon(const char* name) {
   return QIcon(QStringLiteral(":/icons/%1.svg").arg(name));
@@ -863,11 +865,22 @@ void MainWindow::showEvent(QShowEvent* event) {
   auto* quality = findChild<QDockWidget*>("qualityDock");
   // Wide enough for the panels' contents, so they do not scroll sideways.
   const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
-  resizeDocks({boundary, mesher},
-              {std::max(300, boundaryPanel_->minimumSizeHint().width() + scrollBar),
-               std::max(340, qualityPanel_->minimumSizeHint().width() + scrollBar)},
-              Qt::Horizontal);
+  const int left = std::max(300, boundaryPanel_->minimumSizeHint().width() + scrollBar);
+  const int right = std::max(340, qualityPanel_->minimumSizeHint().width() + scrollBar);
+  resizeDocks({boundary, mesher}, {left, right}, Qt::Horizontal);
   resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
+  // The docks' widths as laid out (their tab bars and contents may want more than asked for).
+  layout()->activate();
+  if (view_->width() < kLeastViewShare * width()) {
+    // Two columns of docks leave the view a strip of a small window: the left column's docks
+    // join the right column's top tabs, and the one column leaves the view most of the width.
+    for (const char* name : {"boundaryDock", "displayDock", "historyDock", "problemsDock"})
+      tabifyDockWidget(mesher, findChild<QDockWidget*>(name));
+    mesher->raise();
+    const int column =
+        std::min(right, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));
+    resizeDocks({mesher}, {column}, Qt::Horizontal);
+  }
   // Room for the dock's title and for the coarse-boundary advice that may appear under Mesh.
   const int mesherHeight = mesherPanel_->sizeHint().height() + 104;
   resizeDocks({mesher, quality}, {mesherHeight, std::max(300, height() - mesherHeight)},
