@@ -49,6 +49,12 @@ class ThreadLimit {
   std::optional<tbb::global_control> control_;
 };
 
+// Frees a vector's memory: `v = {}` would only clear it (it assigns an empty initializer list).
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
 BBox mergeStrip(const PartitionNode& node, const SizeField& size) {
   BBox strip = node.box;
   const int axis = node.axis;
@@ -239,6 +245,16 @@ int DivideAndConquer::globalId(VertexKey key) const {
   const auto node = static_cast<size_t>(key >> 32);
   const int index = static_cast<int>(key & 0xffffffffu);
   return node == 0 ? index : pointOffsets_[node - 1] + index;
+}
+
+std::size_t DivideAndConquer::heldBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = 0;
+  for (const std::shared_ptr<NodeResult>& r : results_)
+    total += bytes(r->errorVertices) + bytes(r->inputs) + bytes(r->points) + bytes(r->triangles) +
+             bytes(r->neighbours) + bytes(r->constrained) + bytes(r->open) + bytes(r->start) +
+             bytes(r->exposed) + bytes(r->freeLeft);
+  return total;
 }
 
 std::int64_t DivideAndConquer::plannedSteps() const {
@@ -519,19 +535,19 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   // What only this event and the parent's start needed, unless a clone still has it to come.
   if (result.use_count() == 1) {
     r.seed.reset();
-    r.triangles = {};
-    r.neighbours = {};
-    r.constrained = {};
-    r.open = {};
-    r.inputs = {};
-    r.start = {};
+    release(r.triangles);
+    release(r.neighbours);
+    release(r.constrained);
+    release(r.open);
+    release(r.inputs);
+    release(r.start);
   }
   if (!tree_.node(id).leaf())
     for (int c : tree_.node(id).children)
       if (const std::shared_ptr<NodeResult>& child = results_[static_cast<size_t>(c - 1)];
           child.use_count() == 1) {
-        child->exposed = {};
-        child->freeLeft = {};
+        release(child->exposed);
+        release(child->freeLeft);
       }
   if (r.error) {
     failed_ = true;

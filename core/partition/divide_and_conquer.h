@@ -57,6 +57,9 @@ class DivideAndConquer final : public Operation {
   int eventCount() const { return static_cast<int>(plan_.size()); }
   int fallbackSteps() const { return fallbackSteps_; }     // the root's constrained-Delaunay steps
   std::int64_t frontSteps() const { return frontSteps_; }  // triangles the fronts made so far
+  // The bytes the nodes' results hold besides the mesh: a node's triangles go once it has
+  // joined the mesh, its exposed edges once its parent has; its points stay until the end.
+  std::size_t heldBytes() const;
 
  private:
   // A vertex before final numbering: a domain vertex, or the i-th vertex a node added.

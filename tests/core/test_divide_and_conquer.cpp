@@ -185,6 +185,23 @@ class TestDivideAndConquer : public QObject {
     QCOMPARE(one.steps, two.steps);
   }
 
+  // A node's triangles are freed once they are in the mesh, its exposed edges once its parent is:
+  // after a run only the nodes' points are left (their own and copies of their inputs, with room
+  // to grow), here 45 bytes per mesh vertex; before, its triangles stayed too (172 bytes).
+  void finishedNodesFreeTheirWork() {
+    const Domain domain = readFile(samplePath("plate_with_holes.poly")).domain;
+    const DomainTopology topology = analyseTopology(domain);
+    const auto size = makeSizeField(domain, topology, SizeOptions{});
+    DivideAndConquer dc(domain, topology, size, {}, PartitionOptions{300, 1.0}, 1);
+    QVERIFY(dc.tree().leafCount() >= 8);
+    runEvents(dc);
+    QVERIFY(dc.done() && !dc.failed());
+    const std::size_t points = 4 * sizeof(Vec2) * static_cast<size_t>(dc.mesh().numPoints());
+    QVERIFY2(
+        dc.heldBytes() <= points,
+        qPrintable(QString("%1 bytes held, %2 expected at most").arg(dc.heldBytes()).arg(points)));
+  }
+
   void eventStreamIsWellFormed() {
     const Domain domain = readFile(samplePath("plate_with_holes.poly")).domain;
     const DomainTopology topology = analyseTopology(domain);
