@@ -273,7 +273,13 @@ void DivideAndConquer::ensureComputed(int node) {
   (*ahead_).wait();
   if (!results_[static_cast<size_t>(node - 1)]->computed) {
     const ThreadLimit limit(threads_);
-    computeBatch(node);
+    // One thread computes each node at its End: at most one node's results are then held (a
+    // cold run touches no more memory than the advancing front's), and they are still in cache
+    // when they join the mesh. More threads compute subtrees together, to keep busy.
+    if (threads_ == 1)
+      computeSubtree(node);
+    else
+      computeBatch(node);
   }
   if (threads_ != 1) startNextBatch();
 }
