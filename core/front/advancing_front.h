@@ -71,6 +71,12 @@ class AdvancingFront final : public Operation {
   void setRecording(bool on) override { recording_ = on; }
   bool recording() const { return recording_; }
 
+  // Room for this many more triangles (and their new vertices) before any array grows: a run
+  // whose size is known ahead (a divide and conquer leaf) then fills its arrays in place, instead
+  // of copying them at every doubling into fresh memory, whose first touch costs most of that on
+  // a virtual machine.
+  void reserve(std::size_t triangles);
+
   // A snapshot: a copy of the whole state, with its own index (the size field is shared); null
   // only when the index cannot be copied.
   std::unique_ptr<Operation> clone() const override;
@@ -142,9 +148,6 @@ class AdvancingFront final : public Operation {
   std::optional<Apex> fallbackApex(int base, int a, int b, FrontStep* record);
   OperationError fail(std::string message, int a, int b);
   void growVertexArrays();
-  // Room for this many more triangles and their new vertices, on huge pages: the arrays are
-  // filled in place instead of being copied at every doubling into fresh memory.
-  void reserve(std::size_t triangles);
   static bool strictlyInside(const BBox& box, const Vec2& p) {
     return p.x() > box.min.x() && p.x() < box.max.x() && p.y() > box.min.y() && p.y() < box.max.y();
   }

@@ -389,6 +389,9 @@ void DivideAndConquer::compute(int id) {
       std::move(points), seeds, freeLocal, {}, size_, frontOptions_,
       std::make_unique<BucketGrid>(node.leaf() ? node.box : mergeStrip(node, *size_), *indexSize_),
       std::move(wall));
+  // A leaf meshes about its box's expected count (a merge only a strip of its box).
+  if (node.leaf() && node.expectedTriangles > 0 && node.expectedTriangles < 1e9)
+    af.reserve(static_cast<size_t>(1.05 * node.expectedTriangles));
   const RunOutcome outcome = runToEnd(af);
   r.steps = af.stepsTaken();
   r.fallbackSteps = af.fallbackSteps();
