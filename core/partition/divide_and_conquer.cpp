@@ -273,9 +273,8 @@ void DivideAndConquer::ensureComputed(int node) {
   (*ahead_).wait();
   if (!results_[static_cast<size_t>(node - 1)]->computed) {
     const ThreadLimit limit(threads_);
-    // One thread computes each node at its End: at most one node's results are then held (a
-    // cold run touches no more memory than the advancing front's), and they are still in cache
-    // when they join the mesh. More threads compute subtrees together, to keep busy.
+    // One thread computes each node at its End: its results are then still in cache when they
+    // join the mesh, and at most one node's are held. More threads compute subtrees together.
     if (threads_ == 1)
       computeSubtree(node);
     else
@@ -419,6 +418,11 @@ void DivideAndConquer::compute(int id) {
   r.constrained.assign(static_cast<size_t>(count), 0);
   auto isDomain = [&](int v) { return v < k && (inputs[static_cast<size_t>(v)] >> 32) == 0; };
   auto scan = [&](int t, const Triangle& tri, const std::array<int, 3>& across) {
+    for (int i = 0; i < 3; ++i)
+      if (across[static_cast<size_t>(i)] < 0) r.open.emplace_back(t, i);
+    // An edge on a domain segment joins two domain vertices, which are inputs (below k): most
+    // triangles have at most one input corner.
+    if ((tri[0] < k) + (tri[1] < k) + (tri[2] < k) < 2) return;
     for (int i = 0; i < 3; ++i) {
       // Edge i is opposite corner i, as in TriMesh::buildAdjacency.
       const int a = tri[static_cast<size_t>((i + 1) % 3)],
@@ -428,7 +432,6 @@ void DivideAndConquer::compute(int id) {
                              undirectedEdgeKey(static_cast<int>(inputs[static_cast<size_t>(a)]),
                                                static_cast<int>(inputs[static_cast<size_t>(b)]))))
         r.constrained[static_cast<size_t>(t)] |= static_cast<std::uint8_t>(1u << i);
-      if (across[static_cast<size_t>(i)] < 0) r.open.emplace_back(t, i);
     }
   };
   if (r.seed) scan(0, *r.seed, {-1, -1, -1});
