@@ -41,6 +41,12 @@ inline ImageDifference compareImages(const QImage& a, const QImage& b, QImage* d
   return {sum / (3.0 * pixels), static_cast<double>(differing) / pixels};
 }
 
+// The golden images of the UI tests (tests/ui/baselines), as an absolute path: the test may run
+// from anywhere.
+inline QString baselineDir() {
+  return QDir(QStringLiteral(FRONTMESH_TEST_DATA "/../ui/baselines")).absolutePath();
+}
+
 // Empty when `image` matches baselines/NAME.png (beside the test source); otherwise what is
 // wrong. *missing is set when there was no baseline (it has been written).
 inline QString checkAgainstBaseline(const QString& baselineDir, const QString& name,

@@ -18,6 +18,7 @@
 #include "core/mesh/verify_topology.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/domain_size_field.h"
+#include "support/editor_window.h"
 #include "support/image_compare.h"
 #include "ui/document.h"
 #include "ui/main_window.h"
@@ -35,10 +36,6 @@ using fm::ui::Stepper;
 
 namespace {
 
-QString baselineDir() {
-  return QDir(QStringLiteral(FRONTMESH_TEST_DATA "/../ui/baselines")).absolutePath();
-}
-
 // The events of a run of the same options outside the GUI.
 std::vector<PartitionEvent> straightEvents(const Domain& domain, const MeshOptions& options) {
   const DomainTopology topology = analyseTopology(domain);
@@ -54,21 +51,11 @@ std::vector<PartitionEvent> straightEvents(const Domain& domain, const MeshOptio
 
 }  // namespace
 
-class TestPartitionAnimation : public QObject {
+class TestPartitionAnimation : public QObject, test::EditorWindow {
   Q_OBJECT
 
-  ui::MainWindow* window_ = nullptr;
   QTemporaryDir dir_;
 
-  Stepper& stepper() { return window_->stepper(); }
-  ui::StepController& controller() { return stepper().controller(); }
-  const TriMesh& steppedMesh() { return controller().operation().mesh(); }
-  void trigger(const char* action) {
-    QAction* a = window_->action(action);
-    QVERIFY2(a, action);
-    QVERIFY2(a->isEnabled(), action);
-    a->trigger();
-  }
   // Opens a sample set to mesh by divide and conquer with this leaf size.
   void openForPartition(const QString& sample, double leafTriangles) {
     stepper().endSession();
@@ -81,17 +68,11 @@ class TestPartitionAnimation : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    ui::applyLightTheme(*qobject_cast<QApplication*>(QCoreApplication::instance()));
-    window_ = new ui::MainWindow(false);
-    window_->setInteractive(false);
-    window_->resize(1280, 800);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    QVERIFY(showEditorWindow());
     QVERIFY(dir_.isValid());
   }
 
-  void cleanupTestCase() { delete window_; }
+  void cleanupTestCase() { closeEditorWindow(); }
 
   void animateInTheMesherDockPlaysThePartition() {
     QVERIFY(window_->openFile(QStringLiteral(FRONTMESH_SAMPLES "/plate_with_holes.poly")));
@@ -297,7 +278,7 @@ class TestPartitionAnimation : public QObject {
     QVERIFY(!image.isNull());
     bool missing = false;
     const QString problem =
-        test::checkAgainstBaseline(baselineDir(), "partition_step", image, &missing);
+        test::checkAgainstBaseline(test::baselineDir(), "partition_step", image, &missing);
     stepper().endSession();
     if (missing) QSKIP(qPrintable(problem));
     QVERIFY2(problem.isEmpty(), qPrintable(problem));

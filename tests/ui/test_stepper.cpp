@@ -16,6 +16,7 @@
 #include "core/io/step_trace.h"
 #include "core/io/triangle_format.h"
 #include "core/mesh/verify_topology.h"
+#include "support/editor_window.h"
 #include "support/image_compare.h"
 #include "ui/debugger_panel.h"
 #include "ui/document.h"
@@ -36,10 +37,6 @@ using fm::ui::Stepper;
 
 namespace {
 
-QString baselineDir() {
-  return QDir(QStringLiteral(FRONTMESH_TEST_DATA "/../ui/baselines")).absolutePath();
-}
-
 // Two counter-clockwise squares that overlap: every node balanced, but four edges cross.
 Domain overlappingSquares() {
   Domain d;
@@ -50,25 +47,15 @@ Domain overlappingSquares() {
 
 }  // namespace
 
-class TestStepper : public QObject {
+class TestStepper : public QObject, test::EditorWindow {
   Q_OBJECT
 
-  ui::MainWindow* window_ = nullptr;
   QTemporaryDir dir_;
 
-  Stepper& stepper() { return window_->stepper(); }
-  ui::StepController& controller() { return stepper().controller(); }
-  void trigger(const char* action) {
-    QAction* a = window_->action(action);
-    QVERIFY2(a, action);
-    QVERIFY2(a->isEnabled(), action);
-    a->trigger();
-  }
   void open(const QString& sample) {
     stepper().endSession();
     QVERIFY(window_->openFile(QStringLiteral(FRONTMESH_SAMPLES "/") + sample));
   }
-  const TriMesh& steppedMesh() { return controller().operation().mesh(); }
   void setFollow(bool on) {
     QAction* a = window_->findChild<QAction*>("actionFollowStep");
     QVERIFY(a);
@@ -77,17 +64,11 @@ class TestStepper : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    ui::applyLightTheme(*qobject_cast<QApplication*>(QCoreApplication::instance()));
-    window_ = new ui::MainWindow(false);
-    window_->setInteractive(false);
-    window_->resize(1280, 800);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_));
+    QVERIFY(showEditorWindow());
     QVERIFY(dir_.isValid());
   }
 
-  void cleanupTestCase() { delete window_; }
+  void cleanupTestCase() { closeEditorWindow(); }
 
   void init() { stepper().setHaltOnProblem(false); }
 
@@ -309,7 +290,8 @@ class TestStepper : public QObject {
     const QImage image = stepper().stepImage();
     QVERIFY(!image.isNull());
     bool missing = false;
-    const QString problem = test::checkAgainstBaseline(baselineDir(), "step_20", image, &missing);
+    const QString problem =
+        test::checkAgainstBaseline(test::baselineDir(), "step_20", image, &missing);
     stepper().endSession();
     if (missing) QSKIP(qPrintable(problem));
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
