@@ -1,22 +1,14 @@
 #include "ui/colour_bar.h"
 
 #include <vtkActor2D.h>
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper2D.h>
 #include <vtkRenderer.h>
 #include <vtkScalarsToColors.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
-#include "ui/colours.h"
 #include "ui/vtk_helpers.h"
 
 namespace fm::ui {
@@ -35,28 +27,10 @@ constexpr int kTitleFontSize = 13;
 const QColor kBacking{0xff, 0xff, 0xff, 0xe0};
 const QColor kOutline{0x5a, 0x66, 0x73};
 
-void styleText(vtkTextProperty* p, bool bold, int size) {
-  setColour(p, colours::kText);
-  p->ShadowOff();
-  p->ItalicOff();
-  p->SetBold(bold);
-  p->SetFontFamilyToArial();
-  useUnicodeFont(p);
-  p->SetFontSize(size);
-  p->SetVerticalJustificationToCentered();
-}
 }  // namespace
 
 ColourBar::ColourBar() {
-  colours_->SetNumberOfComponents(4);
-  data_->SetPoints(points_);
-  data_->SetPolys(cells_);
-  data_->GetCellData()->SetScalars(colours_);
-  mapper_->SetInputData(data_);
-  mapper_->SetColorModeToDirectScalars();
-  mapper_->SetScalarModeToUseCellData();
-  actor_->SetMapper(mapper_);
-  styleText(titleActor_->GetTextProperty(), true, kTitleFontSize);
+  styleLegendText(titleActor_->GetTextProperty(), true, kTitleFontSize);
   titleActor_->GetTextProperty()->SetJustificationToCentered();
 }
 
@@ -64,13 +38,13 @@ ColourBar::~ColourBar() = default;
 
 void ColourBar::addTo(vtkRenderer* renderer) {
   renderer_ = renderer;
-  renderer->AddActor2D(actor_);
+  renderer->AddActor2D(rectangles_.actor());
   renderer->AddActor2D(titleActor_);
   for (const auto& t : labelActors_) renderer->AddActor2D(t);
 }
 
 void ColourBar::removeFrom(vtkRenderer* renderer) {
-  renderer->RemoveActor2D(actor_);
+  renderer->RemoveActor2D(rectangles_.actor());
   renderer->RemoveActor2D(titleActor_);
   for (const auto& t : labelActors_) renderer->RemoveActor2D(t);
   renderer_ = nullptr;
@@ -99,14 +73,14 @@ void ColourBar::layOut(double viewWidth, double viewHeight, double devicePixelRa
 void ColourBar::setVisible(bool visible) {
   visible_ = visible;
   const bool shown = isShown();
-  actor_->SetVisibility(shown);
+  rectangles_.actor()->SetVisibility(shown);
   titleActor_->SetVisibility(shown);
   for (const auto& t : labelActors_) t->SetVisibility(shown);
 }
 
 void ColourBar::rebuild() {
   vtkNew<vtkTextProperty> labelStyle;
-  styleText(labelStyle, false, kLabelFontSize);
+  styleLegendText(labelStyle, false, kLabelFontSize);
   auto label = [&](double value) { return QString::number(value, 'f', decimals_); };
   // The widest label is one of the ends' (or the middle's, for a range across zero).
   double labelWidth = 0.0;
@@ -142,25 +116,8 @@ void ColourBar::rebuild() {
   const double s = dpr_;
   auto X = [&](double x) { return std::round(x * s); };
   auto Y = [&](double y) { return std::round((viewHeight_ - y) * s); };
-  points_->SetNumberOfPoints(0);
-  cells_->Reset();
-  colours_->SetNumberOfTuples(0);
-  auto quad = [&](double x0, double y0, double x1, double y1, const unsigned char rgba[4]) {
-    const vtkIdType first = points_->GetNumberOfPoints();
-    points_->InsertNextPoint(x0, y0, 0);
-    points_->InsertNextPoint(x1, y0, 0);
-    points_->InsertNextPoint(x1, y1, 0);
-    points_->InsertNextPoint(x0, y1, 0);
-    const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
-    cells_->InsertNextCell(4, ids);
-    colours_->InsertNextTypedTuple(rgba);
-  };
-  auto rgba = [](const QColor& c) {
-    return std::array<unsigned char, 4>{
-        static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
-        static_cast<unsigned char>(c.blue()), static_cast<unsigned char>(c.alpha())};
-  };
-  quad(X(box_.left()), Y(box_.bottom()), X(box_.right()), Y(box_.top()), rgba(kBacking).data());
+  rectangles_.clear();
+  rectangles_.add(X(box_.left()), Y(box_.bottom()), X(box_.right()), Y(box_.top()), kBacking);
   const double x0 = X(bar_.left());
   const double x1 = X(bar_.right());
   const double bottom = Y(bar_.bottom());
@@ -171,19 +128,18 @@ void ColourBar::rebuild() {
     for (int i = 0; i < slices; ++i) {
       double colour[3] = {0, 0, 0};
       table_->GetColor(low_ + (high_ - low_) * (i + 0.5) / slices, colour);
-      const unsigned char c[4] = {static_cast<unsigned char>(std::lround(255 * colour[0])),
-                                  static_cast<unsigned char>(std::lround(255 * colour[1])),
-                                  static_cast<unsigned char>(std::lround(255 * colour[2])), 255};
-      quad(x0, bottom + (top - bottom) * i / slices, x1, bottom + (top - bottom) * (i + 1) / slices,
-           c);
+      rectangles_.add(x0, bottom + (top - bottom) * i / slices, x1,
+                      bottom + (top - bottom) * (i + 1) / slices,
+                      QColor(static_cast<int>(std::lround(255 * colour[0])),
+                             static_cast<int>(std::lround(255 * colour[1])),
+                             static_cast<int>(std::lround(255 * colour[2]))));
     }
   // A one-pixel outline, and the ticks.
-  const auto line = rgba(kOutline);
   const double px = std::max(1.0, std::round(s));
-  quad(x0 - px, bottom - px, x1 + px, bottom, line.data());
-  quad(x0 - px, top, x1 + px, top + px, line.data());
-  quad(x0 - px, bottom, x0, top, line.data());
-  quad(x1, bottom, x1 + px, top, line.data());
+  rectangles_.add(x0 - px, bottom - px, x1 + px, bottom, kOutline);
+  rectangles_.add(x0 - px, top, x1 + px, top + px, kOutline);
+  rectangles_.add(x0 - px, bottom, x0, top, kOutline);
+  rectangles_.add(x1, bottom, x1 + px, top, kOutline);
 
   if (renderer_)
     for (const auto& t : labelActors_) renderer_->RemoveActor2D(t);
@@ -192,8 +148,8 @@ void ColourBar::rebuild() {
   for (int i = 0; i <= steps; ++i) {
     const double value = low_ + (high_ - low_) * i / steps;
     const double y = std::round(bottom + (top - bottom) * i / steps);
-    quad(x1, y - std::floor(px / 2), x1 + std::round(kTickLength * s), y - std::floor(px / 2) + px,
-         line.data());
+    rectangles_.add(x1, y - std::floor(px / 2), x1 + std::round(kTickLength * s),
+                    y - std::floor(px / 2) + px, kOutline);
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->GetTextProperty()->ShallowCopy(labelStyle);
     text->GetTextProperty()->SetJustificationToLeft();
@@ -207,10 +163,7 @@ void ColourBar::rebuild() {
   titleActor_->SetDisplayPosition(
       static_cast<int>(X(box_.center().x())),
       static_cast<int>(Y(box_.top() + kPadding + 0.5 * title.height())));
-  points_->Modified();
-  cells_->Modified();
-  colours_->Modified();
-  data_->Modified();
+  rectangles_.commit();
   setVisible(visible_);
 }
 

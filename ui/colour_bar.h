@@ -7,15 +7,11 @@
 #include <QString>
 #include <vector>
 
-class vtkActor2D;
-class vtkCellArray;
-class vtkPoints;
-class vtkPolyData;
-class vtkPolyDataMapper2D;
+#include "ui/screen_rectangles.h"
+
 class vtkRenderer;
 class vtkScalarsToColors;
 class vtkTextActor;
-class vtkUnsignedCharArray;
 
 namespace fm::ui {
 
@@ -70,12 +66,7 @@ class ColourBar {
   QString title_;
   std::vector<QString> labelTexts_;
 
-  vtkNew<vtkPoints> points_;
-  vtkNew<vtkCellArray> cells_;
-  vtkNew<vtkUnsignedCharArray> colours_;
-  vtkNew<vtkPolyData> data_;
-  vtkNew<vtkPolyDataMapper2D> mapper_;
-  vtkNew<vtkActor2D> actor_;
+  ScreenRectangles rectangles_;  // the backing, the scale, its outline and ticks
   vtkNew<vtkTextActor> titleActor_;
   std::vector<vtkSmartPointer<vtkTextActor>> labelActors_;
   vtkRenderer* renderer_ = nullptr;

@@ -1,20 +1,13 @@
 #include "ui/colour_legend.h"
 
 #include <vtkActor2D.h>
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkPolyDataMapper2D.h>
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "ui/colours.h"
 #include "ui/vtk_helpers.h"
 
 namespace fm::ui {
@@ -31,39 +24,20 @@ constexpr int kTitleFontSize = 13;
 constexpr int kRowFontSize = 12;
 const QColor kBacking{0xff, 0xff, 0xff, 0xe0};
 
-void styleText(vtkTextProperty* p, bool bold) {
-  setColour(p, colours::kText);
-  p->ShadowOff();
-  p->ItalicOff();
-  p->SetBold(bold);
-  p->SetFontFamilyToArial();
-  useUnicodeFont(p);
-  p->SetJustificationToLeft();
-  p->SetVerticalJustificationToCentered();
-}
 }  // namespace
 
-ColourLegend::ColourLegend() {
-  colours_->SetNumberOfComponents(4);
-  data_->SetPoints(points_);
-  data_->SetPolys(cells_);
-  data_->GetCellData()->SetScalars(colours_);
-  mapper_->SetInputData(data_);
-  mapper_->SetColorModeToDirectScalars();
-  mapper_->SetScalarModeToUseCellData();
-  actor_->SetMapper(mapper_);
-}
+ColourLegend::ColourLegend() = default;
 
 ColourLegend::~ColourLegend() = default;
 
 void ColourLegend::addTo(vtkRenderer* renderer) {
   renderer_ = renderer;
-  renderer->AddActor2D(actor_);
+  renderer->AddActor2D(rectangles_.actor());
   for (const auto& t : texts_) renderer->AddActor2D(t);
 }
 
 void ColourLegend::removeFrom(vtkRenderer* renderer) {
-  renderer->RemoveActor2D(actor_);
+  renderer->RemoveActor2D(rectangles_.actor());
   for (const auto& t : texts_) renderer->RemoveActor2D(t);
   renderer_ = nullptr;
 }
@@ -83,9 +57,8 @@ void ColourLegend::setContent(const QString& title, std::vector<Row> rows) {
   for (size_t i = 0; i <= rows_.size(); ++i) {
     auto text = vtkSmartPointer<vtkTextActor>::New();
     text->SetInput((i == 0 ? title_ : rows_[i - 1].text).toUtf8().constData());
-    styleText(text->GetTextProperty(), i == 0);
-    // Points: the render window's dots per inch carry the device pixel ratio.
-    text->GetTextProperty()->SetFontSize(i == 0 ? kTitleFontSize : kRowFontSize);
+    styleLegendText(text->GetTextProperty(), i == 0, i == 0 ? kTitleFontSize : kRowFontSize);
+    text->GetTextProperty()->SetJustificationToLeft();
     texts_.push_back(text);
     if (renderer_) renderer_->AddActor2D(text);
   }
@@ -103,7 +76,7 @@ void ColourLegend::layOut(double viewWidth, double viewHeight, double devicePixe
 
 void ColourLegend::setVisible(bool visible) {
   visible_ = visible;
-  actor_->SetVisibility(visible);
+  rectangles_.actor()->SetVisibility(visible);
   for (const auto& t : texts_) t->SetVisibility(visible);
 }
 
@@ -121,23 +94,8 @@ void ColourLegend::rebuild() {
   const double left = std::round(box_.left() * s);
   const double right = std::round(box_.right() * s);
   const double top = std::round((viewHeight_ - box_.top()) * s);
-  points_->SetNumberOfPoints(0);
-  cells_->Reset();
-  colours_->SetNumberOfTuples(0);
-  auto quad = [&](double x0, double y0, double x1, double y1, const QColor& c) {
-    const vtkIdType first = points_->GetNumberOfPoints();
-    points_->InsertNextPoint(x0, y0, 0);
-    points_->InsertNextPoint(x1, y0, 0);
-    points_->InsertNextPoint(x1, y1, 0);
-    points_->InsertNextPoint(x0, y1, 0);
-    const vtkIdType ids[4] = {first, first + 1, first + 2, first + 3};
-    cells_->InsertNextCell(4, ids);
-    const unsigned char rgba[4] = {
-        static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
-        static_cast<unsigned char>(c.blue()), static_cast<unsigned char>(c.alpha())};
-    colours_->InsertNextTypedTuple(rgba);
-  };
-  quad(left, top - std::round(height * s), right, top, kBacking);
+  rectangles_.clear();
+  rectangles_.add(left, top - std::round(height * s), right, top, kBacking);
   if (!texts_.empty())
     texts_[0]->SetDisplayPosition(static_cast<int>(left + kPadding * s),
                                   static_cast<int>(top - (kPadding + kTitleHeight / 2.0) * s));
@@ -148,15 +106,13 @@ void ColourLegend::rebuild() {
     const std::vector<QColor>& swatch = rows_[i].swatch;
     const double step = kSwatchWidth * s / static_cast<double>(std::max<size_t>(1, swatch.size()));
     for (size_t k = 0; k < swatch.size(); ++k)
-      quad(x0 + step * static_cast<double>(k), middle - kSwatchHeight * s / 2,
-           x0 + step * static_cast<double>(k + 1), middle + kSwatchHeight * s / 2, swatch[k]);
+      rectangles_.add(x0 + step * static_cast<double>(k), middle - kSwatchHeight * s / 2,
+                      x0 + step * static_cast<double>(k + 1), middle + kSwatchHeight * s / 2,
+                      swatch[k]);
     texts_[i + 1]->SetDisplayPosition(static_cast<int>(x0 + (kSwatchWidth + kSwatchGap) * s),
                                       static_cast<int>(middle));
   }
-  points_->Modified();
-  cells_->Modified();
-  colours_->Modified();
-  data_->Modified();
+  rectangles_.commit();
 }
 
 }  // namespace fm::ui

@@ -8,14 +8,10 @@
 #include <QString>
 #include <vector>
 
-class vtkActor2D;
-class vtkCellArray;
-class vtkPoints;
-class vtkPolyData;
-class vtkPolyDataMapper2D;
+#include "ui/screen_rectangles.h"
+
 class vtkRenderer;
 class vtkTextActor;
-class vtkUnsignedCharArray;
 
 namespace fm::ui {
 
@@ -52,12 +48,7 @@ class ColourLegend {
 
   QString title_;
   std::vector<Row> rows_;
-  vtkNew<vtkPoints> points_;
-  vtkNew<vtkCellArray> cells_;
-  vtkNew<vtkUnsignedCharArray> colours_;
-  vtkNew<vtkPolyData> data_;
-  vtkNew<vtkPolyDataMapper2D> mapper_;
-  vtkNew<vtkActor2D> actor_;
+  ScreenRectangles rectangles_;                       // the backing and the swatches
   std::vector<vtkSmartPointer<vtkTextActor>> texts_;  // the title, then one per row
   vtkRenderer* renderer_ = nullptr;
   double viewWidth_ = 0.0;
