@@ -149,7 +149,7 @@ int runMesh(const Arguments& args) {
   for (const DomainIssue& issue : result.issues)
     std::cerr << input << ": "
               << (issue.severity == DomainIssue::Severity::Error ? "error: " : "warning: ")
-              << issue.message() << "\n";
+              << issue.message(project.domain.idBase) << "\n";
   if (result.status == MeshResult::Status::InvalidDomain) return kExitBadInput;
   if (result.status != MeshResult::Status::Ok) {
     std::cerr << input << ": meshing failed: "

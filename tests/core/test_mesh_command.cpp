@@ -136,14 +136,14 @@ class TestMeshCommand : public QObject {
   }
 
   void invalidDomainExitsOneWithTheIssues() {
-    // Two crossing segments inside a square.
+    // Two crossing segments inside a square, named as the file numbers them (from 1), as `check`
+    // names them.
     const QString in = writePoly("fm_cli_bad.poly",
                                  "6 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0 0.5\n6 1 0.2\n6 0\n"
                                  "1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 1 3\n6 2 4\n0\n");
     const CliRun r = runCli({"mesh", in, "-o", QDir::tempPath() + "/fm_cli_bad_mesh.ele"});
     QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.err.contains("error"), qPrintable(r.err));
-    QVERIFY2(r.err.contains("cross"), qPrintable(r.err));
+    QVERIFY2(r.err.contains("error: segments 5 and 6 cross at (0.5, 0.5)"), qPrintable(r.err));
   }
 
   void usageErrorsExitTwo() {
