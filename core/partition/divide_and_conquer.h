@@ -30,8 +30,9 @@ namespace fm {
 // domain's vertices come first, unchanged, as with the advancing front. Its neighbour table and
 // constrained edges are kept up to date at each End: a node's own table comes from its front,
 // and the edges between nodes are paired as they meet. The work is done when an
-// End event needs it, two sibling subtrees at a time (about an eighth of the domain each), so
-// that a run can be cancelled between steps.
+// End event needs it, so that a run can be cancelled between steps: with one thread that node
+// alone (at most one node's results are held), with more two sibling subtrees at a time (about
+// an eighth of the domain each).
 class DivideAndConquer final : public Operation {
  public:
   // threads: at most this many worker threads (tbb::global_control); 0 for oneTBB's default.
