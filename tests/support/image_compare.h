@@ -87,3 +87,15 @@ inline QString checkAgainstBaseline(const QString& baselineDir, const QString& n
 }
 
 }  // namespace fm::test
+
+// In a test function: compares `image` with the baseline NAME.png in baselineDir(); the test is
+// skipped when there was no baseline (it has just been written, to look at and commit), and fails
+// when the two differ.
+#define FM_VERIFY_GOLDEN(name, image)                                                    \
+  do {                                                                                   \
+    bool missing_ = false;                                                               \
+    const QString problem_ =                                                             \
+        fm::test::checkAgainstBaseline(fm::test::baselineDir(), name, image, &missing_); \
+    if (missing_) QSKIP(qPrintable(problem_));                                           \
+    QVERIFY2(problem_.isEmpty(), qPrintable(problem_));                                  \
+  } while (false)

@@ -276,12 +276,8 @@ class TestPartitionAnimation : public QObject, test::EditorWindow {
     QTest::qWait(50);
     const QImage image = stepper().stepImage();
     QVERIFY(!image.isNull());
-    bool missing = false;
-    const QString problem =
-        test::checkAgainstBaseline(test::baselineDir(), "partition_step", image, &missing);
     stepper().endSession();
-    if (missing) QSKIP(qPrintable(problem));
-    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    FM_VERIFY_GOLDEN("partition_step", image);
   }
 
   void commandLineShowsThePartitionAtStepN() {

@@ -13,15 +13,6 @@
 class TestScreenshot : public QObject, fm::test::EditorWindow {
   Q_OBJECT
 
-  void check(const QString& name, const QImage& image) {
-    QVERIFY(!image.isNull());
-    bool missing = false;
-    const QString problem =
-        fm::test::checkAgainstBaseline(fm::test::baselineDir(), name, image, &missing);
-    if (missing) QSKIP(qPrintable(problem));
-    QVERIFY2(problem.isEmpty(), qPrintable(problem));
-  }
-
  private slots:
   void initTestCase() {
     QVERIFY(showEditorWindow());
@@ -32,9 +23,9 @@ class TestScreenshot : public QObject, fm::test::EditorWindow {
 
   void cleanupTestCase() { closeEditorWindow(); }
 
-  void meshView() { check("mesh_view", window_->viewImage()); }
+  void meshView() { FM_VERIFY_GOLDEN("mesh_view", window_->viewImage()); }
 
-  void wholeWindow() { check("editor_window", window_->windowImage()); }
+  void wholeWindow() { FM_VERIFY_GOLDEN("editor_window", window_->windowImage()); }
 };
 
 QTEST_MAIN(TestScreenshot)

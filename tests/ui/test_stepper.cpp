@@ -289,12 +289,8 @@ class TestStepper : public QObject, test::EditorWindow {
     QTest::qWait(50);
     const QImage image = stepper().stepImage();
     QVERIFY(!image.isNull());
-    bool missing = false;
-    const QString problem =
-        test::checkAgainstBaseline(test::baselineDir(), "step_20", image, &missing);
     stepper().endSession();
-    if (missing) QSKIP(qPrintable(problem));
-    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    FM_VERIFY_GOLDEN("step_20", image);
   }
 
   void aCandidateRejectedForCrossingIsMarked() {
