@@ -47,21 +47,19 @@ QRect inkIn(const QImage& image, const QRect& area) {
 
 // What is drawn of a legend lies inside its backing, and reaches within a small padding of each
 // of its sides: the backing fits what it holds.
+// "x,y wxh", for failure messages.
+QString rectText(const QRectF& r) {
+  return QString("%1,%2 %3x%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+}
+
 void checkFits(const QImage& image, const QRectF& box, double padding) {
   const QRect around = box.toAlignedRect().adjusted(-6, -6, 6, 6);
   const QRect ink = inkIn(image, around);
   QVERIFY(!ink.isEmpty());
   const QRect inside = box.toAlignedRect().adjusted(-1, -1, 1, 1);
-  QVERIFY2(inside.contains(ink),
-           qPrintable(QString("drawn %1,%2 %3x%4 outside the backing %5,%6 %7x%8")
-                          .arg(ink.x())
-                          .arg(ink.y())
-                          .arg(ink.width())
-                          .arg(ink.height())
-                          .arg(box.x())
-                          .arg(box.y())
-                          .arg(box.width())
-                          .arg(box.height())));
+  QVERIFY2(
+      inside.contains(ink),
+      qPrintable(QString("drawn %1 outside the backing %2").arg(rectText(ink), rectText(box))));
   const double gaps[4] = {ink.left() - box.left(), box.right() - (ink.right() + 1),
                           ink.top() - box.top(), box.bottom() - (ink.bottom() + 1)};
   for (double gap : gaps)
@@ -105,16 +103,9 @@ class TestViewLayout : public QObject {
     const VtkView& view = window_->view();
     const QRectF mesh = meshOnScreen(view, window_->meshLayer().bounds());
     QVERIFY(QRectF(0, 0, view.width(), view.height()).contains(box));
-    QVERIFY2(!box.intersects(mesh),
-             qPrintable(QString("the legend %1,%2 %3x%4 covers the mesh %5,%6 %7x%8")
-                            .arg(box.x())
-                            .arg(box.y())
-                            .arg(box.width())
-                            .arg(box.height())
-                            .arg(mesh.x())
-                            .arg(mesh.y())
-                            .arg(mesh.width())
-                            .arg(mesh.height())));
+    QVERIFY2(
+        !box.intersects(mesh),
+        qPrintable(QString("the legend %1 covers the mesh %2").arg(rectText(box), rectText(mesh))));
   }
 
  private slots:
