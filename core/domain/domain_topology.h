@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "core/domain/domain.h"
-#include "core/operation/step_event.h"
+#include "core/geometry/directed_edge.h"
 
 namespace fm {
 

@@ -10,8 +10,8 @@
 #include "core/domain/domain_topology.h"
 #include "core/front/front.h"
 #include "core/front/front_index.h"
+#include "core/front/front_options.h"
 #include "core/operation/operation.h"
-#include "core/pipeline/mesh_options.h"
 #include "core/sizing/size_field.h"
 
 namespace fm {

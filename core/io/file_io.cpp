@@ -7,20 +7,6 @@
 
 namespace fm {
 
-namespace {
-
-std::string locate(const std::string& file, int line) {
-  return line > 0 ? file + ":" + std::to_string(line) : file;
-}
-
-}  // namespace
-
-FormatError::FormatError(const std::string& file, int line, const std::string& problem)
-    : std::runtime_error(locate(file, line) + ": " + problem),
-      file_(file),
-      line_(line),
-      problem_(problem) {}
-
 Project readFile(const std::string& path) {
   const std::string ext = extensionOf(path);
   Project project;

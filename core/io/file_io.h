@@ -1,38 +1,13 @@
 #pragma once
 
-#include <optional>
-#include <stdexcept>
 #include <string>
 
-#include "core/domain/domain.h"
+#include "core/io/format_error.h"
 #include "core/io/gmsh_format.h"
+#include "core/io/project.h"
 #include "core/io/svg_export.h"
-#include "core/mesh/tri_mesh.h"
-#include "core/pipeline/mesh_options.h"
 
 namespace fm {
-
-// A file that cannot be read: what() is "FILE:LINE: PROBLEM" (LINE 0 when no line applies).
-class FormatError : public std::runtime_error {
- public:
-  FormatError(const std::string& file, int line, const std::string& problem);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string problem_;
-};
-
-// What a file holds: always a domain (possibly the boundary recovered from a mesh), optionally
-// a mesh and meshing options.
-struct Project {
-  Domain domain;
-  std::optional<TriMesh> mesh;
-  MeshOptions options;
-};
 
 // Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj.
 // Throws FormatError on anything it cannot read completely and consistently.

@@ -7,7 +7,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 #include "core/io/mesh_assembly.h"
 #include "core/io/text_io.h"
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "core/geometry/predicates.h"
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 #include "core/mesh/edge_key.h"
 
 namespace fm {

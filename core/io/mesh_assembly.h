@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/domain/domain.h"
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 #include "core/mesh/tri_mesh.h"
 
 // Turning the element lists a mesh file holds into a TriMesh that keeps the core's conventions,

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/io/file_io.h"
+#include "core/io/project.h"
 #include "core/pipeline/mesh_options.h"
 
 // The project file (.fmproj): one JSON object holding the domain, the meshing options and the

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 
 namespace fm {
 

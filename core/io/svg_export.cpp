@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 #include "core/io/text_io.h"
 
 namespace fm {

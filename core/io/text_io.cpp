@@ -12,7 +12,7 @@
 #include <limits>
 #include <sstream>
 
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 
 namespace fm {
 

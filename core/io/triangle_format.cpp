@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "core/io/file_io.h"
+#include "core/io/format_error.h"
 #include "core/io/mesh_assembly.h"
 #include "core/io/text_io.h"
 

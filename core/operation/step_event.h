@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "core/geometry/bbox.h"
+#include "core/geometry/directed_edge.h"
 #include "core/geometry/vec2.h"
 
 // The typed records an Operation's step() returns. They carry what a viewer draws and a trace
 // stores, with vertex ids into the operation's mesh.
 namespace fm {
-
-using DirectedEdge = std::pair<int, int>;  // (from, to) vertex ids
 
 // Why the advancing front kept or rejected a candidate apex for its base edge.
 enum class Verdict {

@@ -8,9 +8,10 @@
 
 #include "core/domain/domain.h"
 #include "core/domain/domain_topology.h"
+#include "core/front/front_options.h"
 #include "core/operation/operation.h"
+#include "core/partition/partition_options.h"
 #include "core/partition/partition_tree.h"
-#include "core/pipeline/mesh_options.h"
 #include "core/sizing/size_field.h"
 
 namespace fm {

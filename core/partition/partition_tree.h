@@ -7,7 +7,7 @@
 #include "core/domain/domain_topology.h"
 #include "core/geometry/bbox.h"
 #include "core/operation/step_event.h"
-#include "core/pipeline/mesh_options.h"
+#include "core/partition/partition_options.h"
 #include "core/sizing/size_field.h"
 
 namespace fm {

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/pipeline/mesh_options.h"
 #include "core/sizing/size_field.h"
+#include "core/sizing/size_options.h"
 
 namespace fm {
 

@@ -4,8 +4,8 @@
 
 #include "core/domain/domain.h"
 #include "core/domain/domain_topology.h"
-#include "core/pipeline/mesh_options.h"
 #include "core/sizing/size_field.h"
+#include "core/sizing/size_options.h"
 
 namespace fm {
 

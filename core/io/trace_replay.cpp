@@ -1,4 +1,4 @@
-#include "core/front/trace_replay.h"
+#include "core/io/trace_replay.h"
 
 #include <stdexcept>
 #include <string>

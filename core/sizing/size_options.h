@@ -1,0 +1,24 @@
+#pragma once
+
+#include <vector>
+
+#include "core/geometry/vec2.h"
+
+namespace fm {
+
+// A point where the element size is `size`, blending into the surrounding field over `radius`.
+struct PointSource {
+  Vec2 position{0, 0};
+  double size = 0.0;
+  double radius = 0.0;
+};
+
+struct SizeOptions {
+  // Automatic: sizes come from the boundary's own spacing (and per-vertex sizes where set),
+  // spread inside by a smoothed field. Otherwise the uniform size h applies.
+  bool automatic = true;
+  double h = 0.0;
+  std::vector<PointSource> sources;
+};
+
+}  // namespace fm
