@@ -16,12 +16,12 @@
 #include <string_view>
 
 #include "core/pipeline/mesh_options.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
-#include "ui/step_controller.h"
-#include "ui/stepper.h"
-#include "ui/theme.h"
-#include "ui/vtk_surface_format.h"
+#include "ui/stepper/step_controller.h"
+#include "ui/stepper/stepper.h"
+#include "ui/style/theme.h"
+#include "ui/view/vtk_surface_format.h"
 
 namespace {
 

@@ -32,29 +32,29 @@
 #include "core/domain/validate.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
-#include "ui/boundary_editor.h"
-#include "ui/boundary_layer.h"
-#include "ui/boundary_panel.h"
-#include "ui/document.h"
-#include "ui/document_commands.h"
-#include "ui/document_io.h"
-#include "ui/domain_edits.h"
-#include "ui/elided_label.h"
-#include "ui/grid_layer.h"
-#include "ui/improve_panel.h"
-#include "ui/marker_layer.h"
-#include "ui/mesh_failure.h"
-#include "ui/mesh_layer.h"
-#include "ui/mesher_panel.h"
-#include "ui/panel_dock.h"
-#include "ui/partition_layer.h"
-#include "ui/problems_panel.h"
-#include "ui/quality_colours.h"
-#include "ui/quality_panel.h"
-#include "ui/step_controller.h"
-#include "ui/stepper.h"
-#include "ui/tool_overlay_layer.h"
-#include "ui/vtk_view.h"
+#include "ui/document/document.h"
+#include "ui/document/document_commands.h"
+#include "ui/document/document_io.h"
+#include "ui/document/mesh_failure.h"
+#include "ui/editor/boundary_editor.h"
+#include "ui/editor/domain_edits.h"
+#include "ui/layers/boundary_layer.h"
+#include "ui/layers/grid_layer.h"
+#include "ui/layers/marker_layer.h"
+#include "ui/layers/mesh_layer.h"
+#include "ui/layers/partition_layer.h"
+#include "ui/layers/tool_overlay_layer.h"
+#include "ui/panels/boundary_panel.h"
+#include "ui/panels/elided_label.h"
+#include "ui/panels/improve_panel.h"
+#include "ui/panels/mesher_panel.h"
+#include "ui/panels/panel_dock.h"
+#include "ui/panels/problems_panel.h"
+#include "ui/panels/quality_panel.h"
+#include "ui/stepper/step_controller.h"
+#include "ui/stepper/stepper.h"
+#include "ui/style/quality_colours.h"
+#include "ui/view/vtk_view.h"
 
 // The icons live in the static frontmesh_ui library, whose resource initialiser the linker
 // would drop unless something refers to it.
@@ -176,8 +176,17 @@ void MainWindow::createLayers() {
   gridLayer_ = new GridLayer(this);
   meshLayer_ = new MeshLayer(this);
   partitionLayer_ = new PartitionLayer(this);
-  markerLayer_ = new MarkerLayer(*document_, this);
-  boundaryLayer_ = new BoundaryLayer(*document_, this);
+  markerLayer_ = new MarkerLayer(this);
+  boundaryLayer_ = new BoundaryLayer(this);
+  // The layers draw the document's domain and are told how it changed.
+  markerLayer_->setDomain(document_->domain());
+  boundaryLayer_->setDomain(document_->domain());
+  connect(document_, &Document::domainChanged, boundaryLayer_, &BoundaryLayer::domainChanged);
+  connect(document_, &Document::verticesMoved, boundaryLayer_, &BoundaryLayer::verticesMoved);
+  connect(document_, &Document::targetSizesChanged, boundaryLayer_,
+          &BoundaryLayer::targetSizesChanged);
+  connect(document_, &Document::domainChanged, markerLayer_, &MarkerLayer::domainChanged);
+  connect(document_, &Document::verticesMoved, markerLayer_, &MarkerLayer::domainChanged);
   overlayLayer_ = new ToolOverlayLayer(this);
   gridLayer_->setVisible(false);
   markerLayer_->setVisible(false);

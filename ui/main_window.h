@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/domain/domain_issue.h"
-#include "ui/mesh_layer.h"
+#include "ui/layers/mesh_layer.h"
 
 class QAction;
 class QActionGroup;

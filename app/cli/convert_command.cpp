@@ -1,7 +1,7 @@
 // frontmesh-cli convert: reads any file FrontMesh reads and writes it in the format its output
 // extension names.
+#include <algorithm>
 #include <iostream>
-#include <set>
 
 #include "app/cli/commands.h"
 #include "core/io/file_io.h"
@@ -11,10 +11,11 @@ namespace fm::cli {
 
 namespace {
 
-const std::set<std::string> kReadable = {".poly", ".node", ".ele", ".msh", ".fmproj"};
-const std::set<std::string> kWritable = {".poly", ".node", ".ele", ".msh", ".svg", ".fmproj"};
+bool listedIn(const std::vector<std::string>& extensions, const std::string& path) {
+  return std::find(extensions.begin(), extensions.end(), extensionOf(path)) != extensions.end();
+}
 
-std::string listed(const std::set<std::string>& extensions) {
+std::string listed(const std::vector<std::string>& extensions) {
   std::string out;
   for (const std::string& e : extensions) out += (out.empty() ? "" : " ") + e;
   return out;
@@ -23,11 +24,12 @@ std::string listed(const std::set<std::string>& extensions) {
 int runConvert(const Arguments& args) {
   const std::string input = args.positionals().at(0);
   const std::string output = args.positionals().at(1);
-  if (!kReadable.count(extensionOf(input)))
-    throw UsageError("cannot read '" + input + "': the input must be one of " + listed(kReadable));
-  if (!kWritable.count(extensionOf(output)))
+  if (!listedIn(readableExtensions(), input))
+    throw UsageError("cannot read '" + input + "': the input must be one of " +
+                     listed(readableExtensions()));
+  if (!listedIn(writableExtensions(), output))
     throw UsageError("cannot write '" + output + "': the output must be one of " +
-                     listed(kWritable));
+                     listed(writableExtensions()));
 
   WriteOptions options;
   const std::string version = args.value("--msh-version", "4.1");
@@ -45,10 +47,10 @@ int runConvert(const Arguments& args) {
   }
 
   const Project project = readFile(input);
-  if (!project.mesh && (extensionOf(output) == ".ele")) {
-    std::cerr << "frontmesh-cli convert: " << input
-              << " holds a domain and no mesh; .ele needs triangles (mesh it first, or write a "
-                 ".poly, .msh or .fmproj)\n";
+  if (!project.mesh && (extensionOf(output) == ".ele" || extensionOf(output) == ".vtu")) {
+    std::cerr << "frontmesh-cli convert: " << input << " holds a domain and no mesh; "
+              << extensionOf(output)
+              << " needs triangles (mesh it first, or write a .poly, .msh or .fmproj)\n";
     return kExitBadInput;
   }
   writeFile(output, project, options);
@@ -76,7 +78,8 @@ Command convertCommand() {
       .details =
           "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII) and .fmproj;\n"
           "writes .poly (the domain), .node/.ele (the mesh; with an .poly of its segments),\n"
-          ".msh (the mesh, or the domain's segments), .svg (a figure) and .fmproj (everything).\n"
+          ".msh (the mesh, or the domain's segments), .vtu (the mesh, for ParaView), .svg (a\n"
+          "figure) and .fmproj (everything).\n"
           "A mesh read from .ele or .msh brings its boundary as the domain. Exit status 1 when\n"
           "the input cannot be read or the output cannot hold it, 2 for a usage error.",
   };

@@ -4,8 +4,30 @@
 #include "core/io/project_format.h"
 #include "core/io/text_io.h"
 #include "core/io/triangle_format.h"
+#include "core/io/vtu_format.h"
 
 namespace fm {
+
+namespace {
+
+std::string listed(const std::vector<std::string>& extensions) {
+  std::string out;
+  for (const std::string& e : extensions) out += (out.empty() ? "" : ", ") + e;
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& readableExtensions() {
+  static const std::vector<std::string> kReadable = {".poly", ".node", ".ele", ".msh", ".fmproj"};
+  return kReadable;
+}
+
+const std::vector<std::string>& writableExtensions() {
+  static const std::vector<std::string> kWritable = {".poly", ".node", ".ele",   ".msh",
+                                                     ".vtu",  ".svg",  ".fmproj"};
+  return kWritable;
+}
 
 Project readFile(const std::string& path) {
   const std::string ext = extensionOf(path);
@@ -30,7 +52,8 @@ Project readFile(const std::string& path) {
     project = readProject(path);
   } else {
     throw FormatError(
-        path, 0, "unknown file type '" + ext + "' (readable: .poly, .node, .ele, .msh, .fmproj)");
+        path, 0,
+        "unknown file type '" + ext + "' (readable: " + listed(readableExtensions()) + ")");
   }
   return project;
 }
@@ -52,12 +75,15 @@ void writeFile(const std::string& path, const Project& project, const WriteOptio
       writeMsh(path, project.domain, options.mshVersion);
   } else if (ext == ".svg") {
     writeSvg(path, &project.domain, project.mesh ? &*project.mesh : nullptr, options.svg);
+  } else if (ext == ".vtu") {
+    if (!project.mesh) throw FormatError(path, 0, "there is no mesh to write");
+    writeVtu(path, *project.mesh);
   } else if (ext == ".fmproj") {
     writeProject(path, project);
   } else {
     throw FormatError(
         path, 0,
-        "unknown file type '" + ext + "' (writable: .poly, .node, .ele, .msh, .svg, .fmproj)");
+        "unknown file type '" + ext + "' (writable: " + listed(writableExtensions()) + ")");
   }
 }
 

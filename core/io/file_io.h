@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/io/format_error.h"
 #include "core/io/gmsh_format.h"
@@ -8,6 +9,10 @@
 #include "core/io/svg_export.h"
 
 namespace fm {
+
+// The extensions readFile and writeFile take, with their dots, in the order to list them.
+const std::vector<std::string>& readableExtensions();
+const std::vector<std::string>& writableExtensions();
 
 // Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj.
 // Throws FormatError on anything it cannot read completely and consistently.
@@ -19,7 +24,8 @@ struct WriteOptions {
 };
 
 // Writes by extension: .poly (domain), .node/.ele (mesh), .msh (mesh; the domain's segments when
-// there is no mesh), .svg (figure), .fmproj (everything). Throws FormatError when it cannot.
+// there is no mesh), .vtu (mesh), .svg (figure), .fmproj (everything). Throws FormatError when it
+// cannot.
 void writeFile(const std::string& path, const Project& project, const WriteOptions& options = {});
 
 }  // namespace fm

@@ -168,11 +168,15 @@ TextWriter& TextWriter::operator<<(double value) {
 }
 
 void TextWriter::save(const std::string& path) const {
+  saveAtomically(path, text_);
+}
+
+void saveAtomically(const std::string& path, std::string_view bytes) {
   const std::string temporary = path + ".part";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw FormatError(path, 0, std::string("cannot write: ") + std::strerror(errno));
-    out.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) {
       std::remove(temporary.c_str());

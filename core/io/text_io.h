@@ -67,6 +67,10 @@ class TextWriter {
   std::string text_;
 };
 
+// Writes bytes to a temporary file next to path, then renames it over path; FormatError on
+// failure, and the file at path is left as it was.
+void saveAtomically(const std::string& path, std::string_view bytes);
+
 // The file name's extension in lower case, with its dot (".poly"); empty if it has none.
 std::string extensionOf(const std::string& path);
 // The path without its extension ("a/b.1.ele" -> "a/b.1").

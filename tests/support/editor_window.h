@@ -11,9 +11,9 @@
 
 #include "core/mesh/tri_mesh.h"
 #include "ui/main_window.h"
-#include "ui/step_controller.h"
-#include "ui/stepper.h"
-#include "ui/theme.h"
+#include "ui/stepper/step_controller.h"
+#include "ui/stepper/stepper.h"
+#include "ui/style/theme.h"
 
 namespace fm::test {
 

@@ -1,4 +1,5 @@
 // The editor's command line, run as a user would: frontmesh FILE --mesh --export / --screenshot.
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -9,6 +10,10 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "core/io/file_io.h"
+#include "core/quality/triangle_quality.h"
+#include "support/cli_run.h"
 
 class TestCommandLine : public QObject {
   Q_OBJECT
@@ -59,6 +64,45 @@ class TestCommandLine : public QObject {
     }
     QVERIFY(grid->GetCellData()->GetArray("min_angle"));
     QVERIFY(grid->GetCellData()->GetArray("tag"));
+  }
+
+  // The core's .vtu writer, through frontmesh-cli convert: VTK's reader gets the same points,
+  // triangles, tags and radius ratios as the .msh it came from.
+  void cliConvertsMshToVtu() {
+    QTemporaryDir dir;
+    const QString msh = dir.filePath("plate.msh"), vtu = dir.filePath("plate.vtu");
+    fm::test::CliRun run = fm::test::runCli({"mesh", FRONTMESH_SAMPLES "/plate_with_holes.poly",
+                                             "-o", msh, "--algorithm", "dc", "--leaf-size", "400"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    run = fm::test::runCli({"convert", msh, vtu});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    const fm::Project project = fm::readFile(msh.toStdString());
+    QVERIFY(project.mesh);
+    const fm::TriMesh& mesh = *project.mesh;
+
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(vtu.toLocal8Bit().constData());
+    reader->Update();
+    QCOMPARE(reader->GetErrorCode(), 0ul);
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    QCOMPARE(grid->GetNumberOfPoints(), vtkIdType(mesh.numPoints()));
+    QCOMPARE(grid->GetNumberOfCells(), vtkIdType(mesh.numTriangles()));
+    vtkDataArray* rho = grid->GetCellData()->GetArray("radius_ratio");
+    vtkDataArray* tag = grid->GetCellData()->GetArray("tag");
+    QVERIFY(rho && tag);
+    for (int t = 0; t < mesh.numTriangles(); ++t) {
+      const fm::Triangle& tri = mesh.triangle(t);
+      vtkCell* cell = grid->GetCell(t);
+      QCOMPARE(cell->GetCellType(), VTK_TRIANGLE);
+      for (int c = 0; c < 3; ++c) QCOMPARE(cell->GetPointId(c), vtkIdType(tri[size_t(c)]));
+      QCOMPARE(rho->GetTuple1(t),
+               fm::radiusRatio(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+      QCOMPARE(int(tag->GetTuple1(t)), mesh.tags[size_t(t)]);
+    }
+    double p[3];
+    grid->GetPoint(7, p);
+    QCOMPARE(p[0], mesh.point(7).x());
+    QCOMPARE(p[1], mesh.point(7).y());
   }
 
   void screenshotHasTheAskedSize() {

@@ -2,10 +2,10 @@
 #include <QSignalSpy>
 #include <QtTest>
 
-#include "ui/document.h"
-#include "ui/document_commands.h"
-#include "ui/domain_edits.h"
-#include "ui/domain_pick.h"
+#include "ui/document/document.h"
+#include "ui/document/document_commands.h"
+#include "ui/editor/domain_edits.h"
+#include "ui/editor/domain_pick.h"
 
 using namespace fm;
 using namespace fm::ui;

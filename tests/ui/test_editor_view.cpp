@@ -13,15 +13,15 @@
 #include <QWheelEvent>
 #include <QtTest>
 
-#include "ui/boundary_editor.h"
-#include "ui/document.h"
-#include "ui/document_commands.h"
-#include "ui/document_io.h"
+#include "ui/document/document.h"
+#include "ui/document/document_commands.h"
+#include "ui/document/document_io.h"
+#include "ui/editor/boundary_editor.h"
 #include "ui/main_window.h"
-#include "ui/mesher_panel.h"
-#include "ui/problems_panel.h"
-#include "ui/quality_panel.h"
-#include "ui/vtk_view.h"
+#include "ui/panels/mesher_panel.h"
+#include "ui/panels/problems_panel.h"
+#include "ui/panels/quality_panel.h"
+#include "ui/view/vtk_view.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -7,10 +7,10 @@
 #include <QStandardPaths>
 #include <QtTest>
 
-#include "ui/boundary_editor.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/editor/boundary_editor.h"
 #include "ui/main_window.h"
-#include "ui/vtk_view.h"
+#include "ui/view/vtk_view.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -14,10 +14,10 @@
 #include "core/improve/improvement.h"
 #include "core/mesh/verify_topology.h"
 #include "support/test_meshes.h"
-#include "ui/before_after_histogram.h"
-#include "ui/document.h"
-#include "ui/improve_panel.h"
+#include "ui/document/document.h"
 #include "ui/main_window.h"
+#include "ui/panels/before_after_histogram.h"
+#include "ui/panels/improve_panel.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -12,13 +12,13 @@
 #include <set>
 
 #include "core/mesh/verify_topology.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/document/mesh_job.h"
+#include "ui/layers/mesh_layer.h"
+#include "ui/layers/partition_layer.h"
 #include "ui/main_window.h"
-#include "ui/mesh_job.h"
-#include "ui/mesh_layer.h"
-#include "ui/mesher_panel.h"
-#include "ui/partition_colours.h"
-#include "ui/partition_layer.h"
+#include "ui/panels/mesher_panel.h"
+#include "ui/style/partition_colours.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -17,14 +17,14 @@
 #include "core/mesh/verify_topology.h"
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/document/mesh_job.h"
+#include "ui/layers/mesh_layer.h"
 #include "ui/main_window.h"
-#include "ui/mesh_job.h"
-#include "ui/mesh_layer.h"
-#include "ui/mesher_panel.h"
-#include "ui/quality_colours.h"
-#include "ui/quality_panel.h"
-#include "ui/vtk_view.h"
+#include "ui/panels/mesher_panel.h"
+#include "ui/panels/quality_panel.h"
+#include "ui/style/quality_colours.h"
+#include "ui/view/vtk_view.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -8,7 +8,7 @@
 #include "support/editor_window.h"
 #include "support/image_compare.h"
 #include "ui/main_window.h"
-#include "ui/vtk_view.h"
+#include "ui/view/vtk_view.h"
 
 class TestScreenshot : public QObject, fm::test::EditorWindow {
   Q_OBJECT

@@ -12,11 +12,11 @@
 #include <memory>
 
 #include "core/pipeline/mesh_pipeline.h"
-#include "ui/document.h"
-#include "ui/document_io.h"
+#include "ui/document/document.h"
+#include "ui/document/document_io.h"
+#include "ui/layers/mesh_layer.h"
 #include "ui/main_window.h"
-#include "ui/mesh_layer.h"
-#include "ui/vtk_view.h"
+#include "ui/view/vtk_view.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -39,15 +39,15 @@
 #include "core/operation/step_timeline.h"
 #include "core/sizing/domain_size_field.h"
 #include "support/test_domains.h"
-#include "ui/document.h"
+#include "ui/document/document.h"
+#include "ui/layers/mesh_layer.h"
 #include "ui/main_window.h"
-#include "ui/mesh_layer.h"
-#include "ui/step_controller.h"
-#include "ui/step_overlay_layer.h"
-#include "ui/stepper.h"
-#include "ui/theme.h"
-#include "ui/vtk_surface_format.h"
-#include "ui/vtk_view.h"
+#include "ui/stepper/step_controller.h"
+#include "ui/stepper/step_overlay_layer.h"
+#include "ui/stepper/stepper.h"
+#include "ui/style/theme.h"
+#include "ui/view/vtk_surface_format.h"
+#include "ui/view/vtk_view.h"
 
 namespace {
 

@@ -1,0 +1,554 @@
+#include "ui/layers/mesh_layer.h"
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkTypeInt32Array.h>
+
+#include <QLocale>
+#include <QObject>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ui/style/colours.h"
+#include "ui/style/quality_colours.h"
+#include "ui/view/vtk_helpers.h"
+#include "ui/view/vtk_view.h"
+
+namespace fm::ui {
+
+namespace {
+
+// Edges closer than this on screen turn into a grey haze: they are hidden, as are the vertices
+// below the second threshold.
+constexpr double kMinPixelsForEdges = 5.0;
+// Between these two spacings the edges fade in from a light grey to their full colour, so a
+// dense mesh does not turn dark.
+constexpr double kFullEdgePixels = 18.0;
+const QColor kFaintEdge(0xa8, 0xb4, 0xc0);
+constexpr double kMinPixelsForVertices = 10.0;
+// The most of the view's width or height the partition legend may take beside or above the
+// data, as the colour bar.
+constexpr double kLegendMostOfView = ColourBar::kMostOfWidth;
+constexpr int kMaxFreshTriangles = 4096;
+
+float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric,
+                    const PartitionPalette& palette) {
+  if (colouring == MeshLayer::Colouring::Partition) {
+    const int tag =
+        mesh.tags.size() == mesh.triangles.size() ? mesh.tags[static_cast<size_t>(t)] : 0;
+    return static_cast<float>(std::max(0, palette.indexOfTag(tag)));
+  }
+  const Triangle& tri = mesh.triangle(t);
+  return static_cast<float>(
+      evaluate(metric, mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+}
+
+// Sets an array's tuple count and keeps its values. VTK's SetNumberOfTuples reallocates without
+// copying when it grows, which would lose what a growing mesh already drew: grow with Resize
+// (which copies) first, doubling, so a mesh growing by a few points per step is not copied each
+// time.
+void growKeeping(vtkDataArray* array, vtkIdType tuples) {
+  const vtkIdType have = array->GetNumberOfTuples();
+  if (tuples > have && tuples * array->GetNumberOfComponents() > array->GetSize())
+    array->Resize(std::max(tuples, 2 * have));
+  array->SetNumberOfTuples(tuples);
+}
+
+}  // namespace
+
+MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
+  points_->SetDataTypeToDouble();
+  faces_->SetPoints(points_);
+  faces_->SetPolys(cells_);
+  scalars_->SetName("quality");
+  faces_->GetCellData()->SetScalars(scalars_);
+  facesMapper_->SetInputData(faces_);
+  facesMapper_->SetScalarModeToUseCellData();
+  facesMapper_->SetLookupTable(lookupTable_);
+  facesMapper_->SetColorModeToMapScalars();
+  facesActor_->SetMapper(facesMapper_);
+  vtkProperty* faceProperty = facesActor_->GetProperty();
+  faceProperty->LightingOff();
+  const auto edge = rgb(colours::kMeshEdge);
+  faceProperty->SetEdgeColor(edge[0], edge[1], edge[2]);
+  facesActor_->SetPosition(0, 0, layer_depth::kMesh);
+
+  // Drawn exactly like the faces (the same property, lookup table and depth).
+  freshPoints_->SetDataTypeToDouble();
+  fresh_->SetPoints(freshPoints_);
+  fresh_->SetPolys(freshCells_);
+  fresh_->GetCellData()->SetScalars(freshScalars_);
+  freshMapper_->SetInputData(fresh_);
+  freshMapper_->SetScalarModeToUseCellData();
+  freshMapper_->SetLookupTable(lookupTable_);
+  freshMapper_->SetColorModeToMapScalars();
+  freshActor_->SetMapper(freshMapper_);
+  freshActor_->SetProperty(faceProperty);
+  freshActor_->SetPosition(0, 0, layer_depth::kMesh);
+  // Once the faces are drawn with every triangle, the fresh ones are in that picture.
+  auto* drawn = vtkCallbackCommand::New();
+  drawn->SetClientData(this);
+  drawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<MeshLayer*>(client);
+    self->freshFrom_ = self->shownTriangles_;
+  });
+  drawObserver_ = facesMapper_->AddObserver(vtkCommand::StartEvent, drawn);
+  drawn->Delete();
+
+  vertices_->SetPoints(points_);
+  vertices_->SetVerts(vertexCells_);
+  verticesMapper_->SetInputData(vertices_);
+  verticesMapper_->ScalarVisibilityOff();
+  verticesActor_->SetMapper(verticesMapper_);
+  verticesActor_->GetProperty()->LightingOff();
+  verticesActor_->GetProperty()->RenderPointsAsSpheresOn();
+  setColour(verticesActor_->GetProperty(), colours::kMeshVertex);
+  verticesActor_->SetPosition(0, 0, layer_depth::kMeshEdges);
+
+  highlightData_->SetPoints(points_);
+  highlightData_->SetPolys(highlightCells_);
+  highlightMapper_->SetInputData(highlightData_);
+  highlightMapper_->ScalarVisibilityOff();
+  highlightActor_->SetMapper(highlightMapper_);
+  vtkProperty* hp = highlightActor_->GetProperty();
+  hp->LightingOff();
+  setColour(hp, colours::kHighlight);
+  hp->EdgeVisibilityOn();
+  const auto hedge = rgb(colours::kHighlight.darker(170));
+  hp->SetEdgeColor(hedge[0], hedge[1], hedge[2]);
+  highlightActor_->SetPosition(0, 0, layer_depth::kHighlight);
+
+  updateLookupTable();
+  updateLook();
+}
+
+MeshLayer::~MeshLayer() {
+  facesMapper_->RemoveObserver(drawObserver_);
+}
+
+void MeshLayer::attach(VtkView& view) {
+  vtkRenderer* r = view.renderer();
+  r->AddActor(facesActor_);
+  r->AddActor(freshActor_);
+  view.setPropRole(facesActor_, PropRole::Growing);
+  view.setPropRole(freshActor_, PropRole::Fresh);
+  r->AddActor(verticesActor_);
+  r->AddActor(highlightActor_);
+  colourBar_.addTo(r);
+  legend_.addTo(r);
+  applyVisibility();
+}
+
+void MeshLayer::detach(VtkView& view) {
+  vtkRenderer* r = view.renderer();
+  r->RemoveActor(facesActor_);
+  r->RemoveActor(freshActor_);
+  view.forgetProp(facesActor_);
+  view.forgetProp(freshActor_);
+  r->RemoveActor(verticesActor_);
+  r->RemoveActor(highlightActor_);
+  colourBar_.removeFrom(r);
+  legend_.removeFrom(r);
+}
+
+BBox MeshLayer::bounds() const {
+  return bounds_;
+}
+
+bool MeshLayer::legendFitsBeside() const {
+  const QRectF box = legend_.box();
+  const double m = ColourLegend::kMargin;
+  return box.width() + 2 * m <= kLegendMostOfView * viewWidth_ &&
+         box.height() + 2 * m <= viewHeight_;
+}
+
+bool MeshLayer::legendFitsAbove() const {
+  const QRectF box = legend_.box();
+  const double m = ColourLegend::kMargin;
+  return box.height() + 2 * m <= kLegendMostOfView * viewHeight_ &&
+         box.width() + 2 * m <= viewWidth_;
+}
+
+QMargins MeshLayer::fitMargins() const {
+  if (legend_.isVisible()) {
+    // The legend sits in the top right corner: keep the data beside it or below it, whichever
+    // leaves the data larger.
+    const QRectF box = legend_.box();
+    const double m = ColourLegend::kMargin;
+    const QMargins right(0, 0, static_cast<int>(std::ceil(box.width() + 2 * m)), 0);
+    const QMargins top(0, static_cast<int>(std::ceil(box.height() + 2 * m)), 0, 0);
+    if (!legendFitsAbove()) return right;
+    if (!legendFitsBeside()) return top;
+    const Vec2 size = bounds_.size();
+    if (!(size.x() > 0 && size.y() > 0)) return right;
+    auto scale = [&](const QMargins& margins) {
+      return std::min((viewWidth_ - margins.left() - margins.right()) / size.x(),
+                      (viewHeight_ - margins.top() - margins.bottom()) / size.y());
+    };
+    return scale(top) > scale(right) ? top : right;
+  }
+  if (!colourBar_.isShown()) return {};
+  return {0, 0, static_cast<int>(std::ceil(colourBar_.box().width() + 2 * ColourBar::kMargin)), 0};
+}
+
+void MeshLayer::setMesh(std::shared_ptr<const TriMesh> mesh) {
+  mesh_ = std::move(mesh);
+  source_ = mesh_.get();
+  highlight_.clear();
+  rebuild();
+}
+
+void MeshLayer::rebuild() {
+  shownPoints_ = 0;
+  shownTriangles_ = 0;
+  bounds_ = BBox();
+  area_ = 0.0;
+  points_->SetNumberOfPoints(0);
+  connectivity_->SetNumberOfValues(0);
+  vertexIds_->SetNumberOfValues(0);
+  scalars_->SetNumberOfValues(0);
+  updatePalette();
+  freshFrom_ = std::numeric_limits<int>::max();
+  if (source_) appendRange(*source_, 0, 0);
+  freshFrom_ = shownTriangles_;
+  updateFresh();
+  cells_->SetData(3, connectivity_);
+  vertexCells_->SetData(1, vertexIds_);
+  rebuildHighlight();
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::appendFrom(const TriMesh& mesh) {
+  if (&mesh != source_) {
+    mesh_.reset();
+    source_ = &mesh;
+    highlight_.clear();
+    rebuild();
+    return;
+  }
+  if (mesh.numPoints() < shownPoints_ || mesh.numTriangles() < shownTriangles_) {
+    rebuild();
+    return;
+  }
+  const int firstTriangle = shownTriangles_;
+  appendRange(mesh, shownPoints_, shownTriangles_);
+  // The fresh triangles are drawn again every quick frame until the faces are: past a few
+  // thousand (a jump forward, a long run of steps), drawing the faces once is cheaper.
+  const bool redrawFaces = shownTriangles_ - freshFrom_ > kMaxFreshTriangles;
+  if (redrawFaces) freshFrom_ = shownTriangles_;
+  updateFresh();
+  cells_->SetData(3, connectivity_);
+  vertexCells_->SetData(1, vertexIds_);
+  if (palette_.fromTree && shownTriangles_ > firstTriangle) {
+    addMade(palette_, mesh, partition_.get(), firstTriangle);
+    updateLegend();
+  }
+  updateLook();
+  if (redrawFaces)
+    emit changed();
+  else
+    emit grown();
+}
+
+void MeshLayer::updateFresh() {
+  const int first = std::min(freshFrom_, shownTriangles_);
+  const int count = shownTriangles_ - first;
+  freshPoints_->SetNumberOfPoints(3 * static_cast<vtkIdType>(count));
+  vtkNew<vtkTypeInt32Array> ids;
+  ids->SetNumberOfValues(3 * static_cast<vtkIdType>(count));
+  freshScalars_->SetNumberOfValues(count);
+  for (int k = 0; k < count; ++k) {
+    const int t = first + k;
+    const Triangle& tri = source_->triangle(t);
+    for (int c = 0; c < 3; ++c) {
+      const Vec2& p = source_->point(tri[static_cast<size_t>(c)]);
+      freshPoints_->SetPoint(3 * k + c, p.x(), p.y(), 0.0);
+      ids->SetValue(3 * k + c, 3 * k + c);
+    }
+    freshScalars_->SetValue(k, scalars_->GetValue(t));
+  }
+  freshCells_->SetData(3, ids);
+  freshPoints_->Modified();
+  freshScalars_->Modified();
+  fresh_->Modified();
+}
+
+void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle) {
+  const int np = mesh.numPoints();
+  const int nt = mesh.numTriangles();
+  growKeeping(points_->GetData(), np);
+  growKeeping(vertexIds_, np);
+  for (int i = firstPoint; i < np; ++i) {
+    const Vec2& p = mesh.point(i);
+    points_->SetPoint(i, p.x(), p.y(), 0.0);
+    vertexIds_->SetValue(i, i);
+    bounds_.extend(p);
+  }
+  growKeeping(connectivity_, 3 * static_cast<vtkIdType>(nt));
+  int* ids = connectivity_->GetPointer(0);
+  for (int t = firstTriangle; t < nt; ++t) {
+    const Triangle& tri = mesh.triangle(t);
+    ids[3 * t] = tri[0];
+    ids[3 * t + 1] = tri[1];
+    ids[3 * t + 2] = tri[2];
+    area_ += std::abs(signedArea(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])));
+  }
+  shownPoints_ = np;
+  shownTriangles_ = nt;
+  points_->Modified();
+  connectivity_->Modified();
+  vertexIds_->Modified();
+  updateScalars(firstTriangle);
+}
+
+void MeshLayer::updateScalars(int firstTriangle) {
+  growKeeping(scalars_, shownTriangles_);
+  if (source_ && shownTriangles_ > 0) {
+    float* values = scalars_->GetPointer(0);
+    for (int t = firstTriangle; t < shownTriangles_; ++t)
+      values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
+  }
+  scalars_->Modified();
+  if (firstTriangle < freshFrom_) updateFresh();
+}
+
+void MeshLayer::updateLookupTable() {
+  double low = 0.0;
+  double high = 1.0;
+  if (colouring_ == Colouring::Partition) {
+    const int n = static_cast<int>(palette_.colours.size());
+    lookupTable_->SetNumberOfTableValues(n);
+    for (int i = 0; i < n; ++i) {
+      const QColor& c = palette_.colours[static_cast<size_t>(i)];
+      lookupTable_->SetTableValue(i, c.redF(), c.greenF(), c.blueF(), 1.0);
+    }
+    // Index i maps to the middle of entry i.
+    lookupTable_->SetTableRange(-0.5, n - 0.5);
+    facesMapper_->SetScalarRange(-0.5, n - 0.5);
+    freshMapper_->SetScalarRange(-0.5, n - 0.5);
+    return;
+  }
+  std::tie(low, high) = metricRange(metric_);
+  fillQualityLookupTable(lookupTable_, metric_);
+  facesMapper_->SetScalarRange(low, high);
+  freshMapper_->SetScalarRange(low, high);
+  const bool degrees = metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle;
+  colourBar_.setScale(lookupTable_, low, high, degrees ? 0 : 2, metricShortLabel(metric_));
+}
+
+void MeshLayer::setPartition(std::shared_ptr<const PartitionTree> partition) {
+  if (partition == partition_) return;
+  partition_ = std::move(partition);
+  updatePalette();
+  updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setCountingOutOfTree(bool on) {
+  if (on == countingOutOfTree_) return;
+  countingOutOfTree_ = on;
+  updateLegend();
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::updatePalette() {
+  palette_ = source_ ? fm::ui::partitionPalette(*source_, partition_.get())
+                     : fm::ui::partitionPalette(TriMesh{}, nullptr);
+  if (colouring_ == Colouring::Partition) updateLookupTable();
+  updateLegend();
+}
+
+void MeshLayer::updateLegend() {
+  std::vector<ColourLegend::Row> rows;
+  const QLocale locale;
+  const int shown = std::min(palette_.leafColours, 4);
+  std::vector<QColor> leafSwatch(palette_.colours.begin(), palette_.colours.begin() + shown);
+  if (!palette_.fromTree) {
+    rows.push_back({leafSwatch, QObject::tr("%n tag(s)", nullptr, palette_.leaves)});
+    legend_.setContent(QObject::tr("Tag"), std::move(rows));
+    return;
+  }
+  // While a run is animated its nodes are counted as they are made, out of the tree's.
+  auto count = [&](int made, int all) {
+    return countingOutOfTree_
+               ? QObject::tr("%1/%2").arg(locale.toString(made), locale.toString(all))
+               : locale.toString(made);
+  };
+  rows.push_back(
+      {leafSwatch, QObject::tr("Leaves: %1").arg(count(palette_.leaves, palette_.treeLeaves))});
+  // Deep trees (millions of triangles) would make a long list: the deepest merges share a row.
+  constexpr int kMaxMergeRows = 8;
+  const int depths = static_cast<int>(palette_.mergesAtDepth.size());
+  for (int d = 0; d < depths; ++d) {
+    const bool last = d == kMaxMergeRows - 1 && depths > kMaxMergeRows;
+    int made = 0, all = 0;
+    for (int e = d; e < (last ? depths : d + 1); ++e) {
+      made += palette_.mergesAtDepth[static_cast<size_t>(e)];
+      all += palette_.treeMergesAtDepth[static_cast<size_t>(e)];
+    }
+    const QColor& tone = palette_.colours[static_cast<size_t>(palette_.leafColours + d)];
+    const QString depth = last ? QObject::tr("depth %1–%2").arg(d).arg(depths - 1)
+                               : (d == 0 ? QObject::tr("root") : QObject::tr("depth %1").arg(d));
+    rows.push_back({{tone}, QObject::tr("Merge, %1: %2").arg(depth, count(made, all))});
+    if (last) break;
+  }
+  legend_.setContent(QObject::tr("Partition"), std::move(rows));
+}
+
+QColor MeshLayer::triangleColour(int triangle) const {
+  if (!source_ || triangle < 0 || triangle >= shownTriangles_ || colouring_ == Colouring::Flat ||
+      stale_)
+    return {};
+  double rgbValue[3];
+  lookupTable_->GetColor(scalars_->GetValue(triangle), rgbValue);
+  return QColor::fromRgbF(static_cast<float>(rgbValue[0]), static_cast<float>(rgbValue[1]),
+                          static_cast<float>(rgbValue[2]));
+}
+
+void MeshLayer::setColouring(Colouring colouring) {
+  if (colouring == colouring_) return;
+  colouring_ = colouring;
+  updateLookupTable();
+  updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setMetric(Metric metric) {
+  if (metric == metric_) return;
+  metric_ = metric;
+  updateLookupTable();
+  if (colouring_ == Colouring::Quality) updateScalars(0);
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setStale(bool stale) {
+  if (stale == stale_) return;
+  stale_ = stale;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setEdgesVisible(bool visible) {
+  edgesWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setVerticesVisible(bool visible) {
+  verticesWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setColourBarVisible(bool visible) {
+  colourBarWanted_ = visible;
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::setHighlight(const std::vector<int>& triangles) {
+  highlight_ = triangles;
+  rebuildHighlight();
+  updateLook();
+  emit changed();
+}
+
+void MeshLayer::rebuildHighlight() {
+  vtkNew<vtkTypeInt32Array> ids;
+  ids->SetNumberOfValues(3 * static_cast<vtkIdType>(highlight_.size()));
+  vtkIdType k = 0;
+  if (source_)
+    for (int t : highlight_) {
+      if (t < 0 || t >= shownTriangles_) continue;
+      const Triangle& tri = source_->triangle(t);
+      for (int c = 0; c < 3; ++c) ids->SetValue(k++, tri[static_cast<size_t>(c)]);
+    }
+  ids->SetNumberOfValues(k);
+  highlightCells_->SetData(3, ids);
+  highlightData_->Modified();
+}
+
+double MeshLayer::meanEdgeLength() const {
+  if (shownTriangles_ == 0 || area_ <= 0) return 0.0;
+  // The edge of an equilateral triangle of the mean area.
+  return std::sqrt(4.0 * area_ / (std::sqrt(3.0) * shownTriangles_));
+}
+
+void MeshLayer::viewChanged(const VtkView& view) {
+  devicePixelRatio_ = view.devicePixelRatioF();
+  viewWidth_ = view.width();
+  viewHeight_ = view.height();
+  const bool barFitted = colourBar_.fits();
+  const bool legendFitted = legendFitsBeside() || legendFitsAbove();
+  colourBar_.layOut(viewWidth_, viewHeight_, devicePixelRatio_);
+  legend_.layOut(viewWidth_, viewHeight_, devicePixelRatio_);
+  const double edge = meanEdgeLength();
+  const double pixels = edge > 0 ? edge / view.worldPerPixel() : 1e9;
+  const bool crossed =
+      (pixels >= kMinPixelsForEdges) != (pixelsPerEdge_ >= kMinPixelsForEdges) ||
+      (pixels >= kMinPixelsForVertices) != (pixelsPerEdge_ >= kMinPixelsForVertices);
+  pixelsPerEdge_ = pixels;
+  updateEdgeColour();
+  // A view too small for the legends beside the data does not show them.
+  if (crossed || barFitted != colourBar_.fits() ||
+      legendFitted != (legendFitsBeside() || legendFitsAbove()))
+    updateLook();
+}
+
+void MeshLayer::updateEdgeColour() {
+  const double t = std::clamp(
+      (pixelsPerEdge_ - kMinPixelsForEdges) / (kFullEdgePixels - kMinPixelsForEdges), 0.0, 1.0);
+  const QColor& full = colours::kMeshEdge;
+  const double r = kFaintEdge.redF() + t * (full.redF() - kFaintEdge.redF());
+  const double g = kFaintEdge.greenF() + t * (full.greenF() - kFaintEdge.greenF());
+  const double b = kFaintEdge.blueF() + t * (full.blueF() - kFaintEdge.blueF());
+  facesActor_->GetProperty()->SetEdgeColor(r, g, b);
+}
+
+void MeshLayer::updateLook() {
+  const bool any = shownTriangles_ > 0;
+  const float dpr = static_cast<float>(devicePixelRatio_);
+  vtkProperty* fp = facesActor_->GetProperty();
+  const bool byScalars = !stale_ && colouring_ != Colouring::Flat;
+  facesMapper_->SetScalarVisibility(byScalars);
+  freshMapper_->SetScalarVisibility(byScalars);
+  setColour(fp, stale_ ? colours::kMeshStale : colours::kMeshFlat);
+  fp->SetEdgeVisibility(edgesWanted_ && pixelsPerEdge_ >= kMinPixelsForEdges);
+  fp->SetLineWidth(dpr);
+  verticesActor_->GetProperty()->SetPointSize(4.0f * dpr);
+  highlightActor_->GetProperty()->SetLineWidth(1.5f * dpr);
+  const bool visible = isVisible() && any;
+  facesActor_->SetVisibility(visible);
+  freshActor_->SetVisibility(visible && freshFrom_ < shownTriangles_);
+  verticesActor_->SetVisibility(visible && verticesWanted_ &&
+                                pixelsPerEdge_ >= kMinPixelsForVertices);
+  highlightActor_->SetVisibility(visible && !highlight_.empty());
+  colourBar_.setVisible(visible && colourBarWanted_ && byScalars &&
+                        colouring_ == Colouring::Quality);
+  // An animated run lists its nodes from the start, before any has made a triangle.
+  legend_.setVisible(isVisible() && (any || countingOutOfTree_) && colourBarWanted_ && byScalars &&
+                     colouring_ == Colouring::Partition &&
+                     (legendFitsBeside() || legendFitsAbove()));
+}
+
+void MeshLayer::applyVisibility() {
+  updateLook();
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,161 @@
+#pragma once
+
+#include <vtkNew.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/mesh/tri_mesh.h"
+#include "core/partition/partition_tree.h"
+#include "core/quality/triangle_quality.h"
+#include "ui/style/partition_colours.h"
+#include "ui/view/colour_bar.h"
+#include "ui/view/colour_legend.h"
+#include "ui/view/view_layer.h"
+
+class vtkActor;
+class vtkCellArray;
+class vtkFloatArray;
+class vtkLookupTable;
+class vtkPoints;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkTypeInt32Array;
+
+namespace fm::ui {
+
+// The triangles of a mesh, filled (by quality, by partition, or flat) with their edges, optionally
+// its vertices, a colour bar (quality) or legend (partition), and a highlighted subset (a
+// histogram bin, a picked triangle).
+// The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
+// gained, so a stepping mesher can redraw every step without a rebuild. What it gained since the
+// faces were last drawn is also drawn by a small actor of its own (PropRole::Fresh), so a view
+// drawing its quick frames from a cached image draws only that.
+class MeshLayer : public ViewLayer {
+  Q_OBJECT
+
+ public:
+  // Partition: by the divide-and-conquer node that made each triangle (its tag; see
+  // PartitionPalette), or by tag when the mesh has no cut tree.
+  enum class Colouring { Quality, Flat, Partition };
+
+  explicit MeshLayer(QObject* parent = nullptr);
+  ~MeshLayer() override;
+
+  void setMesh(std::shared_ptr<const TriMesh> mesh);
+  // Draws a mesh the caller keeps alive (an operation's mesh while it steps). When it is the mesh
+  // drawn before and it only gained points and triangles at the end, only those are added;
+  // otherwise everything is rebuilt.
+  void appendFrom(const TriMesh& mesh);
+  const TriMesh* mesh() const { return source_; }
+
+  // The cut tree the mesh was made with (null: none); set it before the mesh it belongs to.
+  void setPartition(std::shared_ptr<const PartitionTree> partition);
+  const PartitionPalette& partitionPalette() const { return palette_; }
+  // The legend counts the nodes made so far out of the tree's ("Leaves: 5/16"): for a run
+  // being animated.
+  void setCountingOutOfTree(bool on);
+  const ColourLegend& legend() const { return legend_; }
+  const ColourBar& colourBar() const { return colourBar_; }
+  // The fill colour of a triangle as drawn now (the lookup table's), invalid without one.
+  QColor triangleColour(int triangle) const;
+
+  void setColouring(Colouring colouring);
+  Colouring colouring() const { return colouring_; }
+  void setMetric(Metric metric);
+  Metric metric() const { return metric_; }
+  // A stale mesh (made from another domain than the one shown) is drawn in grey.
+  void setStale(bool stale);
+
+  void setEdgesVisible(bool visible);
+  bool edgesVisible() const { return edgesWanted_; }
+  void setVerticesVisible(bool visible);
+  bool verticesVisible() const { return verticesWanted_; }
+  void setColourBarVisible(bool visible);
+  bool colourBarVisible() const { return colourBarWanted_; }
+
+  void setHighlight(const std::vector<int>& triangles);
+  const std::vector<int>& highlight() const { return highlight_; }
+
+  void attach(VtkView& view) override;
+  void detach(VtkView& view) override;
+  void viewChanged(const VtkView& view) override;
+  BBox bounds() const override;
+  QMargins fitMargins() const override;
+
+ protected:
+  void applyVisibility() override;
+
+ private:
+  void rebuild();
+  void updateFresh();
+  void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
+  void updateScalars(int firstTriangle);
+  void updateLookupTable();
+  void updatePalette();
+  void updateLegend();
+  // Whether the legend leaves the data most of the view, beside it or above it.
+  bool legendFitsBeside() const;
+  bool legendFitsAbove() const;
+  void updateLook();
+  void updateEdgeColour();
+  void rebuildHighlight();
+  double meanEdgeLength() const;
+
+  std::shared_ptr<const TriMesh> mesh_;  // keeps a mesh given by setMesh alive
+  const TriMesh* source_ = nullptr;      // the mesh drawn
+  int shownPoints_ = 0;
+  int shownTriangles_ = 0;
+  BBox bounds_;
+  double area_ = 0.0;
+
+  vtkNew<vtkPoints> points_;
+  vtkNew<vtkTypeInt32Array> connectivity_;
+  vtkNew<vtkCellArray> cells_;
+  vtkNew<vtkFloatArray> scalars_;
+  vtkNew<vtkPolyData> faces_;
+  vtkNew<vtkPolyDataMapper> facesMapper_;
+  vtkNew<vtkActor> facesActor_;
+
+  // The triangles from freshFrom_ on: those the faces actor's last draw did not have.
+  int freshFrom_ = 0;
+  vtkNew<vtkPoints> freshPoints_;
+  vtkNew<vtkCellArray> freshCells_;
+  vtkNew<vtkFloatArray> freshScalars_;
+  vtkNew<vtkPolyData> fresh_;
+  vtkNew<vtkPolyDataMapper> freshMapper_;
+  vtkNew<vtkActor> freshActor_;
+  unsigned long drawObserver_ = 0;
+
+  vtkNew<vtkTypeInt32Array> vertexIds_;
+  vtkNew<vtkCellArray> vertexCells_;
+  vtkNew<vtkPolyData> vertices_;
+  vtkNew<vtkPolyDataMapper> verticesMapper_;
+  vtkNew<vtkActor> verticesActor_;
+
+  vtkNew<vtkCellArray> highlightCells_;
+  vtkNew<vtkPolyData> highlightData_;
+  vtkNew<vtkPolyDataMapper> highlightMapper_;
+  vtkNew<vtkActor> highlightActor_;
+  std::vector<int> highlight_;
+
+  vtkNew<vtkLookupTable> lookupTable_;
+  ColourBar colourBar_;
+  std::shared_ptr<const PartitionTree> partition_;
+  PartitionPalette palette_;
+  ColourLegend legend_;
+
+  Colouring colouring_ = Colouring::Quality;
+  Metric metric_ = Metric::RadiusRatio;
+  bool stale_ = false;
+  bool countingOutOfTree_ = false;
+  bool edgesWanted_ = true;
+  bool verticesWanted_ = false;
+  bool colourBarWanted_ = true;
+  double pixelsPerEdge_ = 1e9;
+  double devicePixelRatio_ = 1.0;
+  double viewWidth_ = 0.0;  // logical pixels
+  double viewHeight_ = 0.0;
+};
+
+}  // namespace fm::ui

@@ -1,0 +1,307 @@
+#include "ui/panels/mesher_panel.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "core/quality/triangle_quality.h"
+#include "ui/document/document.h"
+#include "ui/document/document_commands.h"
+#include "ui/document/mesh_failure.h"
+#include "ui/document/mesh_job.h"
+
+namespace fm::ui {
+
+namespace {
+
+std::shared_ptr<const PartitionTree> partitionOf(MeshResult& result) {
+  return result.partition ? std::make_shared<const PartitionTree>(std::move(*result.partition))
+                          : nullptr;
+}
+
+QString algorithmTitle(Algorithm a) {
+  switch (a) {
+    case Algorithm::AdvancingFront:
+      return MesherPanel::tr("Advancing front");
+    case Algorithm::DivideAndConquer:
+      return MesherPanel::tr("Divide and conquer");
+  }
+  return {};
+}
+
+// A sensible uniform size for a domain when the user first switches to one.
+double suggestedSize(const Domain& domain) {
+  const double diagonal = domain.bounds().diagonal();
+  return diagonal > 0 ? diagonal / 40.0 : 0.05;
+}
+
+// Boundary segments longer than this many h make the mesh grade from them, not a uniform h.
+constexpr double kCoarseBoundaryRatio = 2.0;
+
+double longestSegment(const Domain& domain) {
+  double longest = 0.0;
+  const int n = static_cast<int>(domain.vertices.size());
+  for (const Segment& s : domain.segments)
+    if (s.a >= 0 && s.b >= 0 && s.a < n && s.b < n)
+      longest = std::max(longest, (domain.point(s.a) - domain.point(s.b)).norm());
+  return longest;
+}
+
+}  // namespace
+
+MesherPanel::MesherPanel(Document& document, QWidget* parent)
+    : QWidget(parent), document_(document), job_(new MeshJob(this)) {
+  algorithm_ = new QComboBox;
+  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+    algorithm_->addItem(algorithmTitle(a), QString::fromUtf8(algorithmName(a).data()));
+  algorithm_->setToolTip(tr("The meshing algorithm"));
+
+  automaticSize_ = new QRadioButton(tr("Automatic"));
+  automaticSize_->setToolTip(
+      tr("Element sizes follow the boundary's own spacing and the per-vertex target sizes"));
+  uniformSize_ = new QRadioButton(tr("Uniform h"));
+  uniformSize_->setToolTip(tr("One target edge length everywhere"));
+  auto* sizeGroup = new QButtonGroup(this);
+  sizeGroup->addButton(automaticSize_);
+  sizeGroup->addButton(uniformSize_);
+  sizeH_ = new QDoubleSpinBox;
+  sizeH_->setDecimals(5);
+  sizeH_->setRange(1e-6, 1e6);
+  sizeH_->setSingleStep(0.01);
+  sizeH_->setToolTip(tr("Target edge length"));
+  auto* sizeRow = new QHBoxLayout;
+  sizeRow->addWidget(uniformSize_);
+  sizeRow->addWidget(sizeH_, 1);
+
+  cleanup_ = new QCheckBox(tr("Clean up (smoothing and flips)"));
+  cleanup_->setToolTip(tr("A light smoothing-and-flips pass after meshing"));
+  threads_ = new QSpinBox;
+  threads_->setRange(0, 256);
+  threads_->setSpecialValueText(tr("All cores"));
+  threads_->setToolTip(tr("Threads for divide and conquer (0: all hardware threads)"));
+  threadsLabel_ = new QLabel(tr("Threads"));
+  leafSize_ = new QSpinBox;
+  leafSize_->setObjectName("leafSizeBox");
+  leafSize_->setRange(1, 100000000);
+  leafSize_->setSingleStep(100);
+  leafSize_->setSuffix(tr(" triangles"));
+  leafSize_->setToolTip(
+      tr("Divide and conquer: cut the domain until a part should hold at most this many "
+         "triangles"));
+  leafSizeLabel_ = new QLabel(tr("Leaf size"));
+
+  meshButton_ = new QPushButton(tr("Mesh"));
+  meshButton_->setObjectName("primaryButton");
+  meshButton_->setToolTip(tr("Mesh the domain (Ctrl+M)"));
+  cancelButton_ = new QPushButton(QIcon(":/icons/cancel.svg"), tr("Cancel"));
+  animateButton_ = new QPushButton(tr("Animate"));
+  animateButton_->setObjectName("animateButton");
+  cancelButton_->setToolTip(tr("Stop the running mesher (Esc in this panel)"));
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setTextVisible(false);
+  progress_->setFixedHeight(8);
+  result_ = new QLabel;
+  result_->setWordWrap(true);
+  result_->setObjectName("resultLabel");
+  result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  sizeAdvice_ = new QWidget;
+  sizeAdvice_->setObjectName("sizeAdvice");
+  sizeAdviceText_ = new QLabel;
+  sizeAdviceText_->setWordWrap(true);
+  auto* resample = new QPushButton(QIcon(":/icons/resample.svg"), tr("Resample to h"));
+  resample->setObjectName("resampleToSizeButton");
+  resample->setToolTip(tr("Resample every boundary loop and constraint to spacing h (undoable)"));
+  connect(resample, &QPushButton::clicked, this,
+          [this] { emit resampleBoundaryRequested(sizeH_->value()); });
+  auto* adviceLayout = new QHBoxLayout(sizeAdvice_);
+  adviceLayout->setContentsMargins(0, 0, 0, 0);
+  adviceLayout->addWidget(sizeAdviceText_, 1);
+  adviceLayout->addWidget(resample, 0, Qt::AlignVCenter);
+
+  auto* form = new QFormLayout;
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->addRow(tr("Algorithm"), algorithm_);
+  form->addRow(tr("Size"), automaticSize_);
+  form->addRow(QString(), sizeRow);
+  form->addRow(QString(), cleanup_);
+  form->addRow(leafSizeLabel_, leafSize_);
+  form->addRow(threadsLabel_, threads_);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(meshButton_, 1);
+  buttons->addWidget(animateButton_);
+  buttons->addWidget(cancelButton_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addWidget(result_);
+  layout->addWidget(sizeAdvice_);
+  layout->addStretch(1);
+
+  connect(algorithm_, &QComboBox::currentIndexChanged, this, [this] { readOptions(); });
+  connect(automaticSize_, &QRadioButton::toggled, this, [this] { readOptions(); });
+  connect(sizeH_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(cleanup_, &QCheckBox::toggled, this, [this] { readOptions(); });
+  connect(threads_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(leafSize_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(animateButton_, &QPushButton::clicked, this, [this] {
+    readOptions();
+    emit animateRequested();
+  });
+  connect(meshButton_, &QPushButton::clicked, this, &MesherPanel::startMeshing);
+  connect(cancelButton_, &QPushButton::clicked, this, &MesherPanel::cancelMeshing);
+  connect(&document_, &Document::optionsChanged, this,
+          [this] { showOptions(document_.options()); });
+  connect(&document_, &Document::domainChanged, this, &MesherPanel::updateSizeAdvice);
+  connect(&document_, &Document::verticesMoved, this, &MesherPanel::updateSizeAdvice);
+  connect(job_, &MeshJob::progressChanged, this,
+          [this](double p) { progress_->setValue(static_cast<int>(std::lround(1000 * p))); });
+  connect(job_, &MeshJob::finished, this, &MesherPanel::onFinished);
+
+  showOptions(document_.options());
+  updateEnabled();
+}
+
+bool MesherPanel::isMeshing() const {
+  return job_->isRunning();
+}
+
+void MesherPanel::showOptions(const MeshOptions& options) {
+  updating_ = true;
+  const int index =
+      algorithm_->findData(QString::fromUtf8(algorithmName(options.algorithm).data()));
+  algorithm_->setCurrentIndex(std::max(0, index));
+  automaticSize_->setChecked(options.size.automatic);
+  uniformSize_->setChecked(!options.size.automatic);
+  sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
+  cleanup_->setChecked(options.cleanup);
+  threads_->setValue(options.threads);
+  leafSize_->setValue(
+      static_cast<int>(std::clamp(std::lround(options.partition.leafTriangles), 1L, 100000000L)));
+  updating_ = false;
+  updateEnabled();
+}
+
+void MesherPanel::readOptions() {
+  if (updating_) return;
+  MeshOptions options = document_.options();
+  options.algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
+                          .value_or(Algorithm::AdvancingFront);
+  options.size.automatic = automaticSize_->isChecked();
+  options.size.h = sizeH_->value();
+  options.cleanup = cleanup_->isChecked();
+  options.threads = threads_->value();
+  // The box holds whole triangles; a fractional leaf size from a file is kept until edited.
+  if (std::lround(options.partition.leafTriangles) != leafSize_->value())
+    options.partition.leafTriangles = leafSize_->value();
+  document_.setOptions(options);
+  updateEnabled();
+}
+
+void MesherPanel::updateEnabled() {
+  const bool running = job_->isRunning();
+  meshButton_->setEnabled(!running);
+  cancelButton_->setEnabled(running);
+  for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
+                                                    cleanup_, threads_, leafSize_, animateButton_})
+    w->setEnabled(!running);
+  sizeH_->setEnabled(!running && uniformSize_->isChecked());
+  const bool dc = algorithm_->currentData().toString() ==
+                  QString::fromUtf8(algorithmName(Algorithm::DivideAndConquer).data());
+  threads_->setVisible(dc);
+  threadsLabel_->setVisible(dc);
+  leafSize_->setVisible(dc);
+  leafSizeLabel_->setVisible(dc);
+  animateButton_->setToolTip(
+      dc ? tr("Play the divide and conquer one event at a time: the cuts in order, each leaf "
+              "filling in its colour, the merge zones last (the Step controls)")
+         : tr("Play the advancing front one triangle at a time (the Step controls)"));
+  progress_->setVisible(running);
+  updateSizeAdvice();
+}
+
+void MesherPanel::updateSizeAdvice() {
+  const MeshOptions& o = document_.options();
+  const double longest = longestSegment(document_.domain());
+  const bool coarse = !o.size.automatic && o.size.h > 0 &&
+                      longest > kCoarseBoundaryRatio * o.size.h && !job_->isRunning();
+  if (coarse)
+    sizeAdviceText_->setText(
+        tr("Boundary segments are up to %1\u00d7 h long; the mesh grades from them.")
+            .arg(longest / o.size.h, 0, 'f', 0));
+  sizeAdvice_->setVisible(coarse);
+}
+
+void MesherPanel::startMeshing() {
+  if (job_->isRunning()) return;
+  if (document_.domain().empty()) {
+    emit status(tr("Nothing to mesh: draw or open a boundary first."));
+    return;
+  }
+  readOptions();
+  job_->start(document_.domain(), document_.options());
+  result_->setText(tr("Meshing\u2026"));
+  updateEnabled();
+  emit meshingChanged(true);
+  emit status(tr("Meshing\u2026"));
+}
+
+void MesherPanel::cancelMeshing() {
+  if (!job_->isRunning()) return;
+  job_->cancel();
+  emit status(tr("Cancelling\u2026"));
+}
+
+void MesherPanel::onFinished() {
+  updateEnabled();
+  emit meshingChanged(false);
+  MeshResult& r = *job_->result();
+  const QLocale locale;
+  switch (r.status) {
+    case MeshResult::Status::Ok: {
+      auto mesh = std::make_shared<const TriMesh>(std::move(r.mesh));
+      const QString text =
+          tr("%1 triangles, %2 points in %3 s")
+              .arg(locale.toString(mesh->numTriangles()), locale.toString(mesh->numPoints()),
+                   QString::number(job_->seconds(), 'f', 2));
+      result_->setText(text);
+      document_.undoStack()->push(new SetMeshCommand(document_, tr("Mesh"), std::move(mesh),
+                                                     job_->source(), partitionOf(r)));
+      emit status(tr("Meshed: %1").arg(text));
+      return;
+    }
+    case MeshResult::Status::Cancelled:
+      result_->setText(tr("Cancelled."));
+      emit status(tr("Meshing cancelled."));
+      return;
+    case MeshResult::Status::InvalidDomain:
+      result_->setText(tr("The domain is not valid."));
+      emit status(tr("Meshing refused: the domain is not valid (see Problems)."));
+      emit failed(MeshFailure::describe(r, document_.domain().idBase));
+      return;
+    case MeshResult::Status::Failed: {
+      const QString message =
+          r.error ? QString::fromStdString(r.error->message) : tr("unknown error");
+      result_->setText(tr("Failed: %1").arg(message));
+      emit status(tr("Meshing failed: %1").arg(message));
+      emit failed(MeshFailure::describe(r, document_.domain().idBase));
+      return;
+    }
+  }
+}
+
+}  // namespace fm::ui

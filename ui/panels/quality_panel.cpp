@@ -1,0 +1,388 @@
+#include "ui/panels/quality_panel.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkLookupTable.h>
+#include <vtkPen.h>
+#include <vtkPlotBar.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QToolTip>
+#include <QVBoxLayout>
+#include <cmath>
+#include <limits>
+
+#include "ui/document/document.h"
+#include "ui/style/colours.h"
+#include "ui/style/quality_colours.h"
+#include "ui/view/vtk_helpers.h"
+#include "ui/view/vtk_view.h"
+
+namespace fm::ui {
+
+namespace {
+
+constexpr int kDefaultBins = 20;
+constexpr int kDefaultWorst = 20;
+
+// The n worst triangles: lowest values first when higher is better, highest first otherwise;
+// NaN (degenerate) first of all.
+std::vector<int> worstTriangles(const std::vector<double>& values, Metric metric, int n) {
+  std::vector<int> ids(values.size());
+  for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
+  const bool higher = higherIsBetter(metric);
+  auto key = [&](int t) {
+    const double v = values[static_cast<size_t>(t)];
+    if (std::isnan(v)) return -std::numeric_limits<double>::infinity();
+    return higher ? v : -v;
+  };
+  const size_t k = std::min(values.size(), static_cast<size_t>(std::max(0, n)));
+  std::partial_sort(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(k), ids.end(),
+                    [&](int a, int b) { return key(a) < key(b) || (key(a) == key(b) && a < b); });
+  ids.resize(k);
+  return ids;
+}
+
+QString formatValue(double v, Metric metric) {
+  if (std::isnan(v)) return QStringLiteral("NaN");
+  const bool angle = metric == Metric::MinAngle || metric == Metric::MaxAngle;
+  return QString::number(v, 'f', angle ? 2 : 4);
+}
+
+void styleAxis(vtkAxis* axis, const QString& title) {
+  axis->SetTitle(title.toUtf8().constData());
+  for (vtkTextProperty* t : {axis->GetTitleProperties(), axis->GetLabelProperties()}) {
+    setColour(t, colours::kText);
+    t->ShadowOff();
+    t->SetFontSize(11);
+    useUnicodeFont(t);
+  }
+  axis->GetTitleProperties()->BoldOn();
+  useUnicodeFont(axis->GetTitleProperties());
+  axis->GetPen()->SetColorF(0.55, 0.6, 0.66);
+  axis->GetGridPen()->SetColorF(0.9, 0.92, 0.94);
+}
+
+}  // namespace
+
+QualityPanel::QualityPanel(const Document& document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+  metricBox_ = new QComboBox;
+  for (Metric m : kShownMetrics) metricBox_->addItem(metricLabel(m), static_cast<int>(m));
+  metricBox_->setToolTip(tr("The quality measure to plot and to colour the mesh by"));
+  binsBox_ = new QSpinBox;
+  binsBox_->setRange(2, 200);
+  binsBox_->setValue(kDefaultBins);
+  binsBox_->setToolTip(tr("Number of histogram bins"));
+  rangeBox_ = new QComboBox;
+  rangeBox_->addItem(tr("Data"));
+  rangeBox_->addItem(tr("Full"));
+  rangeBox_->setToolTip(tr("Bins over the values found, or over the metric's whole scale"));
+
+  summaryLabel_ = new QLabel;
+  summaryLabel_->setObjectName("summaryLabel");
+  summaryLabel_->setWordWrap(true);
+  summaryLabel_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  chartView_ = new VtkView;
+  chartView_->setObjectName("histogramView");
+  chartView_->setCameraInteraction(false);
+  chartView_->setMinimumHeight(190);
+  chartView_->setToolTip(QString());
+  chartView_->renderer()->GradientBackgroundOff();
+  chartView_->renderer()->SetBackground(1, 1, 1);
+  chartView_->renderer()->UseFXAAOff();
+  chartView_->setTool(this);
+
+  selectionLabel_ = new QLabel(tr("Click a bar to highlight its triangles."));
+  selectionLabel_->setWordWrap(true);
+  clearSelection_ = new QPushButton(tr("Clear"));
+  clearSelection_->setToolTip(tr("Remove the highlight (Esc in the view)"));
+  clearSelection_->setEnabled(false);
+
+  worstBox_ = new QSpinBox;
+  worstBox_->setRange(1, 1000);
+  worstBox_->setValue(kDefaultWorst);
+  worstBox_->setToolTip(tr("How many of the worst triangles to list"));
+  worstTable_ = new QTableWidget(0, 2);
+  worstTable_->setObjectName("worstTable");
+  worstTable_->setHorizontalHeaderLabels({tr("Triangle"), metricLabel(metric_)});
+  worstTable_->horizontalHeader()->setStretchLastSection(true);
+  worstTable_->verticalHeader()->setVisible(false);
+  worstTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  worstTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+  worstTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  worstTable_->setAlternatingRowColors(true);
+  worstTable_->setToolTip(tr("Click a triangle to zoom to it"));
+
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(metricBox_, 1);
+  controls->addWidget(new QLabel(tr("Bins")));
+  controls->addWidget(binsBox_);
+  controls->addWidget(rangeBox_);
+  auto* selectionRow = new QHBoxLayout;
+  selectionRow->addWidget(selectionLabel_, 1);
+  selectionRow->addWidget(clearSelection_);
+  auto* worstRow = new QHBoxLayout;
+  worstRow->addWidget(new QLabel(tr("Worst triangles")), 1);
+  worstRow->addWidget(worstBox_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(controls);
+  layout->addWidget(summaryLabel_);
+  layout->addWidget(chartView_, 3);
+  layout->addLayout(selectionRow);
+  layout->addLayout(worstRow);
+  layout->addWidget(worstTable_, 2);
+
+  // The chart: one bar per bin, coloured by the bin's centre on the mesh's colour scale; the
+  // selected bin's colour value is NaN, which the table maps to the highlight colour.
+  binCentres_->SetName("bin");
+  counts_->SetName("count");
+  barColours_->SetName("colour");
+  table_->AddColumn(binCentres_);
+  table_->AddColumn(counts_);
+  table_->AddColumn(barColours_);
+  chart_->SetShowLegend(false);
+  chart_->SetAutoAxes(false);
+  chart_->SetHiddenAxisBorder(4);
+  chart_->GetBackgroundBrush()->SetColorF(1, 1, 1, 0);
+  bars_ = vtkPlotBar::SafeDownCast(chart_->AddPlot(vtkChart::BAR));
+  bars_->SetLookupTable(lookupTable_);
+  bars_->ScalarVisibilityOn();
+  bars_->GetPen()->SetColorF(0.4, 0.45, 0.5);
+  bars_->GetPen()->SetWidth(0.5);
+  styleAxis(chart_->GetAxis(vtkAxis::BOTTOM), metricLabel(metric_));
+  styleAxis(chart_->GetAxis(vtkAxis::LEFT), tr("Triangles"));
+  chart_->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  chart_->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  chart_->GetAxis(vtkAxis::LEFT)->SetNotation(vtkAxis::FIXED_NOTATION);
+  chart_->GetAxis(vtkAxis::LEFT)->SetPrecision(0);
+  chart_->GetAxis(vtkAxis::TOP)->SetVisible(false);
+  chart_->GetAxis(vtkAxis::RIGHT)->SetVisible(false);
+  chartActor_->GetScene()->AddItem(chart_);
+  chartView_->renderer()->AddActor(chartActor_);
+
+  connect(metricBox_, &QComboBox::currentIndexChanged, this,
+          [this] { setMetric(static_cast<Metric>(metricBox_->currentData().toInt())); });
+  connect(binsBox_, &QSpinBox::valueChanged, this, [this] { refresh(); });
+  connect(rangeBox_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { setRange(i == 0 ? Range::Data : Range::Full); });
+  connect(worstBox_, &QSpinBox::valueChanged, this, [this] { updateWorstList(); });
+  connect(clearSelection_, &QPushButton::clicked, this, [this] { selectBin(-1); });
+  connect(worstTable_, &QTableWidget::cellClicked, this, [this](int row, int) {
+    if (QTableWidgetItem* item = worstTable_->item(row, 0))
+      emit zoomToTriangleRequested(item->data(Qt::UserRole).toInt());
+  });
+  connect(&document_, &Document::meshChanged, this, &QualityPanel::refresh);
+  refresh();
+}
+
+QualityPanel::~QualityPanel() = default;
+
+int QualityPanel::bins() const {
+  return binsBox_->value();
+}
+void QualityPanel::setBins(int bins) {
+  binsBox_->setValue(bins);
+}
+int QualityPanel::worstCount() const {
+  return worstBox_->value();
+}
+void QualityPanel::setWorstCount(int n) {
+  worstBox_->setValue(n);
+}
+
+void QualityPanel::setMetric(Metric metric) {
+  if (metric != metric_) {
+    metric_ = metric;
+    const int index = metricBox_->findData(static_cast<int>(metric));
+    if (index >= 0 && index != metricBox_->currentIndex()) metricBox_->setCurrentIndex(index);
+    styleAxis(chart_->GetAxis(vtkAxis::BOTTOM), metricLabel(metric_));
+    worstTable_->setHorizontalHeaderLabels({tr("Triangle"), metricLabel(metric_)});
+    refresh();
+    emit metricChanged(metric_);
+  }
+}
+
+void QualityPanel::setRange(Range range) {
+  if (range == range_) return;
+  range_ = range;
+  rangeBox_->setCurrentIndex(range == Range::Data ? 0 : 1);
+  refresh();
+}
+
+void QualityPanel::refresh() {
+  const bool hadSelection = selectedBin_ >= 0;
+  selectedBin_ = -1;
+  recompute();
+  updateChart();
+  updateSummary();
+  updateWorstList();
+  clearSelection_->setEnabled(false);
+  selectionLabel_->setText(document_.hasMesh() ? tr("Click a bar to highlight its triangles.")
+                                               : tr("Mesh the domain to see its quality."));
+  if (hadSelection) emit highlightRequested({}, QString());
+}
+
+void QualityPanel::recompute() {
+  values_.clear();
+  if (document_.hasMesh()) values_ = qualityValues(*document_.mesh(), metric_);
+  summary_ = summarizeQuality(values_, defaultThreshold(metric_));
+  std::pair<double, double> range = metricRange(metric_);
+  if (range_ == Range::Data && summary_.count > 0) {
+    range = {summary_.min, summary_.max};
+    // A mesh of identical triangles still gets a bin of some width.
+    if (!(range.second > range.first)) {
+      const double pad = std::max(1e-9, 1e-6 * std::abs(range.first));
+      range = {range.first - pad, range.second + pad};
+    }
+  }
+  histogram_ = qualityHistogram(values_, metric_, bins(), range);
+}
+
+const std::vector<int>& QualityPanel::trianglesInBin(int bin) const {
+  static const std::vector<int> none;
+  if (bin < 0 || bin >= histogram_.bins()) return none;
+  return histogram_.triangles[static_cast<size_t>(bin)];
+}
+
+void QualityPanel::updateChart() {
+  const int n = histogram_.bins();
+  binCentres_->SetNumberOfValues(n);
+  counts_->SetNumberOfValues(n);
+  barColours_->SetNumberOfValues(n);
+  int maxCount = 0;
+  for (int b = 0; b < n; ++b) {
+    const double centre = histogram_.binStart(b) + 0.5 * histogram_.binWidth();
+    binCentres_->SetValue(b, centre);
+    counts_->SetValue(b, histogram_.counts[static_cast<size_t>(b)]);
+    barColours_->SetValue(b, b == selectedBin_ ? std::numeric_limits<double>::quiet_NaN() : centre);
+    maxCount = std::max(maxCount, histogram_.counts[static_cast<size_t>(b)]);
+  }
+  table_->Modified();
+  fillQualityLookupTable(lookupTable_, metric_);
+  bars_->SetInputData(table_, "bin", "count");
+  bars_->SelectColorArray("colour");
+  bars_->SetWidth(static_cast<float>(histogram_.binWidth() * 0.92));
+  bars_->Modified();
+  vtkAxis* x = chart_->GetAxis(vtkAxis::BOTTOM);
+  x->SetRange(histogram_.lo, histogram_.hi);
+  vtkAxis* y = chart_->GetAxis(vtkAxis::LEFT);
+  y->SetRange(0, std::max(5.0, maxCount * 1.08));
+  chart_->RecalculateBounds();
+  chartView_->requestRender();
+}
+
+void QualityPanel::updateSummary() {
+  const QLocale locale;
+  if (summary_.count == 0) {
+    summaryLabel_->setText(tr("No mesh."));
+    return;
+  }
+  QString text = tr("min <b>%1</b> \u00b7 mean <b>%2</b> \u00b7 max <b>%3</b> \u00b7 %4 triangles")
+                     .arg(formatValue(summary_.min, metric_), formatValue(summary_.mean, metric_),
+                          formatValue(summary_.max, metric_),
+                          locale.toString(static_cast<qlonglong>(values_.size())));
+  const int poor = summary_.worse(metric_);
+  text += tr("<br>%1 poor (%2 %3)")
+              .arg(locale.toString(poor), higherIsBetter(metric_) ? "&lt;" : "&gt;",
+                   formatValue(summary_.threshold, metric_));
+  const int outside = histogram_.below + histogram_.above;
+  if (outside > 0) text += tr(" \u00b7 %1 outside the scale").arg(locale.toString(outside));
+  if (histogram_.undefined > 0)
+    text += tr(" \u00b7 %1 degenerate").arg(locale.toString(histogram_.undefined));
+  summaryLabel_->setText(text);
+}
+
+void QualityPanel::updateWorstList() {
+  const std::vector<int> worst = worstTriangles(values_, metric_, worstCount());
+  worstTable_->setRowCount(static_cast<int>(worst.size()));
+  for (int row = 0; row < static_cast<int>(worst.size()); ++row) {
+    const int t = worst[static_cast<size_t>(row)];
+    auto* id = new QTableWidgetItem(QString::number(t));
+    id->setData(Qt::UserRole, t);
+    auto* value = new QTableWidgetItem(formatValue(values_[static_cast<size_t>(t)], metric_));
+    value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    worstTable_->setItem(row, 0, id);
+    worstTable_->setItem(row, 1, value);
+  }
+}
+
+QString QualityPanel::binDescription(int bin) const {
+  const QLocale locale;
+  const bool last = bin + 1 == histogram_.bins();
+  const double end = last ? histogram_.hi : histogram_.binStart(bin + 1);
+  return tr("%1 in [%2, %3%4: %5 triangles")
+      .arg(metricLabel(metric_), formatValue(histogram_.binStart(bin), metric_),
+           formatValue(end, metric_), last ? "]" : ")",
+           locale.toString(histogram_.counts[static_cast<size_t>(bin)]));
+}
+
+void QualityPanel::selectBin(int bin) {
+  if (bin >= histogram_.bins()) bin = -1;
+  selectedBin_ = bin;
+  updateChart();
+  clearSelection_->setEnabled(bin >= 0);
+  if (bin < 0) {
+    selectionLabel_->setText(tr("Click a bar to highlight its triangles."));
+    emit highlightRequested({}, QString());
+    return;
+  }
+  const QString text = binDescription(bin);
+  selectionLabel_->setText(text);
+  emit highlightRequested(trianglesInBin(bin), text);
+}
+
+int QualityPanel::binAt(const QPointF& pos) const {
+  if (histogram_.bins() == 0 || values_.empty()) return -1;
+  vtkAxis* x = chart_->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* y = chart_->GetAxis(vtkAxis::LEFT);
+  const double dpr = chartView_->devicePixelRatioF();
+  // Scene coordinates are device pixels from the bottom left.
+  const double sx = pos.x() * dpr;
+  const double sy = (chartView_->height() - pos.y()) * dpr;
+  const float* x1 = x->GetPoint1();
+  const float* x2 = x->GetPoint2();
+  const float* y1 = y->GetPoint1();
+  const float* y2 = y->GetPoint2();
+  if (!(x2[0] > x1[0]) || sx < x1[0] || sx > x2[0] || sy < y1[1] || sy > y2[1]) return -1;
+  const double value =
+      x->GetMinimum() + (sx - x1[0]) / (x2[0] - x1[0]) * (x->GetMaximum() - x->GetMinimum());
+  const double width = histogram_.binWidth();
+  if (!(width > 0)) return -1;
+  const int bin = static_cast<int>(std::floor((value - histogram_.lo) / width));
+  return bin >= 0 && bin < histogram_.bins() ? bin : -1;
+}
+
+void QualityPanel::mousePress(const ViewMouseEvent& e) {
+  const int bin = binAt(e.pos);
+  selectBin(bin == selectedBin_ ? -1 : bin);
+}
+
+void QualityPanel::mouseMove(const ViewMouseEvent& e) {
+  const int bin = binAt(e.pos);
+  if (bin < 0) {
+    QToolTip::hideText();
+    return;
+  }
+  QToolTip::showText(chartView_->mapToGlobal(e.pos.toPoint()) + QPoint(12, 12), binDescription(bin),
+                     chartView_);
+}
+
+}  // namespace fm::ui

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <vtkNew.h>
+
+#include <QWidget>
+#include <vector>
+
+#include "core/quality/quality_stats.h"
+#include "core/quality/triangle_quality.h"
+#include "ui/view/view_tool.h"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class vtkChartXY;
+class vtkContextActor;
+class vtkDoubleArray;
+class vtkIntArray;
+class vtkLookupTable;
+class vtkPlotBar;
+class vtkTable;
+
+namespace fm::ui {
+
+class Document;
+class VtkView;
+
+// The Quality dock: a histogram of the chosen metric over the mesh's triangles (a vtkChartXY bar
+// plot in its own VtkView, bars coloured like the mesh), the min / mean / max, and the worst
+// triangles. Clicking a bar selects its triangles (highlightRequested); clicking a row of the
+// worst list asks the mesh view to zoom to that triangle.
+class QualityPanel : public QWidget, private ViewTool {
+  Q_OBJECT
+
+ public:
+  enum class Range { Data, Full };
+
+  explicit QualityPanel(const Document& document, QWidget* parent = nullptr);
+  ~QualityPanel() override;
+
+  Metric metric() const { return metric_; }
+  void setMetric(Metric metric);
+  int bins() const;
+  void setBins(int bins);
+  Range range() const { return range_; }
+  void setRange(Range range);
+  int worstCount() const;
+  void setWorstCount(int n);
+
+  const QualityHistogram& histogram() const { return histogram_; }
+  const QualitySummary& summary() const { return summary_; }
+  const std::vector<double>& values() const { return values_; }
+  int selectedBin() const { return selectedBin_; }
+  VtkView& chartView() { return *chartView_; }
+  QTableWidget& worstTable() { return *worstTable_; }
+
+  // The triangles in a bin (empty for a bin that does not exist).
+  const std::vector<int>& trianglesInBin(int bin) const;
+  // The bin under a position of the chart view (logical pixels), or -1.
+  int binAt(const QPointF& chartPos) const;
+
+ public slots:
+  void selectBin(int bin);  // -1 clears
+  void refresh();
+
+ signals:
+  void metricChanged(fm::Metric metric);
+  // The triangles to highlight in the mesh view (empty clears), and a line describing them.
+  void highlightRequested(const std::vector<int>& triangles, const QString& description);
+  void zoomToTriangleRequested(int triangle);
+
+ private:
+  // ViewTool on the chart view.
+  void mousePress(const ViewMouseEvent& e) override;
+  void mouseMove(const ViewMouseEvent& e) override;
+  QCursor cursor() const override { return Qt::PointingHandCursor; }
+
+  void recompute();
+  void updateChart();
+  void updateWorstList();
+  void updateSummary();
+  QString binDescription(int bin) const;
+
+  const Document& document_;
+  Metric metric_ = Metric::RadiusRatio;
+  Range range_ = Range::Data;
+  std::vector<double> values_;
+  QualityHistogram histogram_;
+  QualitySummary summary_;
+  int selectedBin_ = -1;
+
+  QComboBox* metricBox_;
+  QSpinBox* binsBox_;
+  QComboBox* rangeBox_;
+  QLabel* summaryLabel_;
+  VtkView* chartView_;
+  QLabel* selectionLabel_;
+  QPushButton* clearSelection_;
+  QSpinBox* worstBox_;
+  QTableWidget* worstTable_;
+
+  vtkNew<vtkContextActor> chartActor_;
+  vtkNew<vtkChartXY> chart_;
+  vtkNew<vtkTable> table_;
+  vtkNew<vtkDoubleArray> binCentres_;
+  vtkNew<vtkIntArray> counts_;
+  vtkNew<vtkDoubleArray> barColours_;
+  vtkNew<vtkLookupTable> lookupTable_;
+  vtkPlotBar* bars_ = nullptr;
+};
+
+}  // namespace fm::ui
