@@ -11,6 +11,7 @@
 
 #include "core/io/mesh_assembly.h"
 #include "core/io/text_io.h"
+#include "core/pipeline/make_mesher.h"
 
 namespace fm {
 
@@ -314,20 +315,17 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
     document.read(*front, at, "node_proximity", f.nodeProximity);
     document.read(*front, at, "edge_proximity", f.edgeProximity);
     document.read(*front, at, "existing_node_bonus", f.existingNodeBonus);
-    const std::string problem = frontOptionsProblem(f);
-    if (!problem.empty()) document.fail(at, problem);
   }
   if (const Json* partition = document.member(json, pointer, "partition")) {
     const std::string at = child(pointer, "partition");
     document.read(*partition, at, "leaf_triangles", options.partition.leafTriangles);
     document.read(*partition, at, "empty_zone", options.partition.emptyZone);
-    const std::string problem = partitionOptionsProblem(options.partition);
-    if (!problem.empty()) document.fail(at, problem);
   }
   document.read(json, pointer, "cleanup", options.cleanup);
   document.read(json, pointer, "threads", options.threads);
-  if (options.threads < 0)
-    document.fail(child(pointer, "threads"), "the thread count must be 0 (all) or positive");
+  const std::vector<OptionProblem> problems = optionProblems(options, true);
+  if (!problems.empty())
+    document.fail(pointer + "/" + problems.front().option, problems.front().message);
   return options;
 }
 

@@ -1,15 +1,12 @@
 #include "core/pipeline/mesh_pipeline.h"
 
 #include <chrono>
-#include <cmath>
-#include <string>
 
-#include "core/domain/domain_topology.h"
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/improve/light_cleanup.h"
 #include "core/partition/divide_and_conquer.h"
-#include "core/sizing/domain_size_field.h"
+#include "core/pipeline/make_mesher.h"
 
 namespace fm {
 
@@ -33,63 +30,35 @@ class Stopwatch {
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const CancelToken& cancel,
                       const ProgressSink& progress, const StepObserver& observer) {
   MeshResult result;
-  Stopwatch clock;
-  result.issues = validate(domain);
+  MeshPlan plan = planMesh(domain, options);
+  result.issues = std::move(plan.issues);
+  result.seconds.validate = plan.validateSeconds;
   if (hasErrors(result.issues)) {
     result.status = MeshResult::Status::InvalidDomain;
-    result.seconds.validate = clock.lap();
     return result;
   }
-  const DomainTopology topology = analyseTopology(domain);
-  result.seconds.validate = clock.lap();
-
-  if (!options.size.automatic && !(options.size.h > 0 && std::isfinite(options.size.h))) {
+  if (!plan.optionProblems.empty()) {
     result.status = MeshResult::Status::Failed;
-    result.error = OperationError{
-        "the uniform size must be a positive number, not " + std::to_string(options.size.h),
-        Vec2(0, 0),
-        {}};
+    result.error = OperationError{plan.optionProblems.front().message, Vec2(0, 0), {}};
     return result;
   }
-  if (const std::string problem = frontOptionsProblem(options.front); !problem.empty()) {
-    result.status = MeshResult::Status::Failed;
-    result.error = OperationError{"invalid front options: " + problem, Vec2(0, 0), {}};
-    return result;
-  }
-  if (options.algorithm == Algorithm::DivideAndConquer) {
-    if (const std::string problem = partitionOptionsProblem(options.partition); !problem.empty()) {
-      result.status = MeshResult::Status::Failed;
-      result.error = OperationError{"invalid partition options: " + problem, Vec2(0, 0), {}};
-      return result;
-    }
-    if (options.threads < 0) {
-      result.status = MeshResult::Status::Failed;
-      result.error = OperationError{
-          "the thread count must be 0 (all) or positive, not " + std::to_string(options.threads),
-          Vec2(0, 0),
-          {}};
-      return result;
-    }
-  }
-  const std::shared_ptr<const SizeField> size = makeSizeField(domain, topology, options.size);
-  result.seconds.sizing = clock.lap();
+  result.seconds.sizing = plan.sizingSeconds;
 
-  RunOutcome outcome;
-  if (options.algorithm == Algorithm::DivideAndConquer) {
-    DivideAndConquer mesher(domain, topology, size, options.front, options.partition,
-                            options.threads);
-    outcome = runToEnd(mesher, cancel, progress, observer);
-    result.steps = mesher.frontSteps();
-    result.fallbackSteps = mesher.fallbackSteps();
-    result.partition = mesher.tree();
-    result.mesh = mesher.takeMesh();
+  Stopwatch clock;
+  std::unique_ptr<Operation> mesher = makeMesher(*plan.setup);
+  mesher->setRecording(static_cast<bool>(observer));
+  const RunOutcome outcome = runToEnd(*mesher, cancel, progress, observer);
+  result.steps = outcome.steps;
+  if (auto* dc = dynamic_cast<DivideAndConquer*>(mesher.get())) {
+    result.steps = dc->frontSteps();
+    result.fallbackSteps = dc->fallbackSteps();
+    result.partition = dc->tree();
+    result.mesh = dc->takeMesh();
+  } else if (auto* af = dynamic_cast<AdvancingFront*>(mesher.get())) {
+    result.fallbackSteps = af->fallbackSteps();
+    result.mesh = af->takeMesh();
   } else {
-    AdvancingFront mesher(domain, topology, size, options.front);
-    mesher.setRecording(static_cast<bool>(observer));
-    outcome = runToEnd(mesher, cancel, progress, observer);
-    result.steps = outcome.steps;
-    result.fallbackSteps = mesher.fallbackSteps();
-    result.mesh = mesher.takeMesh();
+    result.mesh = mesher->mesh();
   }
   result.seconds.mesh = clock.lap();
   if (outcome.status == RunOutcome::Status::Cancelled) {

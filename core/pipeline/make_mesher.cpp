@@ -1,0 +1,97 @@
+#include "core/pipeline/make_mesher.h"
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/domain/validate.h"
+#include "core/front/advancing_front.h"
+#include "core/partition/divide_and_conquer.h"
+#include "core/sizing/domain_size_field.h"
+
+namespace fm {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allParts) {
+  std::vector<OptionProblem> problems;
+  if (!options.size.automatic && !(options.size.h > 0 && std::isfinite(options.size.h)))
+    problems.push_back(
+        {"size/h", "the uniform size must be a positive number, not " + number(options.size.h)});
+  for (const PointSource& source : options.size.sources)
+    if (!(source.size > 0 && std::isfinite(source.size)) || !(source.radius >= 0) ||
+        !std::isfinite(source.position.x()) || !std::isfinite(source.position.y())) {
+      problems.push_back({"size/sources",
+                          "a point source needs a finite position, a positive "
+                          "size and a radius of at least 0"});
+      break;
+    }
+  if (const std::string problem = frontOptionsProblem(options.front); !problem.empty())
+    problems.push_back({"front", problem});
+  if (allParts || options.algorithm == Algorithm::DivideAndConquer) {
+    if (const std::string problem = partitionOptionsProblem(options.partition); !problem.empty())
+      problems.push_back({"partition", problem});
+    if (options.threads < 0)
+      problems.push_back({"threads", "the thread count must be 0 (all) or positive, not " +
+                                         std::to_string(options.threads)});
+  }
+  return problems;
+}
+
+MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
+  MeshPlan plan;
+  auto start = std::chrono::steady_clock::now();
+  plan.issues = validate(domain);
+  plan.optionProblems = optionProblems(options);
+  if (hasErrors(plan.issues) || !plan.optionProblems.empty()) {
+    plan.validateSeconds = secondsSince(start);
+    return plan;
+  }
+  MeshSetup setup;
+  setup.domain = std::make_shared<const Domain>(domain);
+  setup.topology = std::make_shared<const DomainTopology>(analyseTopology(*setup.domain));
+  setup.options = options;
+  plan.validateSeconds = secondsSince(start);
+  start = std::chrono::steady_clock::now();
+  setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+  plan.sizingSeconds = secondsSince(start);
+  plan.setup = std::move(setup);
+  return plan;
+}
+
+std::unique_ptr<Operation> makeMesher(const MeshSetup& setup) {
+  const MeshOptions& options = setup.options;
+  switch (options.algorithm) {
+    case Algorithm::DivideAndConquer:
+      return std::make_unique<DivideAndConquer>(*setup.domain, *setup.topology, setup.size,
+                                                options.front, options.partition, options.threads);
+    case Algorithm::AdvancingFront:
+      break;
+  }
+  return std::make_unique<AdvancingFront>(*setup.domain, *setup.topology, setup.size,
+                                          options.front);
+}
+
+std::unique_ptr<Operation> makeMesher(const Domain& domain, const MeshOptions& options) {
+  MeshPlan plan = planMesh(domain, options);
+  if (!plan.optionProblems.empty())
+    throw std::invalid_argument(plan.optionProblems.front().message);
+  for (const DomainIssue& issue : plan.issues)
+    if (issue.severity == DomainIssue::Severity::Error)
+      throw std::invalid_argument("the domain is not valid: " + issue.message(domain.idBase));
+  return makeMesher(*plan.setup);
+}
+
+}  // namespace fm
