@@ -15,10 +15,15 @@ foreach(source ${bench_sources})
   endif()
 endforeach()
 
-# The stepper's frame rate needs the editor (Qt, VTK, a display: run it under xvfb-run).
+# The editor's frame rates (the stepper, the Improve dock's animation) need the editor (Qt, VTK,
+# a display: run them under xvfb-run).
 if(FRONTMESH_BUILD_GUI)
-  add_executable(bench_stepper ${CMAKE_CURRENT_SOURCE_DIR}/ui/bench_stepper.cpp)
-  target_link_libraries(bench_stepper PRIVATE frontmesh_ui)
-  target_include_directories(bench_stepper PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_options(bench_stepper PRIVATE ${FRONTMESH_WARNINGS})
+  file(GLOB ui_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/bench_*.cpp)
+  foreach(source ${ui_bench_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE frontmesh_ui)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_options(${name} PRIVATE ${FRONTMESH_WARNINGS})
+  endforeach()
 endif()
