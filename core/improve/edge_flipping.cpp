@@ -76,8 +76,8 @@ bool isLocallyDelaunay(const TriMesh& mesh, int t, int edge) {
                   mesh.point(quad->d)) <= 0;
 }
 
-EdgeFlipping::EdgeFlipping(TriMesh& mesh, const FlipOptions& options)
-    : mesh_(mesh), options_(options) {
+EdgeFlipping::EdgeFlipping(TriMesh mesh, const FlipOptions& options)
+    : mesh_(std::move(mesh)), options_(options) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   const int n = mesh_.numTriangles();
   pending_.reserve(static_cast<size_t>(3 * n / 2 + 16));
@@ -108,14 +108,15 @@ EdgeFlipping::EdgeFlipping(TriMesh& mesh, const FlipOptions& options)
           angle[static_cast<size_t>(tri[k])] += cornerAngle(
               mesh_.point(tri[k]), mesh_.point(tri[(k + 1) % 3]), mesh_.point(tri[(k + 2) % 3]));
     valence_.resize(np);
-    idealValence_.resize(np);
+    std::vector<int> ideal(np);
     for (size_t v = 0; v < np; ++v) {
       valence_[v] = triangles[v] + openEdges[v] / 2;
-      idealValence_[v] =
+      ideal[v] =
           openEdges[v] == 0
               ? 6
               : std::max(2, static_cast<int>(std::lround(angle[v] / (std::numbers::pi / 3))) + 1);
     }
+    idealValence_ = std::make_shared<const std::vector<int>>(std::move(ideal));
   }
 }
 
@@ -156,7 +157,7 @@ bool EdgeFlipping::wantsFlip(const EdgeQuad& q) const {
     case FlipCriterion::Valence: {
       auto deviation = [&](int v, int change) {
         const int d =
-            valence_[static_cast<size_t>(v)] + change - idealValence_[static_cast<size_t>(v)];
+            valence_[static_cast<size_t>(v)] + change - (*idealValence_)[static_cast<size_t>(v)];
         return d * d;
       };
       const int current =

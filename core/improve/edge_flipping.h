@@ -1,7 +1,9 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/improve/edge_flip.h"
@@ -32,29 +34,37 @@ struct FlipOptions {
 //
 // Valence: an interior vertex's ideal valence is 6; a boundary vertex's is the number of
 // 60-degree triangles its interior angle holds, plus one.
+//
+// It owns the mesh it flips; a clone copies it with the stack (the ideal valences, which never
+// change, are shared).
 class EdgeFlipping : public ImproveOperation {
  public:
-  EdgeFlipping(TriMesh& mesh, const FlipOptions& options = {});
+  explicit EdgeFlipping(TriMesh mesh, const FlipOptions& options = {});
 
   StepEvent step() override;  // an EdgeFlip, or nothing when the last edges needed no flip
   bool done() const override { return pending_.empty(); }
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
+  std::unique_ptr<Operation> clone() const override {
+    return std::make_unique<EdgeFlipping>(*this);
+  }
 
   const ImproveCounts& counts() const override { return counts_; }
+  TriMesh releaseMesh() override { return std::exchange(mesh_, {}); }
 
  private:
   bool wantsFlip(const EdgeQuad& quad) const;
   void push(int t, int edge);
   void updateProgress();
 
-  TriMesh& mesh_;
+  TriMesh mesh_;
   FlipOptions options_;
   std::vector<int> pending_;  // 3 * triangle + edge, tested from the back
   std::int64_t tested_ = 0;
   double progress_ = 0.0;
   ImproveCounts counts_;
-  std::vector<int> valence_, idealValence_;  // Valence only
+  std::vector<int> valence_;                              // Valence only
+  std::shared_ptr<const std::vector<int>> idealValence_;  // Valence only
 };
 
 // True when edge `edge` of t is locally Delaunay: boundary, constrained, or its opposite apex

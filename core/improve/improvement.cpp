@@ -1,6 +1,8 @@
 #include "core/improve/improvement.h"
 
 #include <chrono>
+#include <type_traits>
+#include <utility>
 
 namespace fm {
 
@@ -12,45 +14,75 @@ std::string stageName(const ImproveStage& stage) {
   return "cleanup";
 }
 
-Improvement::Improvement(TriMesh& mesh, ImproveOptions options)
-    : mesh_(mesh), options_(std::move(options)) {
+Improvement::Improvement(TriMesh mesh, ImproveOptions options)
+    : mesh_(std::move(mesh)), options_(std::move(options)) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   before_ = measureQuality(mesh_, options_.reportThreshold);
   startNextStage();
 }
 
+const ImproveOperation* Improvement::stage() const {
+  return std::visit(
+      [](const auto& s) -> const ImproveOperation* {
+        if constexpr (std::is_same_v<std::decay_t<decltype(s)>, std::monostate>)
+          return nullptr;
+        else
+          return &s;
+      },
+      current_);
+}
+
+ImproveOperation* Improvement::stage() {
+  return const_cast<ImproveOperation*>(std::as_const(*this).stage());
+}
+
+const TriMesh& Improvement::mesh() const {
+  const ImproveOperation* running = stage();
+  return running ? running->mesh() : mesh_;
+}
+
+void Improvement::setRecording(bool on) {
+  recording_ = on;
+  if (ImproveOperation* running = stage()) running->setRecording(on);
+}
+
 void Improvement::startNextStage() {
-  current_.reset();
   while (started_ < options_.stages.size()) {
-    const ImproveStage& stage = options_.stages[started_++];
+    const ImproveStage& next = options_.stages[started_++];
     // A stage starts from the quality the previous one left.
-    stages_.push_back({stageName(stage), stages_.empty() ? before_ : stages_.back().after, {}, 0});
+    stages_.push_back({stageName(next), stages_.empty() ? before_ : stages_.back().after, {}, 0});
     stageFirstStep_ = steps_;
-    if (const auto* smoothing = std::get_if<SmoothingOptions>(&stage))
-      current_ = std::make_unique<Smoothing>(mesh_, *smoothing);
-    else if (const auto* flips = std::get_if<FlipOptions>(&stage))
-      current_ = std::make_unique<EdgeFlipping>(mesh_, *flips);
+    TriMesh mesh = std::exchange(mesh_, {});
+    if (const auto* smoothing = std::get_if<SmoothingOptions>(&next))
+      current_.emplace<Smoothing>(std::move(mesh), *smoothing);
+    else if (const auto* flips = std::get_if<FlipOptions>(&next))
+      current_.emplace<EdgeFlipping>(std::move(mesh), *flips);
     else
-      current_ = std::make_unique<MeshCleanup>(mesh_, std::get<CleanupOptions>(stage));
-    if (!current_->done()) return;
+      current_.emplace<MeshCleanup>(std::move(mesh), std::get<CleanupOptions>(next));
+    stage()->setRecording(recording_);
+    if (!stage()->done()) return;
     finishStage();
   }
 }
 
 void Improvement::finishStage() {
-  StageReport& stage = stages_.back();
-  stage.counts = current_->counts();
-  stage.steps = steps_ - stageFirstStep_;
+  ImproveOperation& running = *stage();
+  StageReport& finished = stages_.back();
+  finished.counts = running.counts();
+  finished.steps = steps_ - stageFirstStep_;
   // Nothing changed in a stage without steps: its quality is the one it started from.
-  stage.after = stage.steps > 0 ? measureQuality(mesh_, options_.reportThreshold) : stage.before;
-  finished_ += stage.counts;
-  current_.reset();
+  finished.after = finished.steps > 0 ? measureQuality(running.mesh(), options_.reportThreshold)
+                                      : finished.before;
+  finished_ += finished.counts;
+  mesh_ = running.releaseMesh();
+  current_.emplace<std::monostate>();
 }
 
 StepEvent Improvement::step() {
-  StepEvent event = current_->step();
+  ImproveOperation& running = *stage();
+  StepEvent event = running.step();
   ++steps_;
-  if (current_->done()) {
+  if (running.done()) {
     finishStage();
     startNextStage();
   }
@@ -58,34 +90,44 @@ StepEvent Improvement::step() {
 }
 
 double Improvement::progress() const {
-  if (!current_ || options_.stages.empty()) return 1.0;
-  return (static_cast<double>(started_ - 1) + current_->progress()) /
+  const ImproveOperation* running = stage();
+  if (!running || options_.stages.empty()) return 1.0;
+  return (static_cast<double>(started_ - 1) + running->progress()) /
          static_cast<double>(options_.stages.size());
 }
 
 ImproveReport Improvement::report() const {
   ImproveReport report;
   report.before = before_;
-  report.after = measureQuality(mesh_, options_.reportThreshold);
+  report.after = measureQuality(mesh(), options_.reportThreshold);
   report.counts = finished_;
   report.steps = steps_;
   report.stages = stages_;
-  if (current_) {
-    report.counts += current_->counts();
-    StageReport& running = report.stages.back();
-    running.after = report.after;
-    running.counts = current_->counts();
-    running.steps = steps_ - stageFirstStep_;
+  if (const ImproveOperation* running = stage()) {
+    report.counts += running->counts();
+    StageReport& last = report.stages.back();
+    last.after = report.after;
+    last.counts = running->counts();
+    last.steps = steps_ - stageFirstStep_;
   }
   return report;
+}
+
+TriMesh Improvement::releaseMesh() {
+  if (ImproveOperation* running = stage()) {
+    mesh_ = running->releaseMesh();
+    current_.emplace<std::monostate>();
+  }
+  return std::exchange(mesh_, {});
 }
 
 ImproveReport improveMesh(TriMesh& mesh, const ImproveOptions& options, const CancelToken& cancel,
                           const ProgressSink& progress) {
   const auto start = std::chrono::steady_clock::now();
-  Improvement improvement(mesh, options);
+  Improvement improvement(std::move(mesh), options);
   runToEnd(improvement, cancel, progress);
   ImproveReport report = improvement.report();
+  mesh = improvement.releaseMesh();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

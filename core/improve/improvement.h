@@ -23,31 +23,43 @@ struct ImproveOptions {
   double reportThreshold = kPoorRadiusRatio;
 };
 
-// Runs its stages one after the other as one operation. Each stage's operation is built when
-// the stage starts, so it sees the mesh the previous stages left.
+// Runs its stages one after the other as one operation, on a mesh of its own. Each stage's
+// operation is built when the stage starts, on the mesh the previous stage leaves (the mesh is
+// moved from stage to stage, never copied). A clone is an independent copy in the same state,
+// so a StepTimeline steps, rewinds and scrubs an improvement like a mesher.
 class Improvement : public Operation {
  public:
-  Improvement(TriMesh& mesh, ImproveOptions options);
+  Improvement(TriMesh mesh, ImproveOptions options);
 
   StepEvent step() override;
-  bool done() const override { return current_ == nullptr; }
+  bool done() const override { return std::holds_alternative<std::monostate>(current_); }
   double progress() const override;
-  const TriMesh& mesh() const override { return mesh_; }
+  const TriMesh& mesh() const override;
+  void setRecording(bool on) override;
+  std::unique_ptr<Operation> clone() const override { return std::make_unique<Improvement>(*this); }
 
   // The stage being run (the number of stages once done).
-  int stageIndex() const { return static_cast<int>(current_ ? started_ - 1 : started_); }
+  int stageIndex() const { return static_cast<int>(done() ? started_ : started_ - 1); }
   // Quality at construction, quality now, and the counts of all stages so far, with the
   // quality before and after each stage started so far.
   ImproveReport report() const;
+  // Moves the mesh out as it is now (the batch path's result, without a copy); the improvement
+  // is done and is not stepped again.
+  TriMesh releaseMesh();
 
  private:
+  using Stage = std::variant<std::monostate, Smoothing, EdgeFlipping, MeshCleanup>;
+  // The running stage's operation, null when done.
+  const ImproveOperation* stage() const;
+  ImproveOperation* stage();
   void startNextStage();
   void finishStage();
 
-  TriMesh& mesh_;
+  TriMesh mesh_;  // the mesh between stages; the running stage has it
   ImproveOptions options_;
   size_t started_ = 0;  // stages started so far
-  std::unique_ptr<ImproveOperation> current_;
+  Stage current_;
+  bool recording_ = false;
   ImproveCounts finished_;
   QualitySnapshot before_;
   std::int64_t steps_ = 0;
@@ -55,7 +67,8 @@ class Improvement : public Operation {
   std::vector<StageReport> stages_;  // `after` and `counts` are filled when a stage finishes
 };
 
-// Runs every stage to the end and reports, with the wall-clock time.
+// Runs every stage to the end on `mesh` (moved into the improvement and back, not copied) and
+// reports, with the wall-clock time. A cancelled run leaves the mesh as far as it got.
 ImproveReport improveMesh(TriMesh& mesh, const ImproveOptions& options,
                           const CancelToken& cancel = {}, const ProgressSink& progress = {});
 

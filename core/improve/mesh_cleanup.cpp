@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "core/geometry/predicates.h"
 #include "core/improve/vertex_mobility.h"
@@ -33,8 +34,8 @@ void setConstrained(TriMesh& mesh, int t, int edge, bool constrained) {
 
 }  // namespace
 
-MeshCleanup::MeshCleanup(TriMesh& mesh, const CleanupOptions& options)
-    : mesh_(mesh), options_(options) {
+MeshCleanup::MeshCleanup(TriMesh mesh, const CleanupOptions& options)
+    : mesh_(std::move(mesh)), options_(options) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   const size_t n = static_cast<size_t>(mesh_.numPoints());
   vertexTriangle_.assign(n, -1);
@@ -65,13 +66,24 @@ void MeshCleanup::nextPhase() {
     if (options_.balanceValence) {
       FlipOptions flips;
       flips.criterion = FlipCriterion::Valence;
-      balancing_ = std::make_unique<EdgeFlipping>(mesh_, flips);
+      balancing_.emplace(std::exchange(mesh_, {}), flips);
       flipsBeforeBalancing_ = counts_.flips;
       if (!balancing_->done()) return;
     }
   }
-  balancing_.reset();
+  if (balancing_) {
+    mesh_ = balancing_->releaseMesh();
+    balancing_.reset();
+  }
   phase_ = Phase::Done;
+}
+
+TriMesh MeshCleanup::releaseMesh() {
+  if (balancing_) {
+    mesh_ = balancing_->releaseMesh();
+    balancing_.reset();
+  }
+  return std::exchange(mesh_, {});
 }
 
 double MeshCleanup::progress() const {
@@ -322,10 +334,16 @@ bool MeshCleanup::collapseShortestEdge(int v, LocalEdit& edit) {
   edit.removedVertex = v;
   edit.position = target;
   edit.removedTriangles = {std::max(quad->t0, quad->t1), std::min(quad->t0, quad->t1)};
+  std::vector<int> kept;
+  if (recording_)
+    for (const std::vector<int>* star : {&starA_, &starB_})
+      for (int s : *star)
+        if (s != quad->t0 && s != quad->t1) kept.push_back(s);
   edit.movedTriangles[0] = removeTriangle(edit.removedTriangles[0]);
   edit.movedTriangles[1] = removeTriangle(edit.removedTriangles[1]);
   edit.movedVertex = removeVertex(v);
   edit.keptVertex = w == edit.movedVertex ? v : w;
+  if (recording_) edit.changedTriangles = changedTriangles(std::move(kept), edit);
   return true;
 }
 
@@ -366,7 +384,25 @@ bool MeshCleanup::removeIfValence3(int v, LocalEdit& edit) {
   edit.movedTriangles[0] = removeTriangle(edit.removedTriangles[0]);
   edit.movedTriangles[1] = removeTriangle(edit.removedTriangles[1]);
   edit.movedVertex = removeVertex(v);
+  if (recording_) edit.changedTriangles = changedTriangles({kept}, edit);
   return true;
+}
+
+std::vector<int> MeshCleanup::changedTriangles(std::vector<int> kept, const LocalEdit& edit) const {
+  // The removals moved the last triangle into each freed slot, one after the other.
+  for (const auto& [from, to] : edit.movedTriangles) {
+    if (from < 0) continue;
+    std::replace(kept.begin(), kept.end(), from, to);
+    kept.push_back(to);
+  }
+  if (edit.movedVertex >= 0) {
+    std::vector<int> renumbered;
+    collectStar(edit.removedVertex, renumbered);
+    kept.insert(kept.end(), renumbered.begin(), renumbered.end());
+  }
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
+  return kept;
 }
 
 }  // namespace fm

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/improve/edge_flipping.h"
@@ -26,15 +27,21 @@ struct CleanupOptions {
 // Phases 1 and 2 repeat their sweep over the vertices until one makes no change. Only free
 // vertices (on no segment, constrained edge or boundary edge) are ever removed, so segments and
 // constrained edges stay as they are. Ids stay dense (see LocalEdit).
+//
+// It owns the mesh it cleans (the valence balancing borrows it for its phase); a clone is a copy
+// in the same state.
 class MeshCleanup : public ImproveOperation {
  public:
-  MeshCleanup(TriMesh& mesh, const CleanupOptions& options = {});
+  explicit MeshCleanup(TriMesh mesh, const CleanupOptions& options = {});
 
   StepEvent step() override;  // a LocalEdit or an EdgeFlip; nothing when a phase ends
   bool done() const override { return phase_ == Phase::Done; }
   double progress() const override;
-  const TriMesh& mesh() const override { return mesh_; }
+  const TriMesh& mesh() const override { return balancing_ ? balancing_->mesh() : mesh_; }
+  void setRecording(bool on) override { recording_ = on; }
+  std::unique_ptr<Operation> clone() const override { return std::make_unique<MeshCleanup>(*this); }
   const ImproveCounts& counts() const override { return counts_; }
+  TriMesh releaseMesh() override;
 
  private:
   enum class Phase { Collapse, Valence3, Balance, Done };
@@ -49,17 +56,20 @@ class MeshCleanup : public ImproveOperation {
   void joinAcross(int t, int u, int p, int q, bool constrained);
   std::pair<int, int> removeTriangle(int t);
   int removeVertex(int v);
+  // LocalEdit::changedTriangles from the triangles kept by the edit, as ids before it.
+  std::vector<int> changedTriangles(std::vector<int> kept, const LocalEdit& edit) const;
 
-  TriMesh& mesh_;
+  TriMesh mesh_;  // empty while balancing_ has it
   CleanupOptions options_;
   Phase phase_ = Phase::Collapse;
   int cursor_ = 0;
   bool changedThisSweep_ = false;
+  bool recording_ = false;
   double progress_ = 0.0;
   std::vector<int> vertexTriangle_;               // one triangle around each vertex, -1 if none
   std::vector<std::uint8_t> free_;                // per vertex
   std::vector<std::vector<int>> vertexSegments_;  // segment ids at each vertex
-  std::unique_ptr<EdgeFlipping> balancing_;
+  std::optional<EdgeFlipping> balancing_;
   std::int64_t flipsBeforeBalancing_ = 0;
   ImproveCounts counts_;
   // Reused by every step, so a batch run does not allocate per step.

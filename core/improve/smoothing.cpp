@@ -96,33 +96,32 @@ std::optional<SmoothingMethod> parseSmoothingMethod(std::string_view name) {
 
 namespace {
 
-TriMesh& withAdjacency(TriMesh& mesh) {
+TriMesh withAdjacency(TriMesh mesh) {
   if (!mesh.hasAdjacency()) mesh.buildAdjacency();
   return mesh;
 }
 
 }  // namespace
 
-Smoothing::Smoothing(TriMesh& mesh, const SmoothingOptions& options)
-    : mesh_(withAdjacency(mesh)),
-      options_(options),
-      stars_(mesh_),
-      mobility_(mesh_, options.boundary) {
+Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
+    : mesh_(withAdjacency(std::move(mesh))), options_(options) {
+  auto plan = std::make_shared<Plan>(
+      Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}});
   for (int v = 0; v < mesh_.numPoints(); ++v)
-    if (mobility_.movable(v)) order_.push_back(v);
-  done_ = order_.empty() || options_.iterations <= 0;
+    if (plan->mobility.movable(v)) plan->order.push_back(v);
+  done_ = plan->order.empty() || options_.iterations <= 0;
 
   if (options_.method == SmoothingMethod::Spring) {
     velocity_.assign(static_cast<size_t>(mesh_.numPoints()), Vec2::Zero());
-    targetSize_.assign(static_cast<size_t>(mesh_.numPoints()), options_.spring.restLength);
+    plan->targetSize.assign(static_cast<size_t>(mesh_.numPoints()), options_.spring.restLength);
     for (int v = 0; v < mesh_.numPoints(); ++v) {
-      double& h = targetSize_[static_cast<size_t>(v)];
+      double& h = plan->targetSize[static_cast<size_t>(v)];
       if (options_.spring.targetSize) {
         h = options_.spring.targetSize(mesh_.point(v));
       } else if (h <= 0) {
         double sum = 0;
         int count = 0;
-        forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free,
+        forEachNeighbour(plan->stars.star(v), plan->mobility.kind(v) != VertexMobility::Kind::Free,
                          [&](int w) {
                            sum += (mesh_.point(w) - mesh_.point(v)).norm();
                            ++count;
@@ -131,24 +130,26 @@ Smoothing::Smoothing(TriMesh& mesh, const SmoothingOptions& options)
       }
     }
   }
+  plan_ = std::move(plan);
 }
 
 double Smoothing::progress() const {
   if (done_) return 1.0;
-  const double withinSweep = static_cast<double>(cursor_) / static_cast<double>(order_.size());
+  const double withinSweep =
+      static_cast<double>(cursor_) / static_cast<double>(plan_->order.size());
   return (sweep_ + withinSweep) / options_.iterations;
 }
 
 double Smoothing::worstQuality(int v, const Vec2& at) const {
   double worst = std::numeric_limits<double>::infinity();
-  for (const VertexStars::Corner& c : stars_.star(v))
+  for (const VertexStars::Corner& c : plan_->stars.star(v))
     worst = std::min(worst, radiusRatio(at, mesh_.point(c.next), mesh_.point(c.prev)));
   return worst;
 }
 
 bool Smoothing::keepsOrientation(int v, const Vec2& at) const {
   const Vec2& from = mesh_.point(v);
-  for (const VertexStars::Corner& c : stars_.star(v)) {
+  for (const VertexStars::Corner& c : plan_->stars.star(v)) {
     const Vec2& q = mesh_.point(c.next);
     const Vec2& r = mesh_.point(c.prev);
     if (orient2d(at, q, r) <= 0 && orient2d(from, q, r) > 0) return false;
@@ -159,10 +160,11 @@ bool Smoothing::keepsOrientation(int v, const Vec2& at) const {
 Vec2 Smoothing::laplaceTarget(int v) const {
   Vec2 sum = Vec2::Zero();
   int count = 0;
-  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
-    sum += mesh_.point(w);
-    ++count;
-  });
+  forEachNeighbour(plan_->stars.star(v), plan_->mobility.kind(v) != VertexMobility::Kind::Free,
+                   [&](int w) {
+                     sum += mesh_.point(w);
+                     ++count;
+                   });
   return sum / count;
 }
 
@@ -172,7 +174,7 @@ Vec2 Smoothing::weightedTarget(int v) const {
   Vec2 sum = Vec2::Zero();
   double weights = 0.0;
   const Vec2& x = mesh_.point(v);
-  for (const VertexStars::Corner& c : stars_.star(v)) {
+  for (const VertexStars::Corner& c : plan_->stars.star(v)) {
     const Vec2& q = mesh_.point(c.next);
     const Vec2& r = mesh_.point(c.prev);
     const double a = signedArea(x, q, r);
@@ -184,26 +186,28 @@ Vec2 Smoothing::weightedTarget(int v) const {
 
 Vec2 Smoothing::springTarget(int v) {
   const Vec2& x = mesh_.point(v);
-  const double hv = targetSize_[static_cast<size_t>(v)];
+  const double hv = plan_->targetSize[static_cast<size_t>(v)];
   Vec2 force = Vec2::Zero();
-  forEachNeighbour(stars_.star(v), mobility_.kind(v) != VertexMobility::Kind::Free, [&](int w) {
-    const Vec2 d = mesh_.point(w) - x;
-    const double length = d.norm();
-    if (length <= 0) return;
-    const double rest = 0.5 * (hv + targetSize_[static_cast<size_t>(w)]);
-    force += (length - rest) / length * d;  // unit stiffness: tension pulls, compression pushes
-  });
+  forEachNeighbour(
+      plan_->stars.star(v), plan_->mobility.kind(v) != VertexMobility::Kind::Free, [&](int w) {
+        const Vec2 d = mesh_.point(w) - x;
+        const double length = d.norm();
+        if (length <= 0) return;
+        const double rest = 0.5 * (hv + plan_->targetSize[static_cast<size_t>(w)]);
+        force += (length - rest) / length * d;  // unit stiffness: tension pulls, compression pushes
+      });
   Vec2& velocity = velocity_[static_cast<size_t>(v)];
-  if (mobility_.kind(v) == VertexMobility::Kind::Sliding) force = mobility_.alongLine(v, force);
+  if (plan_->mobility.kind(v) == VertexMobility::Kind::Sliding)
+    force = plan_->mobility.alongLine(v, force);
   velocity = (1.0 - options_.spring.damping) * velocity + options_.spring.timeStep * force;
   return x + options_.spring.timeStep * velocity;
 }
 
 Vec2 Smoothing::optimizedPosition(int v) const {
-  const auto star = stars_.star(v);
-  const bool sliding = mobility_.kind(v) == VertexMobility::Kind::Sliding;
+  const auto star = plan_->stars.star(v);
+  const bool sliding = plan_->mobility.kind(v) == VertexMobility::Kind::Sliding;
   auto place = [&](const Vec2& p) {
-    return sliding ? mobility_.projectOntoLine(v, p, mesh_.points) : p;
+    return sliding ? plan_->mobility.projectOntoLine(v, p, mesh_.points) : p;
   };
   Vec2 x = mesh_.point(v);
   double f = worstQuality(v, x);
@@ -229,7 +233,7 @@ Vec2 Smoothing::optimizedPosition(int v) const {
       const Vec2& r = mesh_.point(c.prev);
       const double value = radiusRatio(x, q, r);
       Vec2 g = radiusRatioGradient(x, q, r, value);
-      if (sliding) g = mobility_.alongLine(v, g);
+      if (sliding) g = plan_->mobility.alongLine(v, g);
       rho.push_back(value);
       gradient.push_back(g);
     }
@@ -263,11 +267,11 @@ Vec2 Smoothing::optimizedPosition(int v) const {
 }
 
 StepEvent Smoothing::step() {
-  const int v = order_[cursor_];
+  const int v = plan_->order[cursor_];
   const Vec2 from = mesh_.point(v);
-  const bool sliding = mobility_.kind(v) == VertexMobility::Kind::Sliding;
+  const bool sliding = plan_->mobility.kind(v) == VertexMobility::Kind::Sliding;
   auto place = [&](const Vec2& p) {
-    return sliding ? mobility_.projectOntoLine(v, p, mesh_.points) : p;
+    return sliding ? plan_->mobility.projectOntoLine(v, p, mesh_.points) : p;
   };
 
   Vec2 to = from;
@@ -311,7 +315,7 @@ StepEvent Smoothing::step() {
   VertexMove move{v, from, from, false};
   if (accepted && to != from) {
     double meanSquaredEdge = 0;
-    const auto star = stars_.star(v);
+    const auto star = plan_->stars.star(v);
     for (const VertexStars::Corner& c : star)
       meanSquaredEdge += (mesh_.point(c.next) - from).squaredNorm();
     meanSquaredEdge /= static_cast<double>(star.size());
@@ -325,7 +329,7 @@ StepEvent Smoothing::step() {
     ++counts_.rejectedMoves;
   }
 
-  if (++cursor_ == order_.size()) finishSweep();
+  if (++cursor_ == plan_->order.size()) finishSweep();
   return move;
 }
 

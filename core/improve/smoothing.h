@@ -2,8 +2,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/improve/improve_operation.h"
@@ -49,21 +51,33 @@ struct SmoothingOptions {
   SpringOptions spring;
 };
 
-// Moves one vertex per step, sweeping the movable vertices in index order. The connectivity does
-// not change, so the vertex stars are built once at construction.
+// Moves one vertex per step, sweeping the movable vertices in index order. It owns the mesh it
+// smooths. The connectivity does not change, so the vertex stars, the mobility and the sweep order
+// are built once at construction and shared by every copy (clone() copies the mesh and the state
+// that steps change).
 class Smoothing : public ImproveOperation {
  public:
-  Smoothing(TriMesh& mesh, const SmoothingOptions& options = {});
+  explicit Smoothing(TriMesh mesh, const SmoothingOptions& options = {});
 
   StepEvent step() override;  // a VertexMove
   bool done() const override { return done_; }
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
+  std::unique_ptr<Operation> clone() const override { return std::make_unique<Smoothing>(*this); }
 
   const ImproveCounts& counts() const override { return counts_; }
+  TriMesh releaseMesh() override { return std::exchange(mesh_, {}); }
   const SmoothingOptions& options() const { return options_; }
 
  private:
+  // What the sweeps read and never change.
+  struct Plan {
+    VertexStars stars;
+    VertexMobility mobility;
+    std::vector<int> order;          // the movable vertices
+    std::vector<double> targetSize;  // Spring: per vertex
+  };
+
   Vec2 laplaceTarget(int v) const;
   Vec2 weightedTarget(int v) const;
   Vec2 springTarget(int v);
@@ -72,18 +86,15 @@ class Smoothing : public ImproveOperation {
   bool keepsOrientation(int v, const Vec2& at) const;
   void finishSweep();
 
-  TriMesh& mesh_;
+  TriMesh mesh_;
   SmoothingOptions options_;
-  VertexStars stars_;
-  VertexMobility mobility_;
-  std::vector<int> order_;  // the movable vertices
+  std::shared_ptr<const Plan> plan_;
   size_t cursor_ = 0;
   int sweep_ = 0;
   double sweepMaxMove_ = 0.0;  // largest move of this sweep relative to the local edge length
   bool done_ = false;
   ImproveCounts counts_;
-  std::vector<Vec2> velocity_;      // Spring
-  std::vector<double> targetSize_;  // Spring: per vertex
+  std::vector<Vec2> velocity_;  // Spring
   // Optimize: reused by every step, so a batch run does not allocate per vertex.
   mutable std::vector<double> scratchRho_;
   mutable std::vector<Vec2> scratchGradient_, scratchActive_;

@@ -115,6 +115,11 @@ struct LocalEdit {
   // Renumbering: (old id, new id) of each triangle moved into a freed slot, -1 when none.
   std::array<std::pair<int, int>, 2> movedTriangles{{{-1, -1}, {-1, -1}}};
   int movedVertex = -1;  // old id of the vertex that now has removedVertex's id, -1 when none
+  // Filled when recording: every triangle (id after the edit) whose corners changed, i.e. the
+  // kept vertex's triangles, those moved into freed slots and those of the renumbered vertex.
+  // A viewer redraws them, the points keptVertex and removedVertex, and cuts its arrays to the
+  // mesh's counts.
+  std::vector<int> changedTriangles;
 };
 
 // The operation cannot go on; step() will not be called again. Carries where it happened.

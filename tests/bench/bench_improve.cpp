@@ -14,6 +14,7 @@
 #include <ctime>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/improve/edge_flipping.h"
@@ -32,11 +33,11 @@ struct Result {
   std::int64_t steps = 0;
 };
 
-Result timeOnce(const TriMesh& original, const std::function<ImproveOperation*(TriMesh&)>& make) {
+Result timeOnce(const TriMesh& original, const std::function<ImproveOperation*(TriMesh)>& make) {
   TriMesh mesh = original;
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpuStart = std::clock();
-  std::unique_ptr<ImproveOperation> operation(make(mesh));
+  std::unique_ptr<ImproveOperation> operation(make(std::move(mesh)));
   const RunOutcome outcome = runToEnd(*operation);
   Result r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -47,7 +48,7 @@ Result timeOnce(const TriMesh& original, const std::function<ImproveOperation*(T
 }
 
 void bench(const char* name, const TriMesh& mesh, int runs,
-           const std::function<ImproveOperation*(TriMesh&)>& make) {
+           const std::function<ImproveOperation*(TriMesh)>& make) {
   std::vector<Result> results;
   for (int i = 0; i < runs; ++i) results.push_back(timeOnce(mesh, make));
   std::sort(results.begin(), results.end(),
@@ -70,17 +71,17 @@ void bench(const char* name, const TriMesh& mesh, int runs,
   std::fflush(stdout);
 }
 
-ImproveOperation* oneSweep(TriMesh& mesh, SmoothingMethod method) {
+ImproveOperation* oneSweep(TriMesh mesh, SmoothingMethod method) {
   SmoothingOptions options;
   options.method = method;
   options.iterations = 1;
-  return new Smoothing(mesh, options);
+  return new Smoothing(std::move(mesh), options);
 }
 
-ImproveOperation* flipPass(TriMesh& mesh, FlipCriterion criterion) {
+ImproveOperation* flipPass(TriMesh mesh, FlipCriterion criterion) {
   FlipOptions options;
   options.criterion = criterion;
-  return new EdgeFlipping(mesh, options);
+  return new EdgeFlipping(std::move(mesh), options);
 }
 
 }  // namespace
@@ -99,13 +100,14 @@ int main(int argc, char** argv) {
        {SmoothingMethod::Laplace, SmoothingMethod::Smart, SmoothingMethod::Weighted,
         SmoothingMethod::Optimize, SmoothingMethod::Spring}) {
     const std::string name = std::string(smoothingMethodName(method)) + " sweep";
-    bench(name.c_str(), mesh, runs, [method](TriMesh& m) { return oneSweep(m, method); });
+    bench(name.c_str(), mesh, runs, [method](TriMesh m) { return oneSweep(std::move(m), method); });
   }
   for (FlipCriterion criterion : {FlipCriterion::Delaunay, FlipCriterion::MaxMinAngle,
                                   FlipCriterion::MinMaxAngle, FlipCriterion::Valence}) {
     const std::string name = std::string(flipCriterionName(criterion)) + " flip pass";
-    bench(name.c_str(), mesh, runs, [criterion](TriMesh& m) { return flipPass(m, criterion); });
+    bench(name.c_str(), mesh, runs,
+          [criterion](TriMesh m) { return flipPass(std::move(m), criterion); });
   }
-  bench("cleanup", mesh, runs, [](TriMesh& m) { return new MeshCleanup(m); });
+  bench("cleanup", mesh, runs, [](TriMesh m) { return new MeshCleanup(std::move(m)); });
   return 0;
 }

@@ -41,16 +41,6 @@ std::multiset<std::pair<std::pair<double, double>, std::pair<double, double>>> g
   return out;
 }
 
-// Splits triangle t at its centroid: a new valence-3 vertex.
-void splitAtCentroid(TriMesh& mesh, int t) {
-  const Triangle tri = mesh.triangle(t);
-  const int v = mesh.addPoint((mesh.point(tri[0]) + mesh.point(tri[1]) + mesh.point(tri[2])) / 3.0);
-  mesh.triangles[static_cast<size_t>(t)] = {tri[0], tri[1], v};
-  mesh.addTriangle(tri[1], tri[2], v);
-  mesh.addTriangle(tri[2], tri[0], v);
-  mesh.buildAdjacency();
-}
-
 // The interior vertex of the equilateral strip at row j, column i, and its right neighbour.
 std::pair<int, int> latticeEdge(int nx, int i, int j) {
   return {j * (nx + 1) + i, j * (nx + 1) + i + 1};
@@ -87,14 +77,14 @@ class TestCleanup : public QObject {
     QCOMPARE(edit.kind, LocalEdit::Kind::EdgeCollapse);
     QCOMPARE(edit.removedVertex, v);
     QCOMPARE(edit.position, expected);
-    QCOMPARE(mesh.point(edit.keptVertex), expected);
-    QCOMPARE(mesh.numPoints(), points - 1);
-    QCOMPARE(mesh.numTriangles(), triangles - 2);
-    VERIFY_IMPROVED(mesh, domain);
+    QCOMPARE(cleanup.mesh().point(edit.keptVertex), expected);
+    QCOMPARE(cleanup.mesh().numPoints(), points - 1);
+    QCOMPARE(cleanup.mesh().numTriangles(), triangles - 2);
+    VERIFY_IMPROVED(cleanup.mesh(), domain);
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
-    QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
-    QVERIFY(std::abs(mesh.area() - TriMesh(test::equilateralStrip(nx, 8)).area()) < 1e-9);
+    QVERIFY(measureQuality(cleanup.mesh()).minRadiusRatio > before.minRadiusRatio);
+    QVERIFY(std::abs(cleanup.mesh().area() - TriMesh(test::equilateralStrip(nx, 8)).area()) < 1e-9);
   }
 
   void collapsesIntoAFixedVertexButNeverAConstrainedEdge() {
@@ -113,9 +103,9 @@ class TestCleanup : public QObject {
     MeshCleanup cleanup(mesh, only(true, false, false));
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().collapses, std::int64_t(1));
-    QVERIFY(geometricSegments(mesh) == segments);
-    QCOMPARE(mesh.point(3), bottom3);
-    VERIFY_IMPROVED(mesh, domain);
+    QVERIFY(geometricSegments(cleanup.mesh()) == segments);
+    QCOMPARE(cleanup.mesh().point(3), bottom3);
+    VERIFY_IMPROVED(cleanup.mesh(), domain);
   }
 
   void refusesACollapseThatWouldInvert() {
@@ -132,30 +122,30 @@ class TestCleanup : public QObject {
     MeshCleanup cleanup(mesh, only(true, false, false));
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().collapses, std::int64_t(0));
-    QCOMPARE(mesh.numTriangles(), 6);
-    QCOMPARE(mesh.point(0), Vec2(0, 0));
+    QCOMPARE(cleanup.mesh().numTriangles(), 6);
+    QCOMPARE(cleanup.mesh().point(0), Vec2(0, 0));
   }
 
   void removesValence3VerticesAndRenumbers() {
     const TriMesh lattice = test::equilateralStrip(8, 6);
     const Domain domain = test::domainOf(lattice);
     TriMesh mesh = lattice;
-    splitAtCentroid(mesh, 20);
-    splitAtCentroid(mesh, 41);
+    test::splitAtCentroid(mesh, 20);
+    test::splitAtCentroid(mesh, 41);
     const int points = mesh.numPoints(), triangles = mesh.numTriangles();
     MeshCleanup cleanup(mesh, only(false, true, false));
     const LocalEdit first = std::get<LocalEdit>(cleanup.step());
     QCOMPARE(first.kind, LocalEdit::Kind::VertexRemoval);
     QCOMPARE(first.removedVertex, points - 2);
     QCOMPARE(first.movedVertex, points - 1);  // the other new vertex takes the freed id
-    QCOMPARE(mesh.numPoints(), points - 1);
-    QCOMPARE(mesh.numTriangles(), triangles - 2);
-    VERIFY_IMPROVED(mesh, domain);
+    QCOMPARE(cleanup.mesh().numPoints(), points - 1);
+    QCOMPARE(cleanup.mesh().numTriangles(), triangles - 2);
+    VERIFY_IMPROVED(cleanup.mesh(), domain);
     runToEnd(cleanup);
     QCOMPARE(cleanup.counts().vertexRemovals, std::int64_t(2));
-    QCOMPARE(mesh.numPoints(), lattice.numPoints());
-    QVERIFY(geometricTriangles(mesh) == geometricTriangles(lattice));
-    VERIFY_IMPROVED(mesh, domain);
+    QCOMPARE(cleanup.mesh().numPoints(), lattice.numPoints());
+    QVERIFY(geometricTriangles(cleanup.mesh()) == geometricTriangles(lattice));
+    VERIFY_IMPROVED(cleanup.mesh(), domain);
   }
 
   void everyStepKeepsTheMeshValid_data() {
@@ -166,25 +156,7 @@ class TestCleanup : public QObject {
     // A jittered mesh with an interior constraint, a hole, crowded vertices and valence-3
     // vertices: every step of the full cleanup leaves a valid mesh with the same segments.
     QFETCH(int, seed);
-    TriMesh mesh = test::keepTriangles(test::structuredRectangle(14, 14), [](const Vec2& c) {
-      return std::abs(c.x() - 0.7) > 0.1 || std::abs(c.y() - 0.3) > 0.1;
-    });
-    for (int j = 0; j < 14; ++j) {
-      const Vec2 a(j / 14.0, 0.5), b((j + 1) / 14.0, 0.5);
-      int ia = -1, ib = -1;
-      for (int v = 0; v < mesh.numPoints(); ++v) {
-        if (mesh.point(v) == a) ia = v;
-        if (mesh.point(v) == b) ib = v;
-      }
-      mesh.segments.push_back({ia, ib, 2});
-    }
-    mesh.buildAdjacency();
-    test::jitterInterior(mesh, 0.45, static_cast<std::uint32_t>(seed));
-    for (int t = 5; t < mesh.numTriangles(); t += 37) splitAtCentroid(mesh, t);
-    const std::vector<bool> interior = test::interiorVertices(mesh);
-    for (int v = 0; v + 1 < mesh.numPoints(); v += 11)
-      if (interior[static_cast<size_t>(v)])
-        test::moveIfValid(mesh, v, 0.15 * mesh.point(v) + 0.85 * mesh.point(v + 1));
+    const TriMesh mesh = test::crowdedMesh(static_cast<std::uint32_t>(seed));
     const auto segments = geometricSegments(mesh);
     const double area = mesh.area();
     const Domain domain = test::domainOf(mesh);
@@ -199,16 +171,57 @@ class TestCleanup : public QObject {
       QVERIFY(cleanup.progress() >= progress);
       progress = cleanup.progress();
       if (std::holds_alternative<LocalEdit>(event)) ++edits;
-      VERIFY_IMPROVED(mesh, domain);
+      VERIFY_IMPROVED(cleanup.mesh(), domain);
     }
     QVERIFY(edits > 0);
     QCOMPARE(edits, int(cleanup.counts().collapses + cleanup.counts().vertexRemovals));
     QVERIFY(cleanup.counts().vertexRemovals > 0);
     QVERIFY(cleanup.counts().collapses > 0);
     QVERIFY(cleanup.counts().flips > 0);
-    QVERIFY(geometricSegments(mesh) == segments);
-    QVERIFY(std::abs(mesh.area() - area) < 1e-12);
+    QVERIFY(geometricSegments(cleanup.mesh()) == segments);
+    QVERIFY(std::abs(cleanup.mesh().area() - area) < 1e-12);
     QCOMPARE(cleanup.progress(), 1.0);
+  }
+
+  void recordedEditsNameEverythingTheyChange() {
+    // A viewer that copies only what the events name (the changed triangles, the kept and the
+    // renumbered vertex, the flipped pair) and cuts its arrays to the mesh's counts draws the
+    // operation's mesh after every step.
+    MeshCleanup cleanup(test::crowdedMesh(3));
+    cleanup.setRecording(true);
+    TriMesh shown = cleanup.mesh();
+    int edits = 0, flips = 0;
+    while (!cleanup.done()) {
+      const StepEvent event = cleanup.step();
+      const TriMesh& mesh = cleanup.mesh();
+      shown.points.resize(mesh.points.size());
+      shown.triangles.resize(mesh.triangles.size());
+      if (const auto* edit = std::get_if<LocalEdit>(&event)) {
+        ++edits;
+        QVERIFY(!edit->changedTriangles.empty());
+        for (int t : edit->changedTriangles)
+          shown.triangles[static_cast<size_t>(t)] = mesh.triangle(t);
+        for (int v : {edit->keptVertex, edit->removedVertex})
+          if (v >= 0 && v < mesh.numPoints()) shown.points[static_cast<size_t>(v)] = mesh.point(v);
+      } else if (const auto* flip = std::get_if<EdgeFlip>(&event)) {
+        ++flips;
+        for (int t : {flip->t0, flip->t1})
+          shown.triangles[static_cast<size_t>(t)] = mesh.triangle(t);
+      }
+      QVERIFY(shown.points == mesh.points);
+      QVERIFY(shown.triangles == mesh.triangles);
+    }
+    QVERIFY(edits > 5);
+    QVERIFY(flips > 0);
+
+    // Without recording, the batch path does not pay for the list.
+    MeshCleanup batch(test::crowdedMesh(3));
+    while (!batch.done()) {
+      const StepEvent event = batch.step();
+      if (const auto* edit = std::get_if<LocalEdit>(&event))
+        QVERIFY(edit->changedTriangles.empty());
+    }
+    QVERIFY(batch.mesh().points == cleanup.mesh().points);
   }
 };
 

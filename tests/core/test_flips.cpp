@@ -98,19 +98,19 @@ class TestFlips : public QObject {
       if (const auto* flip = std::get_if<EdgeFlip>(&event)) {
         ++flips;
         // The record names the new diagonal, now an edge of both triangles.
-        const Triangle& t0 = mesh.triangle(flip->t0);
+        const Triangle& t0 = flipping.mesh().triangle(flip->t0);
         QVERIFY(std::count(t0.begin(), t0.end(), flip->c) == 1);
         QVERIFY(std::count(t0.begin(), t0.end(), flip->d) == 1);
       }
     }
     QCOMPARE(flipping.counts().flips, flips);
     QVERIFY(flips >= badBefore / 2);
-    QCOMPARE(nonDelaunayEdges(mesh), 0);
-    VERIFY_IMPROVED(mesh, domain);
-    QVERIFY(sortedSegments(mesh) == segmentsBefore);
-    QVERIFY(std::abs(mesh.area() - areaBefore) < 1e-12 * std::abs(areaBefore));
-    for (int t = 0; t < mesh.numTriangles(); ++t)
-      for (int i = 0; i < 3; ++i) QVERIFY(isLocallyDelaunay(mesh, t, i));
+    QCOMPARE(nonDelaunayEdges(flipping.mesh()), 0);
+    VERIFY_IMPROVED(flipping.mesh(), domain);
+    QVERIFY(sortedSegments(flipping.mesh()) == segmentsBefore);
+    QVERIFY(std::abs(flipping.mesh().area() - areaBefore) < 1e-12 * std::abs(areaBefore));
+    for (int t = 0; t < flipping.mesh().numTriangles(); ++t)
+      for (int i = 0; i < 3; ++i) QVERIFY(isLocallyDelaunay(flipping.mesh(), t, i));
   }
 
   void delaunayRaisesTheMinimumAngle() {
@@ -118,7 +118,7 @@ class TestFlips : public QObject {
     const QualitySnapshot before = measureQuality(mesh);
     EdgeFlipping flipping(mesh);
     runToEnd(flipping);
-    QVERIFY(measureQuality(mesh).minAngle >= before.minAngle);
+    QVERIFY(measureQuality(flipping.mesh()).minAngle >= before.minAngle);
   }
 
   void aDelaunayMeshNeedsNoFlip() {
@@ -127,7 +127,7 @@ class TestFlips : public QObject {
     EdgeFlipping flipping(mesh);
     runToEnd(flipping);
     QCOMPARE(flipping.counts().flips, std::int64_t(0));
-    QVERIFY(mesh.triangles == triangles);
+    QVERIFY(flipping.mesh().triangles == triangles);
   }
 
   void flipsTheWrongDiagonalOnce() {
@@ -139,9 +139,9 @@ class TestFlips : public QObject {
     QCOMPARE(std::minmax(flip.c, flip.d), std::minmax(1, 3));
     runToEnd(flipping);
     QCOMPARE(flipping.counts().flips, std::int64_t(1));
-    QCOMPARE(mesh.triangle(0), (Triangle{1, 2, 3}));
-    QCOMPARE(mesh.triangle(1), (Triangle{3, 0, 1}));
-    VERIFY_IMPROVED(mesh, domain);
+    QCOMPARE(flipping.mesh().triangle(0), (Triangle{1, 2, 3}));
+    QCOMPARE(flipping.mesh().triangle(1), (Triangle{3, 0, 1}));
+    VERIFY_IMPROVED(flipping.mesh(), domain);
   }
 
   void constrainedEdgesNeverFlip_data() {
@@ -160,7 +160,7 @@ class TestFlips : public QObject {
     options.criterion = static_cast<FlipCriterion>(criterion);
     EdgeFlipping flipping(mesh, options);
     QVERIFY(flipping.done());
-    QVERIFY(mesh.triangles == triangles);
+    QVERIFY(flipping.mesh().triangles == triangles);
 
     // On a bigger mesh: every segment survives every criterion.
     TriMesh big = jittered(constrainedRectangle(), 8);
@@ -168,8 +168,8 @@ class TestFlips : public QObject {
     const auto segmentsBefore = sortedSegments(big);
     EdgeFlipping bigFlipping(big, options);
     runToEnd(bigFlipping);
-    QVERIFY(sortedSegments(big) == segmentsBefore);
-    VERIFY_IMPROVED(big, bigDomain);
+    QVERIFY(sortedSegments(bigFlipping.mesh()) == segmentsBefore);
+    VERIFY_IMPROVED(bigFlipping.mesh(), bigDomain);
   }
 
   void qualityFlipsImproveTheirAngle() {
@@ -183,15 +183,15 @@ class TestFlips : public QObject {
     EdgeFlipping raise(maxmin, options);
     runToEnd(raise);
     QVERIFY(raise.counts().flips > 0);
-    QVERIFY(measureQuality(maxmin).minAngle >= before.minAngle);
-    VERIFY_IMPROVED(maxmin, domain);
+    QVERIFY(measureQuality(raise.mesh()).minAngle >= before.minAngle);
+    VERIFY_IMPROVED(raise.mesh(), domain);
 
     options.criterion = FlipCriterion::MinMaxAngle;
     EdgeFlipping lower(minmax, options);
     runToEnd(lower);
     QVERIFY(lower.counts().flips > 0);
-    QVERIFY(measureQuality(minmax).maxAngle <= before.maxAngle);
-    VERIFY_IMPROVED(minmax, domain);
+    QVERIFY(measureQuality(lower.mesh()).maxAngle <= before.maxAngle);
+    VERIFY_IMPROVED(lower.mesh(), domain);
   }
 
   void valenceFlipsBalanceTheGrid() {
@@ -216,9 +216,9 @@ class TestFlips : public QObject {
     EdgeFlipping flipping(mesh, options);
     runToEnd(flipping);
     QVERIFY(flipping.counts().flips > 0);
-    QVERIFY2(interiorDeviation(mesh) < before / 2,
-             qPrintable(QString("%1 -> %2").arg(before).arg(interiorDeviation(mesh))));
-    VERIFY_IMPROVED(mesh, domain);
+    QVERIFY2(interiorDeviation(flipping.mesh()) < before / 2,
+             qPrintable(QString("%1 -> %2").arg(before).arg(interiorDeviation(flipping.mesh()))));
+    VERIFY_IMPROVED(flipping.mesh(), domain);
   }
 
   void criterionNamesRoundTrip() {

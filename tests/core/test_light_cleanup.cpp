@@ -87,7 +87,7 @@ class TestLightCleanup : public QObject {
     QVERIFY(sawMoveAfterFlip);
     QCOMPARE(improvement.progress(), 1.0);
     QCOMPARE(improvement.stageIndex(), 3);
-    VERIFY_IMPROVED(mesh, domain);
+    VERIFY_IMPROVED(improvement.mesh(), domain);
   }
 
   void reportsEachStage() {
@@ -139,7 +139,8 @@ class TestLightCleanup : public QObject {
     const ImproveReport partial = improvement.report();
     QCOMPARE(partial.stages.size(), size_t(2));
     QCOMPARE(partial.stages[1].steps, std::int64_t(1));
-    QCOMPARE(partial.stages[1].after.meanRadiusRatio, measureQuality(mesh).meanRadiusRatio);
+    QCOMPARE(partial.stages[1].after.meanRadiusRatio,
+             measureQuality(improvement.mesh()).meanRadiusRatio);
   }
 };
 

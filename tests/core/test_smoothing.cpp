@@ -75,18 +75,18 @@ class TestSmoothing : public QObject {
     while (!smoothing.done()) {
       smoothing.step();
       // The guard holds after every single move, not only at the end.
-      const double now = measureQuality(mesh).minRadiusRatio;
+      const double now = measureQuality(smoothing.mesh()).minRadiusRatio;
       QVERIFY2(now >= worst, qPrintable(QString("min rho fell from %1 to %2").arg(worst).arg(now)));
       worst = now;
     }
-    const QualitySnapshot after = measureQuality(mesh);
+    const QualitySnapshot after = measureQuality(smoothing.mesh());
     QVERIFY(after.minRadiusRatio >= before.minRadiusRatio);
     QVERIFY2(after.meanRadiusRatio > before.meanRadiusRatio + 0.01,
              qPrintable(
                  QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
     QCOMPARE(after.inverted, 0);
-    VERIFY_IMPROVED(mesh, domain);
-    QVERIFY(boundaryPositions(mesh) == fixedBefore);
+    VERIFY_IMPROVED(smoothing.mesh(), domain);
+    QVERIFY(boundaryPositions(smoothing.mesh()) == fixedBefore);
     QVERIFY(smoothing.counts().moves > 0);
     QCOMPARE(smoothing.progress(), 1.0);
   }
@@ -101,8 +101,8 @@ class TestSmoothing : public QObject {
     options.iterations = 5;
     Smoothing smoothing(mesh, options);
     runToEnd(smoothing);
-    QVERIFY2(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio + 0.05,
-             qPrintable(QString::number(measureQuality(mesh).minRadiusRatio)));
+    QVERIFY2(measureQuality(smoothing.mesh()).minRadiusRatio > before.minRadiusRatio + 0.05,
+             qPrintable(QString::number(measureQuality(smoothing.mesh()).minRadiusRatio)));
   }
 
   void plainLaplaceInvertsWhereSmartRefuses() {
@@ -118,7 +118,7 @@ class TestSmoothing : public QObject {
     QCOMPARE(move.vertex, 0);
     QVERIFY(move.accepted);
     QCOMPARE(move.to, Vec2(0.0, (0 + 1 + 0 - 3 - 0.1 - 3) / 6.0));
-    QCOMPARE(measureQuality(laplaceMesh).inverted, 2);
+    QCOMPARE(measureQuality(laplace.mesh()).inverted, 2);
 
     TriMesh smartMesh = test::invertingStar();
     options.method = SmoothingMethod::Smart;
@@ -126,9 +126,9 @@ class TestSmoothing : public QObject {
     const VertexMove refused = std::get<VertexMove>(smart.step());
     QVERIFY(!refused.accepted);
     QCOMPARE(refused.to, refused.from);
-    QCOMPARE(smartMesh.point(0), Vec2(0, 0));
+    QCOMPARE(smart.mesh().point(0), Vec2(0, 0));
     QCOMPARE(smart.counts().rejectedMoves, std::int64_t(1));
-    QCOMPARE(measureQuality(smartMesh).inverted, 0);
+    QCOMPARE(measureQuality(smart.mesh()).inverted, 0);
   }
 
   void unguardedAndSpringMethodsKeepValidity_data() {
@@ -156,13 +156,13 @@ class TestSmoothing : public QObject {
     Smoothing smoothing(mesh, options);
     const RunOutcome outcome = runToEnd(smoothing);
     QVERIFY(outcome.ok());
-    const QualitySnapshot after = measureQuality(mesh);
+    const QualitySnapshot after = measureQuality(smoothing.mesh());
     QCOMPARE(after.inverted, 0);
     QVERIFY2(after.meanRadiusRatio > before.meanRadiusRatio,
              qPrintable(
                  QString("mean %1 -> %2").arg(before.meanRadiusRatio).arg(after.meanRadiusRatio)));
-    VERIFY_IMPROVED(mesh, domain);
-    QVERIFY(boundaryPositions(mesh) == fixedBefore);
+    VERIFY_IMPROVED(smoothing.mesh(), domain);
+    QVERIFY(boundaryPositions(smoothing.mesh()) == fixedBefore);
   }
 
   void weightedAndSpringRefuseInversions() {
@@ -173,7 +173,7 @@ class TestSmoothing : public QObject {
       options.iterations = 20;
       Smoothing smoothing(mesh, options);
       runToEnd(smoothing);
-      QCOMPARE(measureQuality(mesh).inverted, 0);
+      QCOMPARE(measureQuality(smoothing.mesh()).inverted, 0);
     }
   }
 
@@ -213,10 +213,10 @@ class TestSmoothing : public QObject {
     options.iterations = 15;
     options.spring.restLength = 1.3;  // everything wants to grow: a hard test for the floor
     Smoothing smoothing(mesh, options);
-    double worst = measureQuality(mesh).minRadiusRatio;
+    double worst = measureQuality(smoothing.mesh()).minRadiusRatio;
     while (!smoothing.done()) {
       smoothing.step();
-      const double now = measureQuality(mesh).minRadiusRatio;
+      const double now = measureQuality(smoothing.mesh()).minRadiusRatio;
       QVERIFY(now >= std::min(worst, options.spring.qualityFloor));
       worst = now;
     }
@@ -247,9 +247,9 @@ class TestSmoothing : public QObject {
     options.spring.restLength = 1.0 / 16;
     Smoothing smoothing(mesh, options);
     runToEnd(smoothing);
-    QVERIFY2(lengthSpread(mesh) < 0.9 * before,
-             qPrintable(QString("%1 -> %2").arg(before).arg(lengthSpread(mesh))));
-    VERIFY_IMPROVED(mesh, domain);
+    QVERIFY2(lengthSpread(smoothing.mesh()) < 0.9 * before,
+             qPrintable(QString("%1 -> %2").arg(before).arg(lengthSpread(smoothing.mesh()))));
+    VERIFY_IMPROVED(smoothing.mesh(), domain);
   }
 
   void slidingVerticesStayOnTheirSegments() {
@@ -276,23 +276,23 @@ class TestSmoothing : public QObject {
     options.boundary = BoundaryMode::Slide;
     options.iterations = 30;
     Smoothing smoothing(mesh, options);
-    const QualitySnapshot before = measureQuality(mesh);
+    const QualitySnapshot before = measureQuality(smoothing.mesh());
     runToEnd(smoothing);
-    QCOMPARE(mesh.point(n), corner);
-    QCOMPARE(mesh.point(0), Vec2(0, 0));
+    QCOMPARE(smoothing.mesh().point(n), corner);
+    QCOMPARE(smoothing.mesh().point(0), Vec2(0, 0));
     for (int row : {0, n / 2}) {
       double previous = -1;
       for (int i = 0; i <= n; ++i) {
-        const Vec2& p = mesh.point(row * (n + 1) + i);
+        const Vec2& p = smoothing.mesh().point(row * (n + 1) + i);
         QCOMPARE(p.y(), static_cast<double>(row) / n);
         QVERIFY(p.x() > previous);
         previous = p.x();
       }
     }
     // The first bottom edge was 1/144 long; sliding must have lengthened it a lot.
-    QVERIFY(mesh.point(1).x() > 3.0 / 144);
-    QVERIFY(measureQuality(mesh).minRadiusRatio > before.minRadiusRatio);
-    VERIFY_IMPROVED(mesh, domain);
+    QVERIFY(smoothing.mesh().point(1).x() > 3.0 / 144);
+    QVERIFY(measureQuality(smoothing.mesh()).minRadiusRatio > before.minRadiusRatio);
+    VERIFY_IMPROVED(smoothing.mesh(), domain);
   }
 
   void slidingKeepsCornersAndMarkerChangesFixed() {
@@ -324,7 +324,7 @@ class TestSmoothing : public QObject {
     double lastProgress = 0;
     while (!smoothing.done()) {
       const VertexMove move = std::get<VertexMove>(smoothing.step());
-      QCOMPARE(mesh.point(move.vertex), move.accepted ? move.to : move.from);
+      QCOMPARE(smoothing.mesh().point(move.vertex), move.accepted ? move.to : move.from);
       QVERIFY(smoothing.progress() >= lastProgress);
       lastProgress = smoothing.progress();
       ++steps;

@@ -175,6 +175,42 @@ inline bool moveIfValid(TriMesh& mesh, int v, const Vec2& to) {
   return true;
 }
 
+// Splits triangle t at its centroid: a new valence-3 vertex.
+inline void splitAtCentroid(TriMesh& mesh, int t) {
+  const Triangle tri = mesh.triangle(t);
+  const int v = mesh.addPoint((mesh.point(tri[0]) + mesh.point(tri[1]) + mesh.point(tri[2])) / 3.0);
+  mesh.triangles[static_cast<size_t>(t)] = {tri[0], tri[1], v};
+  mesh.addTriangle(tri[1], tri[2], v);
+  mesh.addTriangle(tri[2], tri[0], v);
+  mesh.buildAdjacency();
+}
+
+// A jittered 14 x 14 rectangle with a square hole, an interior constraint along y = 0.5,
+// vertices crowded onto their neighbours (tiny edges) and valence-3 vertices: work for every
+// stage of the cleanup. Deterministic for a seed.
+inline TriMesh crowdedMesh(std::uint32_t seed) {
+  TriMesh mesh = keepTriangles(structuredRectangle(14, 14), [](const Vec2& c) {
+    return std::abs(c.x() - 0.7) > 0.1 || std::abs(c.y() - 0.3) > 0.1;
+  });
+  for (int j = 0; j < 14; ++j) {
+    const Vec2 a(j / 14.0, 0.5), b((j + 1) / 14.0, 0.5);
+    int ia = -1, ib = -1;
+    for (int v = 0; v < mesh.numPoints(); ++v) {
+      if (mesh.point(v) == a) ia = v;
+      if (mesh.point(v) == b) ib = v;
+    }
+    mesh.segments.push_back({ia, ib, 2});
+  }
+  mesh.buildAdjacency();
+  jitterInterior(mesh, 0.45, seed);
+  for (int t = 5; t < mesh.numTriangles(); t += 37) splitAtCentroid(mesh, t);
+  const std::vector<bool> interior = interiorVertices(mesh);
+  for (int v = 0; v + 1 < mesh.numPoints(); v += 11)
+    if (interior[static_cast<size_t>(v)])
+      moveIfValid(mesh, v, 0.15 * mesh.point(v) + 0.85 * mesh.point(v + 1));
+  return mesh;
+}
+
 // One interior vertex whose neighbours' centroid lies outside its star polygon: plain Laplacian
 // smoothing inverts two of its triangles. Vertex 0 is the interior one; the ring is boundary.
 inline TriMesh invertingStar() {

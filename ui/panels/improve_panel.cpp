@@ -94,7 +94,6 @@ struct ImprovePanel::Session {
   std::shared_ptr<const Domain> source;
   QualityHistogram beforeHistogram;
   double histogramStart = 0.0;
-  std::unique_ptr<TriMesh> work;  // the Improvement holds a reference: it must not move
   std::unique_ptr<Improvement> improvement;
   QString title;
 };
@@ -309,9 +308,8 @@ bool ImprovePanel::openSession() {
   session->source = document_.meshSource();
   session->histogramStart = histogramStart(*session->before);
   session->beforeHistogram = radiusRatioHistogram(*session->before, session->histogramStart);
-  session->work = std::make_unique<TriMesh>(*session->before);
   const ImproveOptions options = plan();
-  session->improvement = std::make_unique<Improvement>(*session->work, options);
+  session->improvement = std::make_unique<Improvement>(*session->before, options);
   QString title = QString::fromStdString(stageName(options.stages.front()));
   if (const auto* smoothing = std::get_if<SmoothingOptions>(&options.stages.front()))
     title += QString(" \u00d7%1").arg(smoothing->iterations);
@@ -393,10 +391,11 @@ void ImprovePanel::advance() {
 
 void ImprovePanel::showWork() {
   settingMesh_ = true;
-  document_.setMesh(std::make_shared<const TriMesh>(*session_->work), session_->source,
-                    document_.partition());
+  document_.setMesh(std::make_shared<const TriMesh>(session_->improvement->mesh()),
+                    session_->source, document_.partition());
   settingMesh_ = false;
-  histogram_->setAfter(radiusRatioHistogram(*session_->work, session_->histogramStart));
+  histogram_->setAfter(
+      radiusRatioHistogram(session_->improvement->mesh(), session_->histogramStart));
   progress_->setValue(static_cast<int>(std::lround(1000 * session_->improvement->progress())));
   updateReport();
 }
@@ -404,7 +403,7 @@ void ImprovePanel::showWork() {
 void ImprovePanel::finish() {
   std::unique_ptr<Session> session = std::move(session_);
   lastReport_ = session->improvement->report();
-  const TriMesh& work = *session->work;
+  const TriMesh& work = session->improvement->mesh();
   const bool changed =
       work.points != session->before->points || work.triangles != session->before->triangles;
   auto after = changed ? std::make_shared<const TriMesh>(work) : session->before;
