@@ -46,11 +46,12 @@
 #include "ui/layers/tool_overlay_layer.h"
 #include "ui/panels/boundary_panel.h"
 #include "ui/panels/elided_label.h"
-#include "ui/panels/improve_panel.h"
 #include "ui/panels/mesher_panel.h"
 #include "ui/panels/panel_dock.h"
 #include "ui/panels/problems_panel.h"
 #include "ui/panels/quality_panel.h"
+#include "ui/stepper/improve_display.h"
+#include "ui/stepper/improve_panel.h"
 #include "ui/stepper/step_controller.h"
 #include "ui/stepper/stepper.h"
 #include "ui/style/quality_colours.h"
@@ -437,6 +438,9 @@ void MainWindow::createDocks() {
           [this](const QString& text) { messageLabel_->setFullText(text); });
   auto* improveDock =
       makeDock("improveDock", tr("Improve"), improvePanel_, Qt::RightDockWidgetArea);
+  // Its runs are shown in the view, the mesh updated step by step.
+  improveDisplay_ =
+      new ImproveDisplay(improvePanel_->controller(), *document_, *view_, *meshLayer_, this);
 
   tabifyDockWidget(displayDock, historyDock);
   tabifyDockWidget(historyDock, problemsDock);
@@ -589,6 +593,10 @@ void MainWindow::connectDocument() {
 }
 
 void MainWindow::connectStepper() {
+  // The view shows one stepping operation at a time: an improvement run ends the front's
+  // session, and a front session applies the open improvement run (what it did is kept).
+  connect(improvePanel_, &ImprovePanel::runStarting, stepper_, &Stepper::endSession);
+  connect(stepper_, &Stepper::sessionStarting, improvePanel_, &ImprovePanel::apply);
   // Animate in the Mesher dock: a new session with the dock's options, playing at once.
   connect(mesherPanel_, &MesherPanel::animateRequested, this, [this] {
     stepper_->endSession();
@@ -696,7 +704,10 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 }
 
 bool MainWindow::maybeSave() {
-  if (!document_->isModified() || !interactive_) return true;
+  if (!interactive_) return true;
+  // An open improvement run is part of what would be lost.
+  improvePanel_->apply();
+  if (!document_->isModified()) return true;
   const auto answer = QMessageBox::warning(
       this, tr("Unsaved changes"),
       tr("\"%1\" has unsaved changes. Save them first?").arg(document_->displayName()),
@@ -764,6 +775,8 @@ bool MainWindow::saveAsDialog() {
 }
 
 bool MainWindow::saveTo(const QString& path) {
+  // What the view shows is what is saved: an open improvement run first.
+  improvePanel_->apply();
   QApplication::setOverrideCursor(Qt::WaitCursor);
   const QString error = saveProject(*document_, path);
   QApplication::restoreOverrideCursor();
@@ -794,6 +807,7 @@ void MainWindow::exportDialog() {
 }
 
 bool MainWindow::exportTo(const QString& path) {
+  improvePanel_->apply();
   QString error;
   if (QFileInfo(path).suffix().toLower() == "png") {
     // While stepping, the image is the step's: the view with the legend and a caption.

@@ -23,6 +23,7 @@ class BoundaryLayer;
 class BoundaryPanel;
 class Document;
 class GridLayer;
+class ImproveDisplay;
 class ImprovePanel;
 class MarkerLayer;
 class MesherPanel;
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
   MesherPanel& mesherPanel() { return *mesherPanel_; }
   QualityPanel& qualityPanel() { return *qualityPanel_; }
   ImprovePanel& improvePanel() { return *improvePanel_; }
+  ImproveDisplay& improveDisplay() { return *improveDisplay_; }
   ProblemsPanel& problemsPanel() { return *problemsPanel_; }
   Stepper& stepper() { return *stepper_; }
   const std::vector<DomainIssue>& issues() const { return issues_; }
@@ -128,6 +130,7 @@ class MainWindow : public QMainWindow {
   MesherPanel* mesherPanel_;
   QualityPanel* qualityPanel_;
   ImprovePanel* improvePanel_;
+  ImproveDisplay* improveDisplay_;
   ProblemsPanel* problemsPanel_;
   BoundaryPanel* boundaryPanel_;
   Stepper* stepper_;

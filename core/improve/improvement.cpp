@@ -52,7 +52,8 @@ void Improvement::startNextStage() {
     // A stage starts from the quality the previous one left.
     stages_.push_back({stageName(next), stages_.empty() ? before_ : stages_.back().after, {}, 0});
     stageFirstStep_ = steps_;
-    TriMesh mesh = std::exchange(mesh_, {});
+    ImproveOperation* previous = stage();
+    TriMesh mesh = previous ? previous->releaseMesh() : std::exchange(mesh_, {});
     if (const auto* smoothing = std::get_if<SmoothingOptions>(&next))
       current_.emplace<Smoothing>(std::move(mesh), *smoothing);
     else if (const auto* flips = std::get_if<FlipOptions>(&next))
@@ -74,8 +75,6 @@ void Improvement::finishStage() {
   finished.after = finished.steps > 0 ? measureQuality(running.mesh(), options_.reportThreshold)
                                       : finished.before;
   finished_ += finished.counts;
-  mesh_ = running.releaseMesh();
-  current_.emplace<std::monostate>();
 }
 
 StepEvent Improvement::step() {
@@ -103,7 +102,7 @@ ImproveReport Improvement::report() const {
   report.counts = finished_;
   report.steps = steps_;
   report.stages = stages_;
-  if (const ImproveOperation* running = stage()) {
+  if (const ImproveOperation* running = stage(); running && !running->done()) {
     report.counts += running->counts();
     StageReport& last = report.stages.back();
     last.after = report.after;

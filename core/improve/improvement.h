@@ -25,14 +25,15 @@ struct ImproveOptions {
 
 // Runs its stages one after the other as one operation, on a mesh of its own. Each stage's
 // operation is built when the stage starts, on the mesh the previous stage leaves (the mesh is
-// moved from stage to stage, never copied). A clone is an independent copy in the same state,
-// so a StepTimeline steps, rewinds and scrubs an improvement like a mesher.
+// moved from stage to stage, never copied); the last one keeps it when done. A clone is an
+// independent copy in the same state, so a StepTimeline steps, rewinds and scrubs an improvement
+// like a mesher.
 class Improvement : public Operation {
  public:
   Improvement(TriMesh mesh, ImproveOptions options);
 
   StepEvent step() override;
-  bool done() const override { return std::holds_alternative<std::monostate>(current_); }
+  bool done() const override { return !stage() || stage()->done(); }
   double progress() const override;
   const TriMesh& mesh() const override;
   void setRecording(bool on) override;
@@ -49,13 +50,13 @@ class Improvement : public Operation {
 
  private:
   using Stage = std::variant<std::monostate, Smoothing, EdgeFlipping, MeshCleanup>;
-  // The running stage's operation, null when done.
+  // The stage's operation: the running one, or the last one once done; null without stages.
   const ImproveOperation* stage() const;
   ImproveOperation* stage();
   void startNextStage();
   void finishStage();
 
-  TriMesh mesh_;  // the mesh between stages; the running stage has it
+  TriMesh mesh_;  // the mesh before the first stage (and without stages); the stage has it
   ImproveOptions options_;
   size_t started_ = 0;  // stages started so far
   Stage current_;

@@ -6,15 +6,12 @@
 
 #include "core/geometry/predicates.h"
 #include "core/improve/vertex_mobility.h"
+#include "core/mesh/vertex_fan.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
 
 namespace {
-
-int cornerOf(const Triangle& t, int v) {
-  return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
-}
 
 // In triangle t, the index of the edge joining p and q, or -1.
 int edgeIndex(const Triangle& t, int p, int q) {
@@ -147,24 +144,7 @@ StepEvent MeshCleanup::stepPhase() {
 }
 
 void MeshCleanup::collectStar(int v, std::vector<int>& triangles) const {
-  triangles.clear();
-  const int start = vertexTriangle_[static_cast<size_t>(v)];
-  if (start < 0) return;
-  // Turn clockwise to the first triangle of an open fan (or all the way round a closed one).
-  int first = start;
-  for (;;) {
-    const int k = cornerOf(mesh_.triangle(first), v);
-    const int previous =
-        mesh_.neighbours[static_cast<size_t>(first)][static_cast<size_t>((k + 2) % 3)];
-    if (previous < 0 || previous == start) break;
-    first = previous;
-  }
-  int t = first;
-  do {
-    triangles.push_back(t);
-    const int k = cornerOf(mesh_.triangle(t), v);
-    t = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>((k + 1) % 3)];
-  } while (t >= 0 && t != first);
+  collectVertexFan(mesh_, v, vertexTriangle_[static_cast<size_t>(v)], triangles);
 }
 
 void MeshCleanup::collectNeighbours(int v, const std::vector<int>& star,

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "ui/style/colours.h"
 #include "ui/style/quality_colours.h"
@@ -102,9 +103,21 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   drawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto* self = static_cast<MeshLayer*>(client);
     self->freshFrom_ = self->shownTriangles_;
+    self->freshChanged_.clear();
   });
   drawObserver_ = facesMapper_->AddObserver(vtkCommand::StartEvent, drawn);
   drawn->Delete();
+  // A quick frame keeps what the fresh actor draws in the view's cached picture.
+  auto* freshDrawn = vtkCallbackCommand::New();
+  freshDrawn->SetClientData(this);
+  freshDrawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<MeshLayer*>(client);
+    if (!self->view_ || !self->view_->moving()) return;
+    self->freshFrom_ = self->shownTriangles_;
+    self->freshChanged_.clear();
+  });
+  freshDrawObserver_ = freshMapper_->AddObserver(vtkCommand::StartEvent, freshDrawn);
+  freshDrawn->Delete();
 
   vertices_->SetPoints(points_);
   vertices_->SetVerts(vertexCells_);
@@ -135,9 +148,11 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
 
 MeshLayer::~MeshLayer() {
   facesMapper_->RemoveObserver(drawObserver_);
+  freshMapper_->RemoveObserver(freshDrawObserver_);
 }
 
 void MeshLayer::attach(VtkView& view) {
+  view_ = &view;
   vtkRenderer* r = view.renderer();
   r->AddActor(facesActor_);
   r->AddActor(freshActor_);
@@ -151,6 +166,7 @@ void MeshLayer::attach(VtkView& view) {
 }
 
 void MeshLayer::detach(VtkView& view) {
+  view_ = nullptr;
   vtkRenderer* r = view.renderer();
   r->RemoveActor(facesActor_);
   r->RemoveActor(freshActor_);
@@ -209,6 +225,13 @@ void MeshLayer::setMesh(std::shared_ptr<const TriMesh> mesh) {
   rebuild();
 }
 
+void MeshLayer::rebuildFrom(const TriMesh& mesh) {
+  mesh_.reset();
+  source_ = &mesh;
+  highlight_.clear();
+  rebuild();
+}
+
 void MeshLayer::rebuild() {
   shownPoints_ = 0;
   shownTriangles_ = 0;
@@ -220,6 +243,7 @@ void MeshLayer::rebuild() {
   scalars_->SetNumberOfValues(0);
   updatePalette();
   freshFrom_ = std::numeric_limits<int>::max();
+  freshChanged_.clear();
   if (source_) appendRange(*source_, 0, 0);
   freshFrom_ = shownTriangles_;
   updateFresh();
@@ -232,10 +256,7 @@ void MeshLayer::rebuild() {
 
 void MeshLayer::appendFrom(const TriMesh& mesh) {
   if (&mesh != source_) {
-    mesh_.reset();
-    source_ = &mesh;
-    highlight_.clear();
-    rebuild();
+    rebuildFrom(mesh);
     return;
   }
   if (mesh.numPoints() < shownPoints_ || mesh.numTriangles() < shownTriangles_) {
@@ -246,8 +267,12 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
   appendRange(mesh, shownPoints_, shownTriangles_);
   // The fresh triangles are drawn again every quick frame until the faces are: past a few
   // thousand (a jump forward, a long run of steps), drawing the faces once is cheaper.
-  const bool redrawFaces = shownTriangles_ - freshFrom_ > kMaxFreshTriangles;
-  if (redrawFaces) freshFrom_ = shownTriangles_;
+  const bool redrawFaces =
+      shownTriangles_ - freshFrom_ + static_cast<int>(freshChanged_.size()) > kMaxFreshTriangles;
+  if (redrawFaces) {
+    freshFrom_ = shownTriangles_;
+    freshChanged_.clear();
+  }
   updateFresh();
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
@@ -262,15 +287,89 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
     emit grown();
 }
 
+void MeshLayer::cutToCounts(const TriMesh& mesh) {
+  // The arrays keep their first values when they shrink.
+  const int np = mesh.numPoints(), nt = mesh.numTriangles();
+  if (np < shownPoints_) {
+    points_->SetNumberOfPoints(np);
+    vertexIds_->SetNumberOfValues(np);
+    shownPoints_ = np;
+  }
+  if (nt < shownTriangles_) {
+    connectivity_->SetNumberOfValues(3 * static_cast<vtkIdType>(nt));
+    scalars_->SetNumberOfValues(nt);
+    shownTriangles_ = nt;
+  }
+}
+
+void MeshLayer::updateFrom(const TriMesh& mesh, const std::vector<int>& points,
+                           const std::vector<int>& triangles) {
+  if (!source_ || mesh.numPoints() > shownPoints_ || mesh.numTriangles() > shownTriangles_) {
+    rebuildFrom(mesh);
+    return;
+  }
+  if (&mesh != source_) {
+    mesh_.reset();
+    source_ = &mesh;
+  }
+  cutToCounts(mesh);
+  for (int v : points) {
+    if (v < 0 || v >= shownPoints_) continue;
+    const Vec2& p = mesh.point(v);
+    points_->SetPoint(v, p.x(), p.y(), 0.0);
+    bounds_.extend(p);
+  }
+  int* ids = shownTriangles_ > 0 ? connectivity_->GetPointer(0) : nullptr;
+  float* values = shownTriangles_ > 0 ? scalars_->GetPointer(0) : nullptr;
+  for (int t : triangles) {
+    if (t < 0 || t >= shownTriangles_) continue;
+    const Triangle& tri = mesh.triangle(t);
+    ids[3 * t] = tri[0];
+    ids[3 * t + 1] = tri[1];
+    ids[3 * t + 2] = tri[2];
+    values[t] = triangleValue(mesh, t, colouring_, metric_, palette_);
+    freshChanged_.push_back(t);
+  }
+  points_->Modified();
+  connectivity_->Modified();
+  vertexIds_->Modified();
+  scalars_->Modified();
+  cells_->SetData(3, connectivity_);
+  vertexCells_->SetData(1, vertexIds_);
+  std::sort(freshChanged_.begin(), freshChanged_.end());
+  freshChanged_.erase(std::unique(freshChanged_.begin(), freshChanged_.end()), freshChanged_.end());
+  std::erase_if(freshChanged_, [this](int t) { return t >= shownTriangles_; });
+  // As for appendFrom: past a few thousand triangles, drawing the faces once is cheaper.
+  const bool redrawFaces = shownTriangles_ - std::min(freshFrom_, shownTriangles_) +
+                               static_cast<int>(freshChanged_.size()) >
+                           kMaxFreshTriangles;
+  if (redrawFaces) {
+    freshFrom_ = shownTriangles_;
+    freshChanged_.clear();
+  }
+  updateFresh();
+  if (!highlight_.empty()) rebuildHighlight();
+  updateLook();
+  if (redrawFaces)
+    emit changed();
+  else
+    emit grown();
+}
+
 void MeshLayer::updateFresh() {
   const int first = std::min(freshFrom_, shownTriangles_);
-  const int count = shownTriangles_ - first;
+  // The changed triangles before the appended range, then the range.
+  std::vector<int> fresh;
+  for (int t : freshChanged_)
+    if (t < first) fresh.push_back(t);
+  const int count = static_cast<int>(fresh.size()) + shownTriangles_ - first;
+  for (int t = first; t < shownTriangles_; ++t) fresh.push_back(t);
   freshPoints_->SetNumberOfPoints(3 * static_cast<vtkIdType>(count));
   vtkNew<vtkTypeInt32Array> ids;
   ids->SetNumberOfValues(3 * static_cast<vtkIdType>(count));
   freshScalars_->SetNumberOfValues(count);
   for (int k = 0; k < count; ++k) {
-    const int t = first + k;
+    const int t = fresh[static_cast<size_t>(k)];
     const Triangle& tri = source_->triangle(t);
     for (int c = 0; c < 3; ++c) {
       const Vec2& p = source_->point(tri[static_cast<size_t>(c)]);
@@ -535,7 +634,7 @@ void MeshLayer::updateLook() {
   highlightActor_->GetProperty()->SetLineWidth(1.5f * dpr);
   const bool visible = isVisible() && any;
   facesActor_->SetVisibility(visible);
-  freshActor_->SetVisibility(visible && freshFrom_ < shownTriangles_);
+  freshActor_->SetVisibility(visible && (freshFrom_ < shownTriangles_ || !freshChanged_.empty()));
   verticesActor_->SetVisibility(visible && verticesWanted_ &&
                                 pixelsPerEdge_ >= kMinPixelsForVertices);
   highlightActor_->SetVisibility(visible && !highlight_.empty());

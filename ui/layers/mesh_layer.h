@@ -28,9 +28,11 @@ namespace fm::ui {
 // its vertices, a colour bar (quality) or legend (partition), and a highlighted subset (a
 // histogram bin, a picked triangle).
 // The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
-// gained, so a stepping mesher can redraw every step without a rebuild. What it gained since the
-// faces were last drawn is also drawn by a small actor of its own (PropRole::Fresh), so a view
-// drawing its quick frames from a cached image draws only that.
+// gained, and updateFrom() rewrites only what an improvement changed, so a stepping operation can
+// redraw every step without a rebuild. What changed since it was last drawn is also drawn by a
+// small actor of its own (PropRole::Fresh), so a view drawing its quick frames from a cached
+// image draws only that: the new triangles, and the changed ones over the region they covered
+// before (a moved vertex, a flip and a collapse keep the outline of the triangles they change).
 class MeshLayer : public ViewLayer {
   Q_OBJECT
 
@@ -47,7 +49,18 @@ class MeshLayer : public ViewLayer {
   // drawn before and it only gained points and triangles at the end, only those are added;
   // otherwise everything is rebuilt.
   void appendFrom(const TriMesh& mesh);
+  // Draws a mesh the caller keeps alive, all of it again (after an operation jumped).
+  void rebuildFrom(const TriMesh& mesh);
+  // Redraws what changed in the mesh drawn since it was drawn: the points listed moved and the
+  // triangles listed have new corners or a new shape (a moved point's triangles must be among
+  // them). A mesh that lost points or triangles at the end, its ids kept dense, is cut to its
+  // counts. It may be held by another object now (an operation handing its mesh on), which the
+  // caller keeps alive as with appendFrom; a mesh that grew is rebuilt.
+  void updateFrom(const TriMesh& mesh, const std::vector<int>& points,
+                  const std::vector<int>& triangles);
   const TriMesh* mesh() const { return source_; }
+  // What is drawn (points and triangles), for tests that compare it with a mesh.
+  vtkPolyData* drawnFaces() const { return faces_; }
 
   // The cut tree the mesh was made with (null: none); set it before the mesh it belongs to.
   void setPartition(std::shared_ptr<const PartitionTree> partition);
@@ -90,6 +103,8 @@ class MeshLayer : public ViewLayer {
   void rebuild();
   void updateFresh();
   void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
+  // Cuts the arrays to a mesh that lost points or triangles at the end.
+  void cutToCounts(const TriMesh& mesh);
   void updateScalars(int firstTriangle);
   void updateLookupTable();
   void updatePalette();
@@ -102,6 +117,7 @@ class MeshLayer : public ViewLayer {
   void rebuildHighlight();
   double meanEdgeLength() const;
 
+  VtkView* view_ = nullptr;              // the view attached to
   std::shared_ptr<const TriMesh> mesh_;  // keeps a mesh given by setMesh alive
   const TriMesh* source_ = nullptr;      // the mesh drawn
   int shownPoints_ = 0;
@@ -117,8 +133,10 @@ class MeshLayer : public ViewLayer {
   vtkNew<vtkPolyDataMapper> facesMapper_;
   vtkNew<vtkActor> facesActor_;
 
-  // The triangles from freshFrom_ on: those the faces actor's last draw did not have.
+  // The triangles from freshFrom_ on and those in freshChanged_: what the fresh actor or the
+  // faces actor have not drawn yet.
   int freshFrom_ = 0;
+  std::vector<int> freshChanged_;
   vtkNew<vtkPoints> freshPoints_;
   vtkNew<vtkCellArray> freshCells_;
   vtkNew<vtkFloatArray> freshScalars_;
@@ -126,6 +144,7 @@ class MeshLayer : public ViewLayer {
   vtkNew<vtkPolyDataMapper> freshMapper_;
   vtkNew<vtkActor> freshActor_;
   unsigned long drawObserver_ = 0;
+  unsigned long freshDrawObserver_ = 0;
 
   vtkNew<vtkTypeInt32Array> vertexIds_;
   vtkNew<vtkCellArray> vertexCells_;

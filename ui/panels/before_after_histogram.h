@@ -24,7 +24,7 @@ class BeforeAfterHistogram : public QWidget {
   const QualityHistogram& after() const { return after_; }
 
   QSize sizeHint() const override { return {280, 170}; }
-  QSize minimumSizeHint() const override { return {160, 110}; }
+  QSize minimumSizeHint() const override { return {160, 90}; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -12,6 +12,7 @@
 #include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,8 +39,8 @@ int tickFor(double speed) {
 }  // namespace
 
 StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
-                     const QList<QAction*>& toggles, QWidget* parent)
-    : QWidget(parent), controller_(controller) {
+                     const Options& options, QWidget* parent)
+    : QWidget(parent), controller_(controller), idleText_(options.idleText) {
   auto* buttons = new QGridLayout;
   int column = 0;
   for (QAction* a : actions) {
@@ -50,12 +51,6 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
     buttons->addWidget(button, column / 3, column % 3);
     ++column;
   }
-
-  count_ = new QSpinBox;
-  count_->setObjectName("stepCount");
-  count_->setRange(2, 1000000);
-  count_->setValue(10);
-  count_->setToolTip(tr("How many steps Step \u00d7N takes"));
 
   speed_ = new QSlider(Qt::Horizontal);
   speed_->setObjectName("speedSlider");
@@ -70,17 +65,6 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
   speedRow->addWidget(speed_, 1);
   speedRow->addWidget(speedLabel_);
 
-  target_ = new QSpinBox;
-  target_->setObjectName("runToStep");
-  target_->setRange(0, 1000000000);
-  target_->setToolTip(tr("The step to run to (forward with checks, backward from a snapshot)"));
-  auto* go = new QPushButton(tr("Run to"));
-  go->setObjectName("runToButton");
-  connect(go, &QPushButton::clicked, this, [this] { controller_.runTo(target_->value()); });
-  auto* targetRow = new QHBoxLayout;
-  targetRow->addWidget(target_, 1);
-  targetRow->addWidget(go);
-
   timeline_ = new QSlider(Qt::Horizontal);
   timeline_->setObjectName("timelineSlider");
   timeline_->setToolTip(tr("Scrub to any step reached so far (a kept snapshot makes it instant)"));
@@ -89,17 +73,45 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
   });
   position_ = new QLabel;
   position_->setObjectName("stepPosition");
+  // Not wrapped (a wrapped label makes the dock's scroll area ask for the preferred height of
+  // everything), and not pushing the dock wider: a long position stays whole in the tooltip.
+  position_->setMinimumWidth(1);
   rate_ = new QLabel;
   rate_->setObjectName("stepRate");
+  rate_->setAlignment(Qt::AlignRight | Qt::AlignTop);
+  auto* positionRow = new QHBoxLayout;
+  positionRow->addWidget(position_, 1);
+  positionRow->addWidget(rate_);
 
   auto* form = new QFormLayout;
-  form->addRow(tr("Step \u00d7N"), count_);
+  if (options.stepCount) {
+    count_ = new QSpinBox;
+    count_->setObjectName("stepCount");
+    count_->setRange(2, 1000000);
+    count_->setValue(10);
+    count_->setToolTip(tr("How many steps Step \u00d7N takes"));
+    form->addRow(tr("Step \u00d7N"), count_);
+  }
   form->addRow(tr("Speed"), speedRow);
-  form->addRow(tr("Step k"), targetRow);
+  if (options.runTo) {
+    target_ = new QSpinBox;
+    target_->setObjectName("runToStep");
+    target_->setRange(0, 1000000000);
+    target_->setToolTip(tr("The step to run to (forward with checks, backward from a snapshot)"));
+    auto* go = new QPushButton(tr("Run to"));
+    go->setObjectName("runToButton");
+    connect(go, &QPushButton::clicked, this, [this] { controller_.runTo(target_->value()); });
+    auto* targetRow = new QHBoxLayout;
+    targetRow->addWidget(target_, 1);
+    targetRow->addWidget(go);
+    form->addRow(tr("Step k"), targetRow);
+  }
+  form->addRow(tr("Timeline"), timeline_);
 
   auto* layout = new QVBoxLayout(this);
+  if (!options.stretch) layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(buttons);
-  for (QAction* a : toggles) {
+  for (QAction* a : options.toggles) {
     auto* box = new QCheckBox(a->text().remove('&'));
     box->setObjectName(a->objectName() + "Box");
     box->setToolTip(a->toolTip());
@@ -109,11 +121,8 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
     layout->addWidget(box);
   }
   layout->addLayout(form);
-  layout->addWidget(new QLabel(tr("Timeline")));
-  layout->addWidget(timeline_);
-  layout->addWidget(position_);
-  layout->addWidget(rate_);
-  layout->addStretch(1);
+  layout->addLayout(positionRow);
+  if (options.stretch) layout->addStretch(1);
 
   speed_->setValue(tickFor(controller_.speed()));
   speedChanged(speed_->value());
@@ -124,7 +133,12 @@ StepPanel::StepPanel(StepController& controller, const QList<QAction*>& actions,
 }
 
 int StepPanel::stepCount() const {
-  return count_->value();
+  return count_ ? count_->value() : 1;
+}
+
+void StepPanel::setSpeed(double stepsPerSecond) {
+  speed_->setValue(
+      tickFor(std::clamp(stepsPerSecond, StepController::kMinSpeed, StepController::kMaxSpeed)));
 }
 
 void StepPanel::speedChanged(int value) {
@@ -141,7 +155,7 @@ void StepPanel::refresh() {
   if (!controller_.active()) {
     timeline_->setRange(0, 0);
     timeline_->setEnabled(false);
-    position_->setText(tr("No stepping session: press Step to start on the domain."));
+    position_->setText(idleText_);
     rate_->clear();
   } else {
     const std::int64_t length = controller_.knownLength();
@@ -158,10 +172,11 @@ void StepPanel::refresh() {
                                 locale.toString(controller_.operation().mesh().numTriangles())));
     rate_->setText(
         controller_.running() && controller_.lastFrameSteps() > 1
-            ? tr("%1 steps in the last frame")
+            ? tr("%1 a frame")
                   .arg(locale.toString(static_cast<qlonglong>(controller_.lastFrameSteps())))
             : QString());
   }
+  position_->setToolTip(position_->text());
   updating_ = false;
 }
 

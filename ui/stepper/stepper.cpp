@@ -280,10 +280,13 @@ void Stepper::fillMenu(QMenu* menu) {
 
 void Stepper::createDocks(QMainWindow& window) {
   auto action = [this](const char* name) { return window_.findChild<QAction*>(name); };
+  StepPanel::Options controls;
+  controls.toggles = {action("actionFollowStep")};
+  controls.idleText = tr("No stepping session: press Step to start on the domain.");
   panel_ = new StepPanel(*controller_,
                          {action("actionStepReset"), action("actionStepBack"), action("actionStep"),
                           action("actionStepMany"), action("actionPlay"), action("actionRunToEnd")},
-                         {action("actionFollowStep")});
+                         controls);
   inspector_ = new InspectorPanel;
   teaching_ = new TeachingPanel;
   debugger_ = new DebuggerPanel(
@@ -440,6 +443,7 @@ bool Stepper::startFromFrontState(const QString& path) {
 
 void Stepper::start(StepTimeline::Factory factory, Source source, const QString& what,
                     const TimelineOptions& options) {
+  emit sessionStarting();
   if (source != Source::Partition && partitionTree_) {
     // A front session after a partition one: the layers show the document's tree again.
     partitionTree_.reset();

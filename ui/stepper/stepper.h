@@ -98,6 +98,8 @@ class Stepper : public QObject {
   int exportFrames(const QString& directory, int every, int maxFrames = 100000);
 
  signals:
+  // A session is about to start and take the view (whatever else it showed ends first).
+  void sessionStarting();
   void sessionChanged(bool active);
 
  protected:

@@ -21,7 +21,7 @@
 #include "support/test_meshes.h"
 #include "ui/document/document.h"
 #include "ui/main_window.h"
-#include "ui/panels/improve_panel.h"
+#include "ui/stepper/improve_panel.h"
 #include "ui/style/theme.h"
 #include "ui/view/vtk_surface_format.h"
 #include "ui/view/vtk_view.h"

@@ -1,13 +1,14 @@
-#include "ui/panels/improve_panel.h"
+#include "ui/stepper/improve_panel.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QProgressBar>
-#include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QUndoStack>
@@ -19,15 +20,20 @@
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
 #include "ui/panels/before_after_histogram.h"
+#include "ui/stepper/step_controller.h"
+#include "ui/stepper/step_panel.h"
 
 namespace fm::ui {
 
 namespace {
 
 constexpr int kHistogramBins = 20;
-constexpr int kFrameMilliseconds = 30;
-// Run works in slices this long, so the editor stays responsive and Stop works on big meshes.
-constexpr int kSliceMilliseconds = 25;
+// While a run plays, the histogram and the table (each a pass over the mesh) follow it ten
+// times a second: more is a blur.
+constexpr int kReportRefreshMs = 100;
+constexpr double kDefaultSpeed = 500.0;  // steps per second
+// The timeline's snapshots (each a copy of the mesh) together stay under this.
+constexpr double kSnapshotBudgetBytes = 256.0 * 1024 * 1024;
 
 // The bins start a little under the worst radius ratio (of the mesh before the run, so before
 // and after share them): a good mesh's few poor triangles get bins of their own.
@@ -42,6 +48,24 @@ double histogramStart(const TriMesh& mesh) {
 QualityHistogram radiusRatioHistogram(const TriMesh& mesh, double start) {
   return qualityHistogram(qualityValues(mesh, Metric::RadiusRatio), Metric::RadiusRatio,
                           kHistogramBins, std::make_pair(start, 1.0));
+}
+
+// Snapshots far enough apart that a run on a large mesh keeps its copies within the budget: a
+// snapshot holds the mesh (points, triangles, neighbours, tags) and the stage's state.
+TimelineOptions timelineFor(const TriMesh& mesh) {
+  const double bytes = 48.0 * mesh.numPoints() + 40.0 * mesh.numTriangles() + 1.0;
+  TimelineOptions options;
+  options.maxSnapshots = static_cast<int>(
+      std::clamp(kSnapshotBudgetBytes / bytes, 4.0, static_cast<double>(options.maxSnapshots)));
+  return options;
+}
+
+QAction* makeAction(QObject* parent, const char* name, const QString& text, const QString& tip) {
+  auto* a = new QAction(text, parent);
+  a->setObjectName(name);
+  a->setToolTip(tip);
+  a->setStatusTip(tip);
+  return a;
 }
 
 struct OperationChoice {
@@ -94,12 +118,11 @@ struct ImprovePanel::Session {
   std::shared_ptr<const Domain> source;
   QualityHistogram beforeHistogram;
   double histogramStart = 0.0;
-  std::unique_ptr<Improvement> improvement;
   QString title;
 };
 
 ImprovePanel::ImprovePanel(Document& document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+    : QWidget(parent), document_(document), controller_(new StepController(this)) {
   operation_ = new QComboBox;
   operation_->setObjectName("improveOperation");
   operation_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -138,24 +161,43 @@ ImprovePanel::ImprovePanel(Document& document, QWidget* parent)
   balance_ = new QCheckBox(tr("Balance valences by flips"));
   balance_->setChecked(cleanupDefaults.balanceValence);
 
-  stepsPerFrame_ = new QSpinBox;
-  stepsPerFrame_->setObjectName("improveStepsPerFrame");
-  stepsPerFrame_->setRange(1, 100000);
-  stepsPerFrame_->setValue(20);
-  stepsPerFrame_->setToolTip(tr("Vertex moves or flips between two frames of the animation"));
+  reset_ = makeAction(this, "improveReset", tr("Reset"), tr("Back to the mesh before the run"));
+  back_ = makeAction(this, "improveBack", tr("Back"),
+                     tr("Undo the last step (replayed from a kept snapshot)"));
+  step_ = makeAction(this, "improveStep", tr("Step"),
+                     tr("One vertex move, flip or cleanup edit (opens a run)"));
+  play_ = makeAction(this, "improvePlay", tr("Play"),
+                     tr("Step at the chosen speed and show the mesh as it changes"));
+  play_->setCheckable(true);
+  runToEnd_ = makeAction(this, "improveRunToEnd", tr("Run to End"),
+                         tr("Run the operation to its end (the editor stays live)"));
+  apply_ = makeAction(this, "improveApply", tr("Apply"),
+                      tr("Keep the mesh as the run left it at this step, as one undoable step, "
+                         "and close the run (at the start: nothing changes)"));
+  connect(reset_, &QAction::triggered, controller_, &StepController::reset);
+  connect(back_, &QAction::triggered, controller_, &StepController::back);
+  connect(step_, &QAction::triggered, this, &ImprovePanel::step);
+  connect(play_, &QAction::triggered, this, [this](bool on) {
+    if (on)
+      play();
+    else
+      controller_->pause();
+    updateActions();
+  });
+  connect(runToEnd_, &QAction::triggered, this, &ImprovePanel::runToEnd);
+  connect(apply_, &QAction::triggered, this, &ImprovePanel::apply);
+  StepPanel::Options controls;
+  controls.stepCount = false;
+  controls.runTo = false;
+  controls.stretch = false;
+  controls.idleText = tr("No run: Step or Play starts one.");
+  controls_ =
+      new StepPanel(*controller_, {reset_, back_, step_, play_, runToEnd_, apply_}, controls);
+  controls_->setObjectName("improveControls");
+  controls_->timeline()->setObjectName("improveTimeline");
+  controls_->speedSlider()->setObjectName("improveSpeed");
+  controls_->setSpeed(kDefaultSpeed);
 
-  runButton_ = new QPushButton(tr("Run"));
-  runButton_->setObjectName("improveRun");
-  runButton_->setToolTip(tr("Run the operation to the end: one undoable step"));
-  stepButton_ = new QPushButton(tr("Step"));
-  stepButton_->setObjectName("improveStep");
-  stepButton_->setToolTip(tr("One vertex move or one flip"));
-  animateButton_ = new QPushButton(tr("Animate"));
-  animateButton_->setObjectName("improveAnimate");
-  animateButton_->setToolTip(tr("Step on a timer and show the mesh as it changes"));
-  stopButton_ = new QPushButton(tr("Stop"));
-  stopButton_->setObjectName("improveStop");
-  stopButton_->setToolTip(tr("End the run here; what it did so far is one undoable step"));
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
   progress_->setTextVisible(false);
@@ -196,28 +238,29 @@ ImprovePanel::ImprovePanel(Document& document, QWidget* parent)
   form_->addRow(tr("Tiny edge below"), tinyEdgeRatio_);
   form_->addRow(QString(), valence3_);
   form_->addRow(QString(), balance_);
-  form_->addRow(tr("Steps per frame"), stepsPerFrame_);
-  auto* buttons = new QGridLayout;
-  buttons->addWidget(runButton_, 0, 0, 1, 3);
-  buttons->addWidget(stepButton_, 1, 0);
-  buttons->addWidget(animateButton_, 1, 1);
-  buttons->addWidget(stopButton_, 1, 2);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form_);
-  layout->addLayout(buttons);
+  layout->addWidget(controls_);
   layout->addWidget(progress_);
   layout->addWidget(histogram_, 1);
   layout->addWidget(report_);
   layout->addWidget(counts_);
 
-  timer_.setInterval(kFrameMilliseconds);
-  connect(&timer_, &QTimer::timeout, this, &ImprovePanel::advance);
+  reportTimer_.setSingleShot(true);
+  connect(&reportTimer_, &QTimer::timeout, this, &ImprovePanel::refreshReport);
   connect(operation_, &QComboBox::currentIndexChanged, this, [this] { updateOptionsShown(); });
   connect(collapse_, &QCheckBox::toggled, tinyEdgeRatio_, &QWidget::setEnabled);
-  connect(runButton_, &QPushButton::clicked, this, &ImprovePanel::run);
-  connect(stepButton_, &QPushButton::clicked, this, &ImprovePanel::step);
-  connect(animateButton_, &QPushButton::clicked, this, &ImprovePanel::toggleAnimation);
-  connect(stopButton_, &QPushButton::clicked, this, &ImprovePanel::stop);
+  connect(controller_, &StepController::stepped, this, &ImprovePanel::onStepped);
+  connect(controller_, &StepController::runningChanged, this, [this](bool running) {
+    updateActions();
+    if (!running && isOpen()) refreshReport();
+  });
+  connect(controller_, &StepController::finished, this, [this] {
+    if (session_)
+      emit status(tr("%1 reached its end after %2 steps: Apply keeps it as one undoable step.")
+                      .arg(session_->title)
+                      .arg(QLocale().toString(static_cast<qlonglong>(controller_->position()))));
+  });
   connect(&document_, &Document::meshChanged, this, &ImprovePanel::onDocumentMeshChanged);
 
   updateOptionsShown();
@@ -251,8 +294,21 @@ ImproveOptions ImprovePanel::plan() const {
   return plan;
 }
 
+bool ImprovePanel::isOpen() const {
+  return controller_->active();
+}
+
+bool ImprovePanel::isPlaying() const {
+  return controller_->playing();
+}
+
+const Improvement& ImprovePanel::improvement() const {
+  // The timeline's operations are the Improvements this panel's factory makes.
+  return static_cast<const Improvement&>(controller_->operation());
+}
+
 std::optional<ImproveReport> ImprovePanel::report() const {
-  if (session_) return session_->improvement->report();
+  if (isOpen()) return improvement().report();
   return lastReport_;
 }
 
@@ -265,8 +321,8 @@ void ImprovePanel::setIterations(int sweeps) {
   iterations_->setValue(sweeps);
 }
 
-void ImprovePanel::setStepsPerFrame(int steps) {
-  stepsPerFrame_->setValue(steps);
+void ImprovePanel::setSpeed(double stepsPerSecond) {
+  controls_->setSpeed(stepsPerSecond);
 }
 
 void ImprovePanel::readSettings(QSettings& settings) {
@@ -279,7 +335,7 @@ void ImprovePanel::readSettings(QSettings& settings) {
   tinyEdgeRatio_->setValue(settings.value("tinyEdgeRatio", tinyEdgeRatio_->value()).toDouble());
   valence3_->setChecked(settings.value("removeValence3", valence3_->isChecked()).toBool());
   balance_->setChecked(settings.value("balanceValence", balance_->isChecked()).toBool());
-  stepsPerFrame_->setValue(settings.value("stepsPerFrame", stepsPerFrame_->value()).toInt());
+  setSpeed(settings.value("speed", controller_->speed()).toDouble());
   settings.endGroup();
   updateOptionsShown();
 }
@@ -293,134 +349,73 @@ void ImprovePanel::writeSettings(QSettings& settings) const {
   settings.setValue("tinyEdgeRatio", tinyEdgeRatio_->value());
   settings.setValue("removeValence3", valence3_->isChecked());
   settings.setValue("balanceValence", balance_->isChecked());
-  settings.setValue("stepsPerFrame", stepsPerFrame_->value());
+  settings.setValue("speed", controller_->speed());
   settings.endGroup();
 }
 
-bool ImprovePanel::openSession() {
-  if (session_) return true;
+bool ImprovePanel::open() {
+  if (isOpen()) return true;
   if (!document_.hasMesh()) {
     emit status(tr("Nothing to improve: mesh the domain or open a mesh first."));
     return false;
   }
+  emit runStarting();
   auto session = std::make_unique<Session>();
   session->before = document_.mesh();
   session->source = document_.meshSource();
   session->histogramStart = histogramStart(*session->before);
   session->beforeHistogram = radiusRatioHistogram(*session->before, session->histogramStart);
   const ImproveOptions options = plan();
-  session->improvement = std::make_unique<Improvement>(*session->before, options);
   QString title = QString::fromStdString(stageName(options.stages.front()));
   if (const auto* smoothing = std::get_if<SmoothingOptions>(&options.stages.front()))
     title += QString(" \u00d7%1").arg(smoothing->iterations);
   session->title = tr("Improve: %1").arg(title);
   session_ = std::move(session);
   histogram_->setBefore(session_->beforeHistogram);
+  const std::shared_ptr<const TriMesh> before = session_->before;
+  controller_->start([before, options] { return std::make_unique<Improvement>(*before, options); },
+                     timelineFor(*before));
   emit openChanged(true);
   return true;
 }
 
-void ImprovePanel::setMode(Mode mode) {
-  mode_ = mode;
-  if (mode_ == Mode::Animating)
-    timer_.start(kFrameMilliseconds);
-  else if (mode_ == Mode::Running)
-    timer_.start(0);
-  else
-    timer_.stop();
-  updateEnabled();
-}
-
-void ImprovePanel::run() {
-  if (!openSession()) return;
-  setMode(Mode::Running);
-  emit status(tr("Improving\u2026"));
-}
-
 void ImprovePanel::step() {
-  if (mode_ == Mode::Running) return;
-  if (!openSession()) return;
-  setMode(Mode::Stepping);
-  Improvement& improvement = *session_->improvement;
-  if (!improvement.done()) improvement.step();
-  if (improvement.done()) {
-    finish();
-    return;
-  }
-  showWork();
+  if (open()) controller_->step();
 }
 
-void ImprovePanel::toggleAnimation() {
-  if (mode_ == Mode::Animating) {
-    setMode(Mode::Stepping);  // paused: Step, Animate, Run and Stop go on from here
-    return;
-  }
-  if (!openSession()) return;
-  setMode(Mode::Animating);
+void ImprovePanel::play() {
+  if (open()) controller_->play();
+  updateActions();
 }
 
-void ImprovePanel::stop() {
-  if (session_) finish();
+void ImprovePanel::runToEnd() {
+  if (open()) controller_->runToEnd();
 }
 
-void ImprovePanel::advance() {
-  if (!session_) {
-    setMode(Mode::Idle);
-    return;
-  }
-  Improvement& improvement = *session_->improvement;
-  if (mode_ == Mode::Animating) {
-    for (int i = 0; i < stepsPerFrame_->value() && !improvement.done(); ++i) improvement.step();
-    if (improvement.done()) {
-      finish();
-      return;
-    }
-    showWork();
-    return;
-  }
-  QElapsedTimer slice;
-  slice.start();
-  while (!improvement.done() && slice.elapsed() < kSliceMilliseconds)
-    for (int i = 0; i < 64 && !improvement.done(); ++i) improvement.step();
-  if (improvement.done()) {
-    finish();
-    return;
-  }
-  progress_->setValue(static_cast<int>(std::lround(1000 * improvement.progress())));
-}
-
-void ImprovePanel::showWork() {
-  settingMesh_ = true;
-  document_.setMesh(std::make_shared<const TriMesh>(session_->improvement->mesh()),
-                    session_->source, document_.partition());
-  settingMesh_ = false;
-  histogram_->setAfter(
-      radiusRatioHistogram(session_->improvement->mesh(), session_->histogramStart));
-  progress_->setValue(static_cast<int>(std::lround(1000 * session_->improvement->progress())));
-  updateReport();
-}
-
-void ImprovePanel::finish() {
-  std::unique_ptr<Session> session = std::move(session_);
-  lastReport_ = session->improvement->report();
-  const TriMesh& work = session->improvement->mesh();
+void ImprovePanel::apply() {
+  if (!isOpen()) return;
+  controller_->pause();
+  lastReport_ = improvement().report();
+  const std::unique_ptr<Session> session = std::move(session_);
+  const TriMesh& now = improvement().mesh();
   const bool changed =
-      work.points != session->before->points || work.triangles != session->before->triangles;
-  auto after = changed ? std::make_shared<const TriMesh>(work) : session->before;
+      now.points != session->before->points || now.triangles != session->before->triangles;
+  // The run ends here: its operation gives its mesh away rather than a copy of it.
+  const auto after = changed
+                         ? std::make_shared<const TriMesh>(
+                               static_cast<Improvement&>(controller_->operation()).releaseMesh())
+                         : session->before;
   settingMesh_ = true;
-  // Back to where the run started, so the command's undo returns there and nowhere else.
   // Smoothing and flips keep every triangle's tag: the cut tree still describes the mesh.
-  const std::shared_ptr<const PartitionTree> partition = document_.partition();
-  if (document_.mesh() != session->before)
-    document_.setMesh(session->before, session->source, partition);
   if (changed)
-    document_.undoStack()->push(
-        new SetMeshCommand(document_, session->title, after, session->source, partition));
+    document_.undoStack()->push(new SetMeshCommand(document_, session->title, after,
+                                                   session->source, document_.partition()));
   settingMesh_ = false;
+  controller_->stop();
   histogram_->setBefore(session->beforeHistogram);
   histogram_->setAfter(radiusRatioHistogram(*after, session->histogramStart));
   progress_->setValue(1000);
-  setMode(Mode::Idle);
+  updateActions();
   updateReport();
   emit openChanged(false);
   const ImproveCounts& c = lastReport_->counts;
@@ -432,18 +427,47 @@ void ImprovePanel::finish() {
                       : tr("%1: nothing to change").arg(session->title));
 }
 
-void ImprovePanel::abandon(const QString& why) {
+void ImprovePanel::close(const QString& why) {
   session_.reset();
-  setMode(Mode::Idle);
+  controller_->stop();
+  lastReport_.reset();
+  onDocumentMeshChanged();
   emit openChanged(false);
   emit status(why);
+}
+
+void ImprovePanel::onStepped() {
+  updateActions();
+  refreshReportSoon();
+}
+
+void ImprovePanel::refreshReportSoon() {
+  const bool due = !controller_->running() || !reportClock_.isValid() ||
+                   reportClock_.elapsed() >= kReportRefreshMs;
+  if (due) {
+    refreshReport();
+  } else if (!reportTimer_.isActive()) {
+    reportTimer_.start(static_cast<int>(kReportRefreshMs - reportClock_.elapsed()));
+  }
+}
+
+void ImprovePanel::refreshReport() {
+  reportTimer_.stop();
+  reportClock_.start();
+  if (!isOpen()) return;
+  histogram_->setAfter(radiusRatioHistogram(improvement().mesh(), session_->histogramStart));
+  progress_->setValue(static_cast<int>(std::lround(1000 * improvement().progress())));
+  updateReport();
 }
 
 void ImprovePanel::onDocumentMeshChanged() {
   if (settingMesh_) return;
   // Someone else replaced the mesh (undo, a new mesh, another file): a run on the old one has no
   // place to go, and the old "before" means nothing for the new mesh.
-  if (session_) abandon(tr("The improvement run stopped: the mesh changed."));
+  if (isOpen()) {
+    close(tr("The improvement run stopped: the mesh changed."));
+    return;
+  }
   lastReport_.reset();
   histogram_->setBefore(std::nullopt);
   histogram_->setAfter(document_.hasMesh() ? radiusRatioHistogram(*document_.mesh(),
@@ -451,7 +475,7 @@ void ImprovePanel::onDocumentMeshChanged() {
                                            : QualityHistogram{});
   progress_->setValue(0);
   updateReport();
-  updateEnabled();
+  updateActions();
 }
 
 void ImprovePanel::updateOptionsShown() {
@@ -468,14 +492,19 @@ void ImprovePanel::updateOptionsShown() {
   operation_->setToolTip(operation_->currentData(Qt::ToolTipRole).toString());
 }
 
-void ImprovePanel::updateEnabled() {
-  const bool open = session_ != nullptr;
+void ImprovePanel::updateActions() {
+  const bool open = isOpen();
   const bool canStart = open || document_.hasMesh();
-  runButton_->setEnabled(canStart && mode_ != Mode::Running);
-  stepButton_->setEnabled(canStart && mode_ != Mode::Running);
-  animateButton_->setEnabled(canStart && mode_ != Mode::Running);
-  animateButton_->setText(mode_ == Mode::Animating ? tr("Pause") : tr("Animate"));
-  stopButton_->setEnabled(open);
+  const bool forward = canStart && !(open && controller_->done());
+  const bool atStart = controller_->position() == 0;
+  step_->setEnabled(forward);
+  runToEnd_->setEnabled(forward);
+  play_->setEnabled(forward || controller_->playing());
+  play_->setChecked(controller_->playing());
+  play_->setText(controller_->playing() ? tr("Pause") : tr("Play"));
+  back_->setEnabled(open && !atStart);
+  reset_->setEnabled(open && !atStart);
+  apply_->setEnabled(open);
   for (QWidget* w : std::initializer_list<QWidget*>{operation_, iterations_, boundary_, collapse_,
                                                     tinyEdgeRatio_, valence3_, balance_})
     w->setEnabled(!open && (w != tinyEdgeRatio_ || collapse_->isChecked()));

@@ -9,6 +9,7 @@
 
 #include "core/improve/improvement.h"
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -16,19 +17,22 @@ class QFormLayout;
 class QLabel;
 class QProgressBar;
 class QSettings;
-class QPushButton;
 class QSpinBox;
 
 namespace fm::ui {
 
 class BeforeAfterHistogram;
 class Document;
+class StepController;
+class StepPanel;
 
 // The Improve dock: one improvement operation (a smoothing, a flip pass or the cleanup) with its
-// options, run on the document's mesh. Run goes to the end in short time slices; Step does one
-// vertex move or flip; Animate steps on a timer and shows the mesh as it goes. Whatever a run
-// did, finished or stopped, becomes one undoable command. The histogram overlays the radius
-// ratios before the run and now.
+// options, run on the document's mesh by the same step controls as the front: step, back, play
+// at a speed, run to the end, reset, and the timeline to scrub. A run opens with its first step
+// and stays open (the view shows it; the document keeps the mesh before it) until Apply makes
+// it, as far as it got, one undoable command; a run is dropped when the document's mesh changes
+// under it. The histogram overlays the radius ratios before the run and
+// now, over a table of the quality before and now and the counts of what the run did.
 class ImprovePanel : public QWidget {
   Q_OBJECT
 
@@ -38,53 +42,62 @@ class ImprovePanel : public QWidget {
 
   // The one-stage improvement the controls describe.
   ImproveOptions plan() const;
-  // A run is open: stepped, animating or running.
-  bool isOpen() const { return session_ != nullptr; }
-  bool isAnimating() const { return mode_ == Mode::Animating; }
-  // The report of the open run, else of the last one (none before the first run).
+  // A run is open: from its first step until it is applied or dropped.
+  bool isOpen() const;
+  bool isPlaying() const;
+  // The report of the open run at its current step, else of the last one applied (none before
+  // the first).
   std::optional<ImproveReport> report() const;
   const BeforeAfterHistogram& histogram() const { return *histogram_; }
+  StepController& controller() { return *controller_; }
+  StepPanel& controls() { return *controls_; }
 
   // Chooses the operation by its core name: "smart", "delaunay", "cleanup", ...
   void setOperation(const QString& name);
   void setIterations(int sweeps);
-  void setStepsPerFrame(int steps);
-  // The last operation and its options, in the settings' "improve" group.
+  void setSpeed(double stepsPerSecond);
+  // The last operation, its options and the speed, in the settings' "improve" group.
   void readSettings(QSettings& settings);
   void writeSettings(QSettings& settings) const;
 
  public slots:
-  void run();
+  // Opens a run on the document's mesh unless one is open; false (and a status message) when
+  // there is no mesh to improve.
+  bool open();
   void step();
-  void toggleAnimation();
-  // Ends the open run here: what it did so far becomes one undoable command.
-  void stop();
+  void play();
+  void runToEnd();
+  // The open run as far as it got becomes one undoable command (none at its start); the run
+  // closes.
+  void apply();
 
  signals:
   void status(const QString& message);
   void openChanged(bool open);
+  // A run is about to open and take the view (whatever else it showed ends first).
+  void runStarting();
 
  private:
-  enum class Mode { Idle, Stepping, Animating, Running };
   struct Session;
 
-  bool openSession();
-  void advance();
-  void showWork();
-  void finish();
-  void abandon(const QString& why);
+  const Improvement& improvement() const;
+  void close(const QString& why);
+  void onStepped();
   void onDocumentMeshChanged();
   void updateOptionsShown();
-  void updateEnabled();
+  void updateActions();
+  // The histogram and the table follow the run at most every kReportRefreshMs while it runs.
+  void refreshReportSoon();
+  void refreshReport();
   void updateReport();
-  void setMode(Mode mode);
 
   Document& document_;
+  StepController* controller_;
   std::unique_ptr<Session> session_;
   std::optional<ImproveReport> lastReport_;
-  Mode mode_ = Mode::Idle;
-  QTimer timer_;
   bool settingMesh_ = false;  // the document's mesh changes because of this panel
+  QElapsedTimer reportClock_;
+  QTimer reportTimer_;
 
   QComboBox* operation_;
   QFormLayout* form_;
@@ -94,11 +107,13 @@ class ImprovePanel : public QWidget {
   QDoubleSpinBox* tinyEdgeRatio_;
   QCheckBox* valence3_;
   QCheckBox* balance_;
-  QSpinBox* stepsPerFrame_;
-  QPushButton* runButton_;
-  QPushButton* stepButton_;
-  QPushButton* animateButton_;
-  QPushButton* stopButton_;
+  QAction* reset_;
+  QAction* back_;
+  QAction* step_;
+  QAction* play_;
+  QAction* runToEnd_;
+  QAction* apply_;
+  StepPanel* controls_;
   QProgressBar* progress_;
   BeforeAfterHistogram* histogram_;
   // The report: one row per measure, before and after.
