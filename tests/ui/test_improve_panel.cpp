@@ -386,14 +386,15 @@ class TestImprovePanel : public QObject {
       if (const auto* flip = std::get_if<EdgeFlip>(&last))
         QCOMPARE(display.overlay().markedEdge(), std::optional(std::pair{flip->c, flip->d}));
     }
-    // Slow enough that no frame changes half of the small mesh (which would redraw it whole).
-    panel.setSpeed(400);
-    press(panel, "improvePlay");
-    QTRY_VERIFY(panel.controller().position() > 100 || panel.controller().done());
-    if (panel.isPlaying()) press(panel, "improvePlay");
-    VERIFY_DRAWN(layer, runMesh(panel));
+    // Frames of many steps (as playing makes them, but as many on a loaded machine), none of
+    // which changes half of the small mesh (that frame would draw it whole).
+    const int perFrame = operation == "cleanup" ? 8 : 40;
+    for (int i = 0; i < 5 && !panel.controller().done(); ++i) {
+      panel.controller().stepMany(perFrame);
+      VERIFY_DRAWN(layer, runMesh(panel));
+    }
     QCOMPARE(display.rebuilds(), rebuilds);
-    QVERIFY(display.updates() > 10);
+    QVERIFY(display.updates() > 20);
     if (operation == "cleanup") {
       QVERIFY(runMesh(panel).numTriangles() < start->numTriangles());
       QVERIFY(runMesh(panel).numPoints() < start->numPoints());
@@ -414,6 +415,11 @@ class TestImprovePanel : public QObject {
       VERIFY_DRAWN(layer, runMesh(panel));
     }
     QCOMPARE(display.rebuilds(), afterSeeks);
+
+    // A run to the end draws the mesh whole a few times a second, and its end when it stops.
+    if (!panel.controller().done()) press(panel, "improveRunToEnd");
+    QTRY_VERIFY_WITH_TIMEOUT(panel.controller().done() && !panel.controller().running(), 30000);
+    VERIFY_DRAWN(layer, runMesh(panel));
 
     // Applied, the document has the run's mesh and the layer draws it.
     const TriMesh shown = runMesh(panel);

@@ -9,6 +9,10 @@
 
 namespace fm::ui {
 
+namespace {
+constexpr int kRunRebuildMs = 250;
+}  // namespace
+
 ImproveDisplay::ImproveDisplay(StepController& controller, Document& document, VtkView& view,
                                MeshLayer& meshLayer, QObject* parent)
     : QObject(parent),
@@ -25,6 +29,10 @@ ImproveDisplay::ImproveDisplay(StepController& controller, Document& document, V
   connect(&controller_, &StepController::started, this, [this] { drawnPosition_ = -1; });
   connect(&controller_, &StepController::stepped, this, &ImproveDisplay::draw);
   connect(&controller_, &StepController::stopped, this, &ImproveDisplay::end);
+  // A run's last frame may have been left for later: draw it when the run stops.
+  connect(&controller_, &StepController::runningChanged, this, [this](bool running) {
+    if (!running && overflow_) draw();
+  });
 }
 
 ImproveDisplay::~ImproveDisplay() = default;
@@ -74,6 +82,7 @@ void ImproveDisplay::rebuild(const TriMesh& mesh) {
   for (int t = 0; t < mesh.numTriangles(); ++t)
     for (int v : mesh.triangle(t)) vertexTriangle_[static_cast<size_t>(v)] = t;
   ++rebuilds_;
+  rebuildClock_.start();
 }
 
 void ImproveDisplay::draw() {
@@ -84,6 +93,14 @@ void ImproveDisplay::draw() {
   // observed (a stage that hands the mesh on to the next one moves it to another object). A
   // seek (from a snapshot's clone) changes the position without observed steps.
   const bool followed = drawnPosition_ >= 0 && position == drawnPosition_ + observed_ && !overflow_;
+  // A run to the end changes most of the mesh every frame: it is drawn whole a few times a
+  // second, not at every frame (the layer keeps the mesh it draws while it is the same object).
+  if (!followed && controller_.running() && meshLayer_.mesh() == &mesh && rebuildClock_.isValid() &&
+      rebuildClock_.elapsed() < kRunRebuildMs) {
+    overflow_ = true;
+    overlay_->show(controller_.lastEvent(), mesh);
+    return;
+  }
   if (!followed) {
     rebuild(mesh);
   } else if (!points_.empty() || !triangles_.empty() || meshLayer_.mesh() != &mesh) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <cstdint>
 #include <vector>
@@ -57,6 +58,7 @@ class ImproveDisplay : public QObject {
   bool overflow_ = false;      // the next frame redraws the whole mesh
   long updates_ = 0;
   long rebuilds_ = 0;
+  QElapsedTimer rebuildClock_;  // since the mesh was last drawn whole
 };
 
 }  // namespace fm::ui

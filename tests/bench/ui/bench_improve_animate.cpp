@@ -1,7 +1,9 @@
-// The Improve dock's Animate on a large mesh, in the real editor window: a structured rectangle
-// of about N triangles with its interior vertices jittered, smoothed by smart Laplace. For each
-// animation speed, animates for a few seconds and prints one JSON line: the steps per second, the
-// view's frames per second and the wall milliseconds per frame. Run under xvfb-run; llvmpipe
+// The Improve dock's animation on a large mesh, in the real editor window: a structured rectangle
+// of about N triangles with its interior vertices jittered, smoothed by smart Laplace. Plays at
+// 667 steps per second (what 20 steps a 30 ms frame, the old Animate's default, made) and at the
+// top speed, then runs to the end, a few seconds each, and prints one JSON line for each: the
+// steps per second, the view's frames per second, the wall milliseconds per frame, and how many
+// frames updated the mesh layer incrementally or rebuilt it. Run under xvfb-run; llvmpipe
 // renders on the CPU.
 //
 //   bench_improve_animate [--triangles N] [--seconds S] [--size WxH]
@@ -21,7 +23,9 @@
 #include "support/test_meshes.h"
 #include "ui/document/document.h"
 #include "ui/main_window.h"
+#include "ui/stepper/improve_display.h"
 #include "ui/stepper/improve_panel.h"
+#include "ui/stepper/step_controller.h"
 #include "ui/style/theme.h"
 #include "ui/view/vtk_surface_format.h"
 #include "ui/view/vtk_view.h"
@@ -55,30 +59,43 @@ void spin(int milliseconds) {
   while (wait.elapsed() < milliseconds) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
 }
 
-// Animates at `stepsPerFrame` for `seconds` and prints the figures.
-void animate(fm::ui::MainWindow& window, int stepsPerFrame, double seconds) {
+// Plays at `speed` steps per second (or runs to the end when `speed` is 0) for `seconds` and
+// prints the figures; the run is then reset and closed, the mesh as it was.
+void animate(fm::ui::MainWindow& window, double speed, double seconds) {
   fm::ui::ImprovePanel& panel = window.improvePanel();
-  panel.setStepsPerFrame(stepsPerFrame);
+  fm::ui::StepController& controller = panel.controller();
+  const fm::ui::ImproveDisplay& display = window.improveDisplay();
+  panel.open();
+  spin(300);
   RenderCounter counter(window.view());
+  const long updates = display.updates(), rebuilds = display.rebuilds();
   QElapsedTimer clock;
   clock.start();
-  panel.toggleAnimation();
-  while (clock.elapsed() < seconds * 1000 && panel.isOpen())
+  if (speed > 0) {
+    panel.setSpeed(speed);
+    panel.play();
+  } else {
+    panel.runToEnd();
+  }
+  while (clock.elapsed() < static_cast<qint64>(seconds * 1000) && controller.running())
     QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
   const double elapsed = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
   const long frames = counter.renders();
-  const long long steps = panel.report() ? static_cast<long long>(panel.report()->steps) : 0;
-  if (panel.isAnimating()) panel.toggleAnimation();
-  panel.stop();
+  const auto steps = static_cast<double>(controller.position());
+  controller.pause();
   std::printf(
-      "{\"triangles\": %d, \"view\": [%d, %d], \"steps_per_frame\": %d, \"seconds\": %.2f, "
-      "\"steps_per_s\": %.0f, \"frames_per_s\": %.1f, \"ms_per_frame\": %.1f}\n",
+      "{\"triangles\": %d, \"view\": [%d, %d], \"mode\": \"%s\", \"speed\": %.0f, "
+      "\"seconds\": %.2f, \"steps\": %.0f, \"steps_per_s\": %.0f, \"frames_per_s\": %.1f, "
+      "\"ms_per_frame\": %.1f, \"incremental_frames\": %ld, \"rebuilt_frames\": %ld}\n",
       window.document().mesh()->numTriangles(), window.view().width(), window.view().height(),
-      stepsPerFrame, elapsed, static_cast<double>(steps) / elapsed,
-      static_cast<double>(frames) / elapsed, frames > 0 ? 1000.0 * elapsed / frames : 0.0);
+      speed > 0 ? "play" : "run to end", speed, elapsed, steps, steps / elapsed,
+      static_cast<double>(frames) / elapsed,
+      frames > 0 ? 1000.0 * elapsed / static_cast<double>(frames) : 0.0,
+      display.updates() - updates, display.rebuilds() - rebuilds);
   std::fflush(stdout);
-  // Back to the jittered mesh for the next speed.
-  window.document().undoStack()->undo();
+  // Back to the jittered mesh for the next run: applied at its start, a run changes nothing.
+  controller.reset();
+  panel.apply();
   spin(300);
 }
 
@@ -125,6 +142,7 @@ int main(int argc, char** argv) {
   panel.setIterations(3);
   spin(500);
 
-  for (int stepsPerFrame : {20, 200, 2000}) animate(window, stepsPerFrame, seconds);
+  for (double speed : {667.0, fm::ui::StepController::kMaxSpeed, 0.0})
+    animate(window, speed, seconds);
   return 0;
 }
