@@ -15,10 +15,12 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QWindow>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "support/test_meshes.h"
 #include "ui/document/document.h"
@@ -53,6 +55,11 @@ class RenderCounter {
   long renders_ = 0;
 };
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 void spin(int milliseconds) {
   QElapsedTimer wait;
   wait.start();
@@ -83,15 +90,37 @@ void animate(fm::ui::MainWindow& window, double speed, double seconds) {
   const long frames = counter.renders();
   const auto steps = static_cast<double>(controller.position());
   controller.pause();
+  const long updated = display.updates() - updates, rebuilt = display.rebuilds() - rebuilds;
+  // At the end of the run: a jump half way back and one step back, with what they redraw
+  // (medians of five).
+  char seeks[160] = "";
+  if (speed <= 0) {
+    const std::int64_t end = controller.position();
+    std::vector<double> halves, backs;
+    QElapsedTimer seek;
+    for (int i = 0; i < 5; ++i) {
+      seek.start();
+      controller.seek(end / 2);
+      halves.push_back(static_cast<double>(seek.nsecsElapsed()) * 1e-6);
+      controller.seek(end);
+      seek.start();
+      controller.back();
+      backs.push_back(static_cast<double>(seek.nsecsElapsed()) * 1e-6);
+      spin(50);
+    }
+    const double half = median(halves), back = median(backs);
+    std::snprintf(seeks, sizeof seeks,
+                  ", \"seek_half_back_ms\": %.1f, \"back_one_ms\": %.1f, \"snapshots\": %d", half,
+                  back, controller.timeline().snapshotCount());
+  }
   std::printf(
       "{\"triangles\": %d, \"view\": [%d, %d], \"mode\": \"%s\", \"speed\": %.0f, "
       "\"seconds\": %.2f, \"steps\": %.0f, \"steps_per_s\": %.0f, \"frames_per_s\": %.1f, "
-      "\"ms_per_frame\": %.1f, \"incremental_frames\": %ld, \"rebuilt_frames\": %ld}\n",
+      "\"ms_per_frame\": %.1f, \"incremental_frames\": %ld, \"rebuilt_frames\": %ld%s}\n",
       window.document().mesh()->numTriangles(), window.view().width(), window.view().height(),
       speed > 0 ? "play" : "run to end", speed, elapsed, steps, steps / elapsed,
       static_cast<double>(frames) / elapsed,
-      frames > 0 ? 1000.0 * elapsed / static_cast<double>(frames) : 0.0,
-      display.updates() - updates, display.rebuilds() - rebuilds);
+      frames > 0 ? 1000.0 * elapsed / static_cast<double>(frames) : 0.0, updated, rebuilt, seeks);
   std::fflush(stdout);
   // Back to the jittered mesh for the next run: applied at its start, a run changes nothing.
   controller.reset();
