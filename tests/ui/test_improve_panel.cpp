@@ -430,12 +430,16 @@ class TestImprovePanel : public QObject {
     QVERIFY(!display.overlay().markedPoint() && !display.overlay().markedEdge());
   }
 
-  void quickFramesOfARunMatchAFullRedraw() {
-    const std::unique_ptr<MainWindow> window = editorOn(jitteredMesh(14));
+  void framesOfARunMatchAFullRedraw_data() { theViewDrawsTheRunStepByStep_data(); }
+  void framesOfARunMatchAFullRedraw() {
+    QFETCH(QString, operation);
+    const std::unique_ptr<MainWindow> window =
+        editorOn(operation == "cleanup" ? std::make_shared<const TriMesh>(test::crowdedMesh(4))
+                                        : jitteredMesh(14));
     QVERIFY(window);
     ImprovePanel& panel = window->improvePanel();
     VtkView& view = window->view();
-    panel.setOperation("smart");
+    panel.setOperation(operation);
     press(panel, "improveStep");
     // Draws the mesh into the cache (the colour bar's text settles in the first frames).
     for (int i = 0; i < 3; ++i) {
@@ -443,27 +447,40 @@ class TestImprovePanel : public QObject {
       (void)view.grabFramebuffer();
     }
     const long redraws = view.sceneCache().cacheRedraws();
-    QImage quick;
-    for (int i = 0; i < 25; ++i) {
+    for (int i = 0; i < 25 && !panel.controller().done(); ++i) {
       press(panel, "improveStep");
       view.setMoving();  // a slow machine may have settled the view between two steps
-      quick = view.grabFramebuffer();
+      (void)view.grabFramebuffer();
     }
     // Every step was drawn over the cached mesh: only the triangles it changed were drawn.
     QCOMPARE(view.sceneCache().cacheRedraws(), redraws);
     window->improveDisplay().overlay().setVisible(false);
     view.setMoving();
-    quick = view.grabFramebuffer();
+    const QImage quick = view.grabFramebuffer();
+    QCoreApplication::processEvents();  // the event loop runs before the view settles
+    view.settle();
+    const QImage still = view.grabFramebuffer();
+    // The same mesh drawn whole (a new mesh redraws the cache).
+    const long beforeWhole = view.sceneCache().cacheRedraws();
     window->meshLayer().rebuildFrom(runMesh(panel));
-    const QImage whole = view.grabFramebuffer();
-    QCOMPARE(view.sceneCache().cacheRedraws(), redraws + 1);
-    // A moved vertex's new triangles cover the region of its old ones; the old edges' ends
+    view.setMoving();
+    const QImage quickWhole = view.grabFramebuffer();
+    QCOMPARE(view.sceneCache().cacheRedraws(), beforeWhole + 1);
+    view.settle();
+    const QImage stillWhole = view.grabFramebuffer();
+    // A changed triangle covers the region of the ones it replaced; the ends of the old edges
     // may leave a stray pixel or two where they met another edge.
-    const test::ImageDifference d = test::compareImages(quick, whole);
+    const test::ImageDifference d = test::compareImages(quick, quickWhole);
     QVERIFY2(
         d.differingFraction < 1e-4,
         qPrintable(
             QString("%1% of pixels differ, mean %2").arg(100 * d.differingFraction).arg(d.mean)));
+    // The full-quality picture after the run's frames is the one of the mesh drawn whole.
+    const test::ImageDifference s = test::compareImages(still, stillWhole);
+    QVERIFY2(
+        s.mean == 0.0,
+        qPrintable(
+            QString("%1% of pixels differ, mean %2").arg(100 * s.differingFraction).arg(s.mean)));
     window->improveDisplay().overlay().setVisible(true);
   }
 

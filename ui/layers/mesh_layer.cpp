@@ -97,24 +97,21 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   freshActor_->SetMapper(freshMapper_);
   freshActor_->SetProperty(faceProperty);
   freshActor_->SetPosition(0, 0, layer_depth::kMesh);
-  // Once the faces are drawn with every triangle, the fresh ones are in that picture.
+  // Once the faces are drawn with every triangle, the fresh ones are in that picture; so they
+  // are once a quick frame has drawn them into the view's cached picture. The fresh actor then
+  // hides after the frame, so that a still frame does not draw them twice.
   auto* drawn = vtkCallbackCommand::New();
   drawn->SetClientData(this);
   drawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    auto* self = static_cast<MeshLayer*>(client);
-    self->freshFrom_ = self->shownTriangles_;
-    self->freshChanged_.clear();
+    static_cast<MeshLayer*>(client)->freshDrawn();
   });
   drawObserver_ = facesMapper_->AddObserver(vtkCommand::StartEvent, drawn);
   drawn->Delete();
-  // A quick frame keeps what the fresh actor draws in the view's cached picture.
   auto* freshDrawn = vtkCallbackCommand::New();
   freshDrawn->SetClientData(this);
   freshDrawn->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto* self = static_cast<MeshLayer*>(client);
-    if (!self->view_ || !self->view_->moving()) return;
-    self->freshFrom_ = self->shownTriangles_;
-    self->freshChanged_.clear();
+    if (self->view_ && self->view_->moving()) self->freshDrawn();
   });
   freshDrawObserver_ = freshMapper_->AddObserver(vtkCommand::StartEvent, freshDrawn);
   freshDrawn->Delete();
@@ -149,6 +146,14 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
 MeshLayer::~MeshLayer() {
   facesMapper_->RemoveObserver(drawObserver_);
   freshMapper_->RemoveObserver(freshDrawObserver_);
+}
+
+void MeshLayer::freshDrawn() {
+  freshFrom_ = shownTriangles_;
+  freshChanged_.clear();
+  // Not while VTK draws the frame.
+  QMetaObject::invokeMethod(
+      this, [this] { updateLook(); }, Qt::QueuedConnection);
 }
 
 void MeshLayer::attach(VtkView& view) {
@@ -265,8 +270,8 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
   }
   const int firstTriangle = shownTriangles_;
   appendRange(mesh, shownPoints_, shownTriangles_);
-  // The fresh triangles are drawn again every quick frame until the faces are: past a few
-  // thousand (a jump forward, a long run of steps), drawing the faces once is cheaper.
+  // What a jump forward or a long run of steps gained is drawn by the faces: past a few
+  // thousand triangles, that is cheaper than the fresh actor.
   const bool redrawFaces =
       shownTriangles_ - freshFrom_ + static_cast<int>(freshChanged_.size()) > kMaxFreshTriangles;
   if (redrawFaces) {
@@ -293,11 +298,13 @@ void MeshLayer::cutToCounts(const TriMesh& mesh) {
   if (np < shownPoints_) {
     points_->SetNumberOfPoints(np);
     vertexIds_->SetNumberOfValues(np);
+    vertexCells_->SetData(1, vertexIds_);
     shownPoints_ = np;
   }
   if (nt < shownTriangles_) {
     connectivity_->SetNumberOfValues(3 * static_cast<vtkIdType>(nt));
     scalars_->SetNumberOfValues(nt);
+    cells_->SetData(3, connectivity_);
     shownTriangles_ = nt;
   }
 }
@@ -330,12 +337,12 @@ void MeshLayer::updateFrom(const TriMesh& mesh, const std::vector<int>& points,
     values[t] = triangleValue(mesh, t, colouring_, metric_, palette_);
     freshChanged_.push_back(t);
   }
-  points_->Modified();
-  connectivity_->Modified();
-  vertexIds_->Modified();
-  scalars_->Modified();
-  cells_->SetData(3, connectivity_);
-  vertexCells_->SetData(1, vertexIds_);
+  if (!points.empty()) points_->Modified();
+  if (!triangles.empty()) {
+    connectivity_->Modified();
+    cells_->Modified();
+    scalars_->Modified();
+  }
   std::sort(freshChanged_.begin(), freshChanged_.end());
   freshChanged_.erase(std::unique(freshChanged_.begin(), freshChanged_.end()), freshChanged_.end());
   std::erase_if(freshChanged_, [this](int t) { return t >= shownTriangles_; });

@@ -102,6 +102,8 @@ class MeshLayer : public ViewLayer {
  private:
   void rebuild();
   void updateFresh();
+  // The fresh triangles are in the picture drawn now.
+  void freshDrawn();
   void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
   // Cuts the arrays to a mesh that lost points or triangles at the end.
   void cutToCounts(const TriMesh& mesh);
