@@ -10,9 +10,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/improve_report_json.h"
-#include "core/domain/domain_topology.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
+#include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
 
@@ -99,6 +99,7 @@ int runMesh(const Arguments& args) {
     }
   }
   if (args.has("--no-cleanup")) options.cleanup = false;
+  if (args.has("--keep-boundary")) options.keepBoundary = true;
   if (args.has("--leaf-size")) {
     options.partition.leafTriangles = args.number("--leaf-size", 0.0);
     if (!(options.partition.leafTriangles >= 1))
@@ -120,32 +121,27 @@ int runMesh(const Arguments& args) {
   if (options.algorithm == Algorithm::DivideAndConquer && args.has("--trace"))
     throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
 
+  MeshPlan plan = planMesh(project.domain, options);
   std::ofstream traceFile;
   std::unique_ptr<StepTraceWriter> trace;
   StepObserver observer;
-  if (args.has("--trace")) {
+  if (args.has("--trace") && plan.ok()) {
     traceFile.open(args.value("--trace"));
     if (!traceFile) {
       std::cerr << "frontmesh-cli mesh: cannot write the trace " << args.value("--trace") << "\n";
       return kExitBadInput;
     }
     trace = std::make_unique<StepTraceWriter>(traceFile);
-    observer = [&, headerWritten = false](const StepEvent& event) mutable {
-      if (!headerWritten) {
-        // Meshing has started, so the domain is valid: its front is the topology's.
-        std::vector<Vec2> points;
-        for (const DomainVertex& v : project.domain.vertices) points.push_back(v.position);
-        std::vector<DirectedEdge> front;
-        for (const auto& be : analyseTopology(project.domain).boundaryEdges)
-          front.push_back(be.edge);
-        trace->writeHeader(points, front);
-        headerWritten = true;
-      }
-      trace->write(event);
-    };
+    // The front starts on the domain meshed: the input with its long segments split.
+    std::vector<Vec2> points;
+    for (const DomainVertex& v : plan.setup->domain->vertices) points.push_back(v.position);
+    std::vector<DirectedEdge> front;
+    for (const auto& be : plan.setup->topology->boundaryEdges) front.push_back(be.edge);
+    trace->writeHeader(points, front);
+    observer = [&](const StepEvent& event) { trace->write(event); };
   }
 
-  MeshResult result = meshDomain(project.domain, options, {}, {}, observer);
+  MeshResult result = meshDomain(std::move(plan), {}, {}, observer);
   for (const DomainIssue& issue : result.issues)
     std::cerr << input << ": "
               << (issue.severity == DomainIssue::Severity::Error ? "error: " : "warning: ")
@@ -181,6 +177,9 @@ int runMesh(const Arguments& args) {
         {"vertices", mesh.numPoints()},
         {"steps", result.steps},
         {"fallback_steps", result.fallbackSteps},
+        {"keep_boundary", options.keepBoundary},
+        {"split_segments", result.splitSegments},
+        {"added_boundary_vertices", result.addedBoundaryVertices},
         {"seconds",
          {{"read", readSeconds},
           {"validate", s.validate},
@@ -211,6 +210,9 @@ Command meshCommand() {
              "and conquer: parallel leaves sewn by merges)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
+            {"--keep-boundary", "",
+             "keep every boundary segment whole (by default segments longer than the local "
+             "size are split into equal pieces)"},
             {"--leaf-size", "N",
              "dc: cut boxes until each should hold at most N triangles (default " +
                  shortNumber(PartitionOptions{}.leafTriangles) + ")"},
@@ -220,8 +222,11 @@ Command meshCommand() {
             {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
             {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
-           "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
-           "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain.\n"
+           "Mesh vertices 0..n-1 are the domain's vertices. A segment longer than the local size\n"
+           "(1.5 times it or more) is split into the nearest number of equal pieces, whose new\n"
+           "vertices follow the domain's and take the segment's marker; --keep-boundary keeps\n"
+           "every segment whole. --stats counts the split segments and the vertices added.\n"
+           "Exit 1 with located messages on an invalid domain.\n"
            "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
            "node that made it, and the mesh is the same for any --threads."},
           runMesh};

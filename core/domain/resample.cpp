@@ -23,6 +23,11 @@ long long piecesFor(double length, double spacing) {
   return std::max(1LL, static_cast<long long>(std::ceil(length / spacing - 1e-9)));
 }
 
+bool usableSegment(const Domain& domain, const Segment& s) {
+  const int n = static_cast<int>(domain.vertices.size());
+  return s.a >= 0 && s.b >= 0 && s.a < n && s.b < n;
+}
+
 void requireCount(long long vertices) {
   if (vertices > kMaxResampledVertices)
     throw std::invalid_argument("the spacing is too small: resampling would create " +
@@ -136,28 +141,41 @@ ResampledPolyline resampleKept(const std::vector<Vec2>& input, bool closed, doub
 
 Domain resampleSegments(const Domain& domain, double spacing) {
   requireSpacing(spacing);
-  const int numVertices = static_cast<int>(domain.vertices.size());
-  auto usable = [&](const Segment& s) {
-    return s.a >= 0 && s.b >= 0 && s.a < numVertices && s.b < numVertices;
-  };
-  long long total = numVertices;
+  std::vector<long long> pieces;
+  pieces.reserve(domain.segments.size());
   for (const Segment& s : domain.segments)
-    if (usable(s)) total += piecesFor((domain.point(s.b) - domain.point(s.a)).norm(), spacing) - 1;
+    pieces.push_back(usableSegment(domain, s)
+                         ? piecesFor((domain.point(s.b) - domain.point(s.a)).norm(), spacing)
+                         : 1);
+  return splitSegments(domain, pieces);
+}
+
+Domain splitSegments(const Domain& domain, const std::vector<long long>& pieces) {
+  if (pieces.size() != domain.segments.size())
+    throw std::invalid_argument("a piece count is needed for each of the " +
+                                std::to_string(domain.segments.size()) + " segments");
+  long long total = static_cast<long long>(domain.vertices.size());
+  for (size_t s = 0; s < pieces.size(); ++s) {
+    if (pieces[s] < 1)
+      throw std::invalid_argument("segment " + std::to_string(s) + " cannot be split into " +
+                                  std::to_string(pieces[s]) + " pieces");
+    if (usableSegment(domain, domain.segments[s])) total += pieces[s] - 1;
+  }
   requireCount(total);
 
   Domain out = domain;
   out.segments.clear();
-  for (const Segment& s : domain.segments) {
-    if (!usable(s)) {
+  for (size_t i = 0; i < domain.segments.size(); ++i) {
+    const Segment& s = domain.segments[i];
+    if (!usableSegment(domain, s) || pieces[i] == 1) {
       out.segments.push_back(s);
       continue;
     }
     const DomainVertex &a = domain.vertices[static_cast<size_t>(s.a)],
                        &b = domain.vertices[static_cast<size_t>(s.b)];
-    const long long pieces = piecesFor((b.position - a.position).norm(), spacing);
     int previous = s.a;
-    for (long long k = 1; k < pieces; ++k) {
-      const double t = static_cast<double>(k) / static_cast<double>(pieces);
+    for (long long k = 1; k < pieces[i]; ++k) {
+      const double t = static_cast<double>(k) / static_cast<double>(pieces[i]);
       const double size =
           a.targetSize > 0 && b.targetSize > 0 ? (1 - t) * a.targetSize + t * b.targetSize : 0.0;
       const int v = out.addVertex(a.position + t * (b.position - a.position), size, s.marker);

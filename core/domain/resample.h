@@ -14,6 +14,13 @@ namespace fm {
 // that the result would exceed kMaxResampledVertices.
 Domain resampleSegments(const Domain& domain, double spacing);
 
+// Splits segment s into pieces[s] equal parts (1 keeps it whole), with resampleSegments' rules:
+// every vertex keeps its id, new vertices are appended in segment order with the segment's marker
+// and an interpolated target size, and the pieces keep the segment's marker. pieces must have one
+// count of at least 1 per segment; segments with a bad index are copied as they are. Throws
+// std::invalid_argument for a bad count, or when the result would exceed kMaxResampledVertices.
+Domain splitSegments(const Domain& domain, const std::vector<long long>& pieces);
+
 // A resampled polyline and where its pieces came from.
 struct ResampledPolyline {
   std::vector<Vec2> points;

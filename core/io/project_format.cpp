@@ -274,6 +274,7 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
            {{"leaf_triangles", options.partition.leafTriangles},
             {"empty_zone", options.partition.emptyZone}}},
           {"cleanup", options.cleanup},
+          {"keep_boundary", options.keepBoundary},
           {"threads", options.threads}};
 }
 
@@ -322,6 +323,7 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
     document.read(*partition, at, "empty_zone", options.partition.emptyZone);
   }
   document.read(json, pointer, "cleanup", options.cleanup);
+  document.read(json, pointer, "keep_boundary", options.keepBoundary);
   document.read(json, pointer, "threads", options.threads);
   const std::vector<OptionProblem> problems = optionProblems(options, true);
   if (!problems.empty())

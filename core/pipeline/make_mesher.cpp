@@ -7,6 +7,7 @@
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/partition/divide_and_conquer.h"
+#include "core/sizing/boundary_discretisation.h"
 #include "core/sizing/domain_size_field.h"
 
 namespace fm {
@@ -66,6 +67,25 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   plan.validateSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+  if (!options.keepBoundary) {
+    BoundaryDiscretisation split;
+    try {
+      split = discretiseBoundary(*setup.domain, *setup.size);
+    } catch (const std::invalid_argument& e) {
+      plan.optionProblems.push_back(
+          {"size/h", std::string("the boundary cannot be split to the size: ") + e.what()});
+      plan.sizingSeconds = secondsSince(start);
+      return plan;
+    }
+    if (split.splitSegments > 0) {
+      plan.splitSegments = split.splitSegments;
+      plan.addedBoundaryVertices = split.addedVertices;
+      setup.domain = std::make_shared<const Domain>(std::move(split.domain));
+      setup.topology = std::make_shared<const DomainTopology>(analyseTopology(*setup.domain));
+      // The field again, from the new boundary: the automatic one follows its spacing.
+      setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+    }
+  }
   plan.sizingSeconds = secondsSince(start);
   plan.setup = std::move(setup);
   return plan;

@@ -29,7 +29,9 @@ struct OptionProblem {
 std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allParts = false);
 
 // What every mesher of one domain starts from: the domain, its topology and its size field,
-// shared by the meshers (and snapshots) made from it.
+// shared by the meshers (and snapshots) made from it. The domain is the one meshed: the input with
+// its long segments split (unless options.keepBoundary), so its vertices 0..n-1 are the input's
+// and the vertices after them lie on the input's segments.
 struct MeshSetup {
   std::shared_ptr<const Domain> domain;
   std::shared_ptr<const DomainTopology> topology;
@@ -42,8 +44,10 @@ struct MeshPlan {
   std::vector<DomainIssue> issues;            // validation findings; errors leave setup empty
   std::vector<OptionProblem> optionProblems;  // any leaves setup empty
   std::optional<MeshSetup> setup;
-  double validateSeconds = 0.0;  // validation and topology
-  double sizingSeconds = 0.0;    // the size field
+  int splitSegments = 0;          // input segments split to the local size
+  int addedBoundaryVertices = 0;  // the vertices those splits appended
+  double validateSeconds = 0.0;   // validation and topology
+  double sizingSeconds = 0.0;     // the size field and the boundary's discretisation
   bool ok() const { return setup.has_value(); }
 };
 

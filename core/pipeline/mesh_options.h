@@ -22,7 +22,10 @@ struct MeshOptions {
   FrontOptions front;
   PartitionOptions partition;
   bool cleanup = true;  // the light smoothing-and-flips pass after meshing
-  int threads = 0;      // 0: all hardware threads (divide and conquer)
+  // Keep every boundary segment whole; by default segments longer than the local size are split
+  // into equal pieces before meshing (discretiseBoundary).
+  bool keepBoundary = false;
+  int threads = 0;  // 0: all hardware threads (divide and conquer)
 };
 
 }  // namespace fm

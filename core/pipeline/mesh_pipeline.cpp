@@ -29,8 +29,12 @@ class Stopwatch {
 
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const CancelToken& cancel,
                       const ProgressSink& progress, const StepObserver& observer) {
+  return meshDomain(planMesh(domain, options), cancel, progress, observer);
+}
+
+MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSink& progress,
+                      const StepObserver& observer) {
   MeshResult result;
-  MeshPlan plan = planMesh(domain, options);
   result.issues = std::move(plan.issues);
   result.seconds.validate = plan.validateSeconds;
   if (hasErrors(result.issues)) {
@@ -43,6 +47,10 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     return result;
   }
   result.seconds.sizing = plan.sizingSeconds;
+  result.splitSegments = plan.splitSegments;
+  result.addedBoundaryVertices = plan.addedBoundaryVertices;
+  result.meshedDomain = plan.setup->domain;
+  const MeshOptions& options = plan.setup->options;
 
   Stopwatch clock;
   std::unique_ptr<Operation> mesher = makeMesher(*plan.setup);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -9,6 +10,7 @@
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/operation.h"
 #include "core/partition/partition_tree.h"
+#include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_options.h"
 
 namespace fm {
@@ -30,8 +32,13 @@ struct MeshResult {
   PhaseTimes seconds;
   std::int64_t steps = 0;  // triangles the advancing front made (all fronts, divide and conquer)
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
+  int splitSegments = 0;   // input segments split to the local size before meshing
+  int addedBoundaryVertices = 0;  // mesh vertices those splits added after the domain's own
+  // The domain meshed: the input with its long segments split (MeshSetup::domain); set once the
+  // plan succeeded. Its segments are the mesh's boundary edges.
+  std::shared_ptr<const Domain> meshedDomain;
   std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
-  std::optional<PartitionTree> partition;  // divide and conquer: the cut tree (triangle tags)
+  std::optional<PartitionTree> partition;      // divide and conquer: the cut tree (triangle tags)
   bool ok() const { return status == Status::Ok; }
 };
 
@@ -42,5 +49,10 @@ struct MeshResult {
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options,
                       const CancelToken& cancel = {}, const ProgressSink& progress = {},
                       const StepObserver& observer = {});
+
+// The same from a plan made by planMesh, for a caller that needs the setup (the domain meshed,
+// with its split segments) before the steps come, as a trace writer does.
+MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel = {},
+                      const ProgressSink& progress = {}, const StepObserver& observer = {});
 
 }  // namespace fm

@@ -316,7 +316,7 @@ class TestAdvancingFront : public QObject {
     const MeshResult result = meshDomain(project.domain, options);
     QVERIFY2(result.ok(), result.error ? result.error->message.c_str() : "invalid domain");
     const std::string problem = testing::checkBoundaryConformingMesh(
-        result.mesh, project.domain, analyseTopology(project.domain));
+        result.mesh, *result.meshedDomain, analyseTopology(*result.meshedDomain));
     QVERIFY2(problem.empty(), problem.c_str());
     const TopologyReport report = verifyTopology(result.mesh, project.domain);
     QVERIFY2(report.ok(), report.summary().c_str());

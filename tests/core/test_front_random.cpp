@@ -31,13 +31,20 @@ class TestFrontRandom : public QObject {
       const MeshResult result = meshDomain(domain, options);
       QVERIFY2(result.ok(), qPrintable(QString::fromStdString(random.description) + ": " +
                                        (result.error ? result.error->message.c_str() : "")));
-      const DomainTopology topology = analyseTopology(domain);
+      // The mesh's boundary edges are the segments of the domain meshed, the input's split to
+      // the size; the input's segments are unions of them.
+      const DomainTopology topology = analyseTopology(*result.meshedDomain);
       // lightCleanup has no way yet to keep isolated domain vertices fixed: it smooths them.
       const std::string problem = testing::checkBoundaryConformingMesh(
-          result.mesh, domain, topology, cleanup ? topology.isolatedVertices : std::vector<int>{});
+          result.mesh, *result.meshedDomain, topology,
+          cleanup ? topology.isolatedVertices : std::vector<int>{});
       QVERIFY2(problem.empty(),
                qPrintable(QString::fromStdString(
                    random.description + (cleanup ? " (cleaned)" : " (raw)") + ": " + problem)));
+      if (!cleanup) {
+        const TopologyReport report = verifyTopology(result.mesh, domain);
+        QVERIFY2(report.ok(), (random.description + ": " + report.summary()).c_str());
+      }
     }
   }
 };

@@ -3,6 +3,7 @@
 #include <set>
 
 #include "core/io/file_io.h"
+#include "core/mesh/verify_topology.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "support/cli_run.h"
 
@@ -50,6 +51,28 @@ class TestMeshCommand : public QObject {
     QVERIFY(traceFile.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = traceFile.readAll().trimmed().split('\n');
     QCOMPARE(lines.size(), o["triangles"].toInt() + 1);  // the header, then one line per step
+  }
+
+  // Segments longer than the size are split by default (20 pieces for the outer sides, 4 for the
+  // hole's at 0.05), counted by --stats; --keep-boundary keeps them whole.
+  void statsCountTheSplitSegments() {
+    const QString in = writePoly("fm_cli_split.poly", kSquareWithHole);
+    const QString out = QDir::tempPath() + "/fm_cli_split.msh";
+    CliRun r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--stats"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(o["keep_boundary"].toBool(), false);
+    QCOMPARE(o["split_segments"].toInt(), 8);
+    QCOMPARE(o["added_boundary_vertices"].toInt(), 4 * 19 + 4 * 3);
+    const Project split = readFile(out.toStdString());
+    QVERIFY(split.mesh);
+    QCOMPARE(verifyTopology(*split.mesh, readFile(in.toStdString()).domain).ok(), true);
+    r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--stats", "--keep-boundary"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(o["keep_boundary"].toBool(), true);
+    QCOMPARE(o["split_segments"].toInt(), 0);
+    QCOMPARE(o["added_boundary_vertices"].toInt(), 0);
   }
 
   void statsReportTheCleanup() {
