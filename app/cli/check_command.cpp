@@ -129,8 +129,11 @@ Command checkCommand() {
           "overlapping segments, a vertex inside a segment, duplicate vertices, zero-length\n"
           "segments, bad indices or numbers, open chains outside the meshed region, holes\n"
           "outside the domain or on a segment, nothing to mesh. Warnings: isolated vertices,\n"
-          "unused region points. A mesh in the file (.ele, .msh) must also conform to the\n"
-          "domain. Exit status 1 if there is any error, 0 otherwise.",
+          "unused region points, and on a valid domain the input that bounds the mesh's\n"
+          "quality: a corner of the meshed region under 5 degrees, a vertex nearer a segment\n"
+          "it is not part of than a tenth of its spacing, a segment 100 times longer than one\n"
+          "it meets. Warnings never stop meshing. A mesh in the file (.ele, .msh) must also\n"
+          "conform to the domain. Exit status 1 if there is any error, 0 otherwise.",
   };
   return {spec, runCheck};
 }

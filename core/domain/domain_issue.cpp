@@ -106,6 +106,19 @@ std::string DomainIssue::message(int idBase) const {
     case K::RegionOutsideDomain:
       text = pointName + " at " + at + " lies outside the meshed region";
       break;
+    case K::SmallAngle:
+      text = plural("segment", "segments", segments) + " meet at a sharp angle at vertex " +
+             first(vertices) + " " + at;
+      break;
+    case K::VertexNearSegment:
+      text = "vertex " + first(vertices) + " at " + at + " is very close to segment " +
+             first(segments);
+      break;
+    case K::SegmentLengthJump:
+      text = "segment " + first(segments) + " is much longer than segment " +
+             (segments.size() > 1 ? std::to_string(segments[1] + idBase) : std::string("?")) +
+             ", which it meets at vertex " + first(vertices) + " " + at;
+      break;
   }
   if (!detail.empty()) text += "; " + detail;
   return text;
@@ -142,6 +155,12 @@ const char* issueKindName(DomainIssue::Kind kind) {
       return "isolated_vertex";
     case K::RegionOutsideDomain:
       return "region_outside_domain";
+    case K::SmallAngle:
+      return "small_angle";
+    case K::VertexNearSegment:
+      return "vertex_near_segment";
+    case K::SegmentLengthJump:
+      return "segment_length_jump";
   }
   return "unknown";
 }

@@ -24,6 +24,10 @@ struct DomainIssue {
     EmptyDomain,          // nothing to mesh
     IsolatedVertex,       // a vertex on no segment (a warning: it is ignored or embedded)
     RegionOutsideDomain,  // a region point in no meshed face (a warning: it has no effect)
+    // Warnings about input that bounds the mesh's quality (inputWarnings):
+    SmallAngle,         // two segments meet at a very sharp corner of the meshed region
+    VertexNearSegment,  // a vertex very close to a segment it is not part of
+    SegmentLengthJump,  // segments of very different lengths meet at a vertex
   };
   enum class Severity { Error, Warning };
 

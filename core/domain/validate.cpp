@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/domain/domain_topology.h"
+#include "core/domain/input_warnings.h"
 #include "core/domain/segment_quadtree.h"
 #include "core/geometry/predicates.h"
 
@@ -63,6 +65,9 @@ class Validator {
     findPointsOnSegments(domain_.holes, true);
     findPointsOnSegments(regionPoints, false);
     if (!domain_.segments.empty() && !graphBroken_) checkTopology();
+    if (topology_ && !hasErrors(issues_))
+      for (DomainIssue& issue : inputWarnings(domain_, *topology_))
+        issues_.push_back(std::move(issue));
     return std::move(issues_);
   }
 
@@ -243,7 +248,8 @@ class Validator {
   }
 
   void checkTopology() {
-    const DomainTopology topo = analyseTopology(domain_);
+    topology_ = analyseTopology(domain_);
+    const DomainTopology& topo = *topology_;
     bool anyMeshed = false;
     for (int f = 1; f < topo.numFaces(); ++f) anyMeshed |= topo.faceMeshed[static_cast<size_t>(f)];
     if (!anyMeshed) {
@@ -353,6 +359,7 @@ class Validator {
   std::vector<int> incidentStart_, incident_;
   std::vector<std::pair<int, int>> overlaps_;
   SegmentQuadtree tree_;
+  std::optional<DomainTopology> topology_;
   mutable std::vector<bool> referencedByAny_;
 };
 

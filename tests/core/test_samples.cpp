@@ -33,7 +33,9 @@ class TestSamples : public QObject {
     for (const QString& name : names) {
       const Project project = readFile(samplePath(qPrintable(name)));
       const std::vector<DomainIssue> issues = validate(project.domain);
-      QVERIFY2(issues.empty(), qPrintable(name + ":\n" + describe(issues, project.domain.idBase)));
+      // The "garbage in" samples are valid but warned about: their defects bound the quality.
+      QVERIFY2(name.startsWith("gigo_") ? !issues.empty() && !hasErrors(issues) : issues.empty(),
+               qPrintable(name + ":\n" + describe(issues, project.domain.idBase)));
       QCOMPARE(project.domain.idBase, 1);
       QVERIFY2(analyseTopology(project.domain).meshedArea > 0, qPrintable(name));
     }

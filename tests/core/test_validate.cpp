@@ -454,7 +454,11 @@ class TestValidate : public QObject {
     timer.start();
     const std::vector<DomainIssue> issues = validate(d);
     qInfo() << "validate," << d.segments.size() << "segments:" << timer.elapsed() << "ms";
-    EXPECT_ISSUES(issues, 0);
+    // Valid, with one warning per corner: a corner, whose sides are 50 long, is 0.41 from the
+    // nearest hole, under a tenth of its spacing.
+    EXPECT_ISSUES(issues, 4);
+    QVERIFY(!hasErrors(issues));
+    QCOMPARE(ofKind(issues, Kind::VertexNearSegment).size(), size_t(4));
   }
 };
 
