@@ -8,14 +8,12 @@ Command convertCommand();
 Command improveCommand();
 Command qualityCommand();
 Command meshCommand();
+Command repairCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      checkCommand(),
-      convertCommand(),
-      meshCommand(),
-      improveCommand(),
-      qualityCommand(),
+      checkCommand(),  convertCommand(), meshCommand(),
+      repairCommand(), improveCommand(), qualityCommand(),
   };
   return all;
 }

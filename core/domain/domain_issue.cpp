@@ -5,10 +5,7 @@
 
 namespace fm {
 
-namespace {
-
-// "3", "3 and 7", "3, 7 and 9"; long lists end with "and N more".
-std::string idList(const std::vector<int>& ids, int base) {
+std::string formatIdList(const std::vector<int>& ids, int base) {
   constexpr size_t kShown = 8;
   std::string text;
   const size_t shown = ids.size() > kShown ? kShown - 1 : ids.size();
@@ -20,9 +17,11 @@ std::string idList(const std::vector<int>& ids, int base) {
   return text;
 }
 
+namespace {
+
 std::string pluralIds(const char* singular, const char* pluralForm, const std::vector<int>& ids,
                       int base) {
-  return std::string(ids.size() == 1 ? singular : pluralForm) + " " + idList(ids, base);
+  return std::string(ids.size() == 1 ? singular : pluralForm) + " " + formatIdList(ids, base);
 }
 
 }  // namespace

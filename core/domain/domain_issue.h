@@ -54,5 +54,7 @@ const char* severityName(DomainIssue::Severity severity);  // "error" or "warnin
 // Shortest text that reads back as the same double ("0.1", "1e-300", "nan").
 std::string formatNumber(double value);
 std::string formatPoint(const Vec2& p);  // "(0.5, 0.25)"
+// "3", "3 and 7", "3, 7 and 9" (ids plus base); long lists end with "and N more".
+std::string formatIdList(const std::vector<int>& ids, int base = 0);
 
 }  // namespace fm
