@@ -76,7 +76,9 @@ Command convertCommand() {
                   {"--colour-by", "METRIC",
                    "fill an .svg's triangles by radius-ratio, min-angle, max-angle or aspect"}},
       .details =
-          "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII) and .fmproj;\n"
+          "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj and\n"
+          ".geojson (Polygon and MultiPolygon, holes too, lon/lat projected about the centroid\n"
+          "to km: outer loops marker 1, holes marker 2);\n"
           "writes .poly (the domain), .node/.ele (the mesh; with an .poly of its segments),\n"
           ".msh (the mesh, or the domain's segments), .vtu (the mesh, for ParaView), .svg (a\n"
           "figure) and .fmproj (everything).\n"

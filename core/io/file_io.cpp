@@ -1,5 +1,6 @@
 #include "core/io/file_io.h"
 
+#include "core/io/geojson_format.h"
 #include "core/io/mesh_assembly.h"
 #include "core/io/project_format.h"
 #include "core/io/text_io.h"
@@ -19,7 +20,8 @@ std::string listed(const std::vector<std::string>& extensions) {
 }  // namespace
 
 const std::vector<std::string>& readableExtensions() {
-  static const std::vector<std::string> kReadable = {".poly", ".node", ".ele", ".msh", ".fmproj"};
+  static const std::vector<std::string> kReadable = {".poly", ".node",   ".ele",
+                                                     ".msh",  ".fmproj", ".geojson"};
   return kReadable;
 }
 
@@ -50,6 +52,8 @@ Project readFile(const std::string& path) {
     project.mesh = std::move(read.mesh);
   } else if (ext == ".fmproj") {
     project = readProject(path);
+  } else if (ext == ".geojson") {
+    project.domain = readGeoJson(path).domain;
   } else {
     throw FormatError(
         path, 0,

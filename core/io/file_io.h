@@ -14,7 +14,8 @@ namespace fm {
 const std::vector<std::string>& readableExtensions();
 const std::vector<std::string>& writableExtensions();
 
-// Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj.
+// Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj,
+// .geojson (GeoJSON polygons, projected to kilometres: readGeoJson).
 // Throws FormatError on anything it cannot read completely and consistently.
 Project readFile(const std::string& path);
 

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/domain/domain.h"
+
+namespace fm {
+
+struct GeoJsonOptions {
+  // Rings with fewer distinct vertices are left out (a ring of 3 is a triangle).
+  int minRingVertices = 3;
+};
+
+// A loop of the domain read, named from its feature's properties.
+struct GeoJsonLoop {
+  std::string name;     // the feature's "name" property (or "NAME", "id"), else "feature K"
+  int feature = 0;      // the feature's index in the file
+  int firstVertex = 0;  // the loop's vertices are firstVertex .. firstVertex + vertexCount - 1
+  int vertexCount = 0;
+  bool hole = false;
+};
+
+struct GeoJsonContents {
+  Domain domain;
+  std::vector<GeoJsonLoop> loops;
+  double originLon = 0, originLat = 0;  // the projection's centre, degrees
+};
+
+// Reads the Polygon and MultiPolygon geometries of a GeoJSON file (a FeatureCollection, a
+// Feature or a bare geometry; other geometry types are skipped) as a domain in a local planar
+// frame: lon/lat projected equirectangularly about the centroid of the vertices, in kilometres
+// (x = R (lon - lon0) cos lat0, y = R (lat - lat0), R = 6371). Each polygon's outer ring is a loop
+// with marker 1 and each hole a loop with marker 2 and a hole point inside it; a ring's closing
+// vertex and repeated consecutive vertices are dropped, nothing else is changed (defects stay,
+// for repair). Throws FormatError naming the JSON path of anything malformed, or when the file
+// holds no polygon.
+GeoJsonContents readGeoJson(const std::string& path, const GeoJsonOptions& options = {});
+
+// A point strictly inside a simple polygon: the middle of the first inside stretch of the
+// horizontal line halfway between the two middle vertex heights.
+Vec2 pointInsideLoop(const std::vector<Vec2>& loop);
+
+}  // namespace fm

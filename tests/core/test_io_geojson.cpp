@@ -1,0 +1,162 @@
+// The GeoJSON reader: polygons and multipolygons with holes, projected about the centroid, loops
+// named from the properties; the real outlines read as their .poly, mesh and conform.
+#include <QtTest>
+#include <filesystem>
+#include <fstream>
+
+#include "core/domain/validate.h"
+#include "core/io/file_io.h"
+#include "core/io/geojson_format.h"
+#include "core/mesh/verify_topology.h"
+#include "core/pipeline/mesh_pipeline.h"
+#include "support/cli_run.h"
+
+using namespace fm;
+
+namespace {
+
+QString writeText(const QString& name, const std::string& text) {
+  const QString path = QDir::tempPath() + "/" + name;
+  std::ofstream(path.toStdString()) << text;
+  return path;
+}
+
+// A 2 x 2 degree square about (10, 50) with a 1 x 1 degree hole, and a triangle island.
+const char* kCollection = R"({"type": "FeatureCollection", "features": [
+  {"type": "Feature", "properties": {"name": "Square"}, "geometry": {"type": "Polygon",
+   "coordinates": [[[9, 49], [11, 49], [11, 51], [9, 51], [9, 49]],
+                   [[9.5, 49.5], [9.5, 50.5], [10.5, 50.5], [10.5, 49.5], [9.5, 49.5]]]}},
+  {"type": "Feature", "properties": {"NAME": "Islands"}, "geometry": {"type": "MultiPolygon",
+   "coordinates": [[[[12, 49], [13, 49], [12.5, 50], [12, 49]]]]}},
+  {"type": "Feature", "properties": {}, "geometry": {"type": "LineString",
+   "coordinates": [[0, 0], [1, 1]]}}]})";
+
+QStringList realGeoJson() {
+  QStringList files;
+  for (const auto& entry : std::filesystem::directory_iterator(FRONTMESH_TEST_DATA "/real"))
+    if (entry.path().extension() == ".geojson")
+      files << QString::fromStdString(entry.path().string());
+  files.sort();
+  return files;
+}
+
+}  // namespace
+
+class TestIoGeoJson : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void readsPolygonsWithHolesAndNames() {
+    const GeoJsonContents read =
+        readGeoJson(writeText("fm_geo.geojson", kCollection).toStdString());
+    const Domain& d = read.domain;
+    QCOMPARE(d.vertices.size(), size_t(4 + 4 + 3));
+    QCOMPARE(d.segments.size(), size_t(11));
+    QCOMPARE(d.holes.size(), size_t(1));
+    QCOMPARE(read.loops.size(), size_t(3));
+    QCOMPARE(read.loops[0].name, std::string("Square"));
+    QCOMPARE(read.loops[1].name, std::string("Square (hole)"));
+    QVERIFY(read.loops[1].hole);
+    QCOMPARE(read.loops[2].name, std::string("Islands"));
+    QCOMPARE(read.loops[2].feature, 1);
+    QCOMPARE(read.loops[2].firstVertex, 8);
+    QCOMPARE(d.vertices[0].marker, 1);
+    QCOMPARE(d.vertices[4].marker, 2);
+    // The centroid of the 11 vertices is the origin; x is scaled by cos(lat0).
+    QCOMPARE(read.originLat, 548.0 / 11);
+    QCOMPARE(read.originLon, 117.5 / 11);
+    const double km = 6371.0 * M_PI / 180.0;
+    QVERIFY(std::abs((d.point(1) - d.point(0)).x() -
+                     2 * km * std::cos(read.originLat * M_PI / 180)) < 1e-9);
+    QVERIFY(std::abs((d.point(2) - d.point(1)).y() - 2 * km) < 1e-9);
+    // The hole point lies inside the hole.
+    const Vec2 hole = d.holes[0];
+    QVERIFY(hole.x() > d.point(4).x() && hole.x() < d.point(7).x());
+    QVERIFY(hole.y() > d.point(4).y() && hole.y() < d.point(5).y());
+    QVERIFY(!hasErrors(validate(d)));
+  }
+
+  void malformedFilesNameWhere_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("not json") << "{\"type\": "
+                              << "invalid JSON";
+    QTest::newRow("no polygon") << R"({"type": "Point", "coordinates": [1, 2]})"
+                                << "there is no Polygon or MultiPolygon";
+    QTest::newRow("latitude")
+        << R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1, 100], [0, 0]]]})"
+        << "/coordinates/0/2";
+    QTest::newRow("position") << R"({"type": "Polygon", "coordinates": [[[0, 0], [1], [1, 1]]]})"
+                              << "/coordinates/0/1";
+    QTest::newRow("no features") << R"({"type": "FeatureCollection"})"
+                                 << "/features";
+  }
+  void malformedFilesNameWhere() {
+    QFETCH(QString, text);
+    QFETCH(QString, expected);
+    const QString path = writeText("fm_geo_bad.geojson", text.toStdString());
+    try {
+      readFile(path.toStdString());
+      QFAIL("no error");
+    } catch (const FormatError& e) {
+      QVERIFY2(QString(e.what()).contains(expected), e.what());
+    }
+  }
+
+  // With the script's rule (rings of 4 vertices or more), each real outline reads as the .poly
+  // geojson_to_poly.py made of it, to the 1e-6 km the .poly rounds to.
+  void realOutlinesReadAsTheirPoly() {
+    const QStringList files = realGeoJson();
+    QVERIFY(files.size() >= 12);
+    for (const QString& file : files) {
+      GeoJsonOptions options;
+      options.minRingVertices = 4;
+      const Domain read = readGeoJson(file.toStdString(), options).domain;
+      QString poly = file;
+      poly.replace(".geojson", ".poly");
+      const Domain expected = readFile(poly.toStdString()).domain;
+      QVERIFY2(read.vertices.size() == expected.vertices.size(), qPrintable(file));
+      for (size_t v = 0; v < read.vertices.size(); ++v) {
+        QVERIFY((read.point(static_cast<int>(v)) - expected.point(static_cast<int>(v))).norm() <
+                2e-6);
+        QCOMPARE(read.vertices[v].marker, expected.vertices[v].marker);
+      }
+      QCOMPARE(read.segments.size(), expected.segments.size());
+      for (size_t s = 0; s < read.segments.size(); ++s) {
+        QCOMPARE(read.segments[s].a, expected.segments[s].a);
+        QCOMPARE(read.segments[s].b, expected.segments[s].b);
+      }
+      QCOMPARE(read.holes.size(), expected.holes.size());
+    }
+  }
+
+  // GeoJSON -> .poly -> mesh -> verifyTopology, for every real outline.
+  void realOutlinesRoundTripAndMesh() {
+    for (const QString& file : realGeoJson()) {
+      const Project read = readFile(file.toStdString());
+      const std::string poly = (QDir::tempPath() + "/fm_geo_roundtrip.poly").toStdString();
+      writeFile(poly, read);
+      const Domain back = readFile(poly).domain;
+      QCOMPARE(back.vertices.size(), read.domain.vertices.size());
+      const MeshResult result = meshDomain(back, MeshOptions{});
+      QVERIFY2(result.ok(), qPrintable(file));
+      const TopologyReport report = verifyTopology(result.mesh, back);
+      QVERIFY2(report.ok(), qPrintable(file + ": " + QString::fromStdString(report.summary())));
+    }
+  }
+
+  void commandLineConvertsAndMeshes() {
+    const QString in = writeText("fm_geo_cli.geojson", kCollection);
+    const QString poly = QDir::tempPath() + "/fm_geo_cli.poly";
+    test::CliRun r = test::runCli({"convert", in, poly});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QCOMPARE(readFile(poly.toStdString()).domain.vertices.size(), size_t(11));
+    r = test::runCli({"mesh", in, "-o", QDir::tempPath() + "/fm_geo_cli.msh", "--size", "20"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    r = test::runCli({"check", in});
+    QCOMPARE(r.exitCode, 0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestIoGeoJson)
+#include "test_io_geojson.moc"
