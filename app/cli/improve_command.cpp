@@ -11,14 +11,11 @@
 #include "core/improve/improvement.h"
 #include "core/improve/light_cleanup.h"
 #include "core/io/file_io.h"
+#include "core/operation/stopwatch.h"
 
 namespace fm::cli {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // The stages the options ask for, in the order cleanup, flips, smoothing; the light cleanup
 // when none is asked for.

@@ -13,6 +13,7 @@
 #include "core/domain/domain_topology.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
+#include "core/operation/stopwatch.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
 
@@ -25,10 +26,6 @@ std::string shortNumber(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 nlohmann::json qualitySummary(const TriMesh& mesh) {

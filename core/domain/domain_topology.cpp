@@ -11,18 +11,9 @@ namespace fm {
 
 namespace {
 
-bool finite(const Vec2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
 // Lexicographic (y, x): the "lowest, then leftmost" order.
 bool lowerThan(const Vec2& p, const Vec2& q) {
   return p.y() < q.y() || (p.y() == q.y() && p.x() < q.x());
-}
-
-// True if the direction o -> p lies in [0, 180) degrees from the +x axis.
-bool upperHalf(const Vec2& o, const Vec2& p) {
-  return p.y() > o.y() || (p.y() == o.y() && p.x() > o.x());
 }
 
 // The segment graph as half-edges: kept segment k gives half-edge 2k (a -> b) and 2k + 1

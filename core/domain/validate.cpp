@@ -15,10 +15,6 @@ namespace {
 using Kind = DomainIssue::Kind;
 using Severity = DomainIssue::Severity;
 
-bool finite(const Vec2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
 DomainIssue makeIssue(Kind kind, Vec2 point, std::vector<int> segments = {},
                       std::vector<int> vertices = {}) {
   DomainIssue issue;
@@ -33,10 +29,6 @@ Vec2 crossingPoint(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double ca = cross(c, d, a), cb = cross(c, d, b);
   const double t = ca / (ca - cb);
   return a + t * (b - a);
-}
-
-bool lexLess(const Vec2& p, const Vec2& q) {
-  return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
 }
 
 class Validator {

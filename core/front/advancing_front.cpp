@@ -15,11 +15,6 @@ namespace fm {
 
 namespace {
 
-// The exact orientation sign; the predicate's filter is inline, so the hot loop rarely leaves it.
-int orientSign(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return sign(orient2d(a, b, c));
-}
-
 // Closed-box overlap, the cheap reject before any predicate.
 bool boxesOverlap(double ax0, double ay0, double ax1, double ay1, double bx0, double by0,
                   double bx1, double by1) {
@@ -42,12 +37,6 @@ double segmentDistance2(const Vec2& p, const Vec2& u, const Vec2& v) {
   double t = length2 > 0 ? (p - u).dot(d) / length2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
   return (u + t * d - p).squaredNorm();
-}
-
-bool properlyCross(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
-  const int o1 = orientSign(p, q, u), o2 = orientSign(p, q, v);
-  if (o1 * o2 >= 0) return false;
-  return orientSign(u, v, p) * orientSign(u, v, q) < 0;
 }
 
 std::string edgeName(int a, int b) {
@@ -342,11 +331,11 @@ Verdict AdvancingFront::checkTriangle(int a, int b, int c, const Vec2& C, int ba
     if (v == a || v == b || v == c) continue;
     const Vec2& p = mesh_.point(v);
     if (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1) continue;
-    const int s1 = orientSign(A, B, p);
+    const int s1 = orient2dSign(A, B, p);
     if (s1 < 0) continue;
-    const int s2 = orientSign(B, C, p);
+    const int s2 = orient2dSign(B, C, p);
     if (s2 < 0) continue;
-    const int s3 = orientSign(C, A, p);
+    const int s3 = orient2dSign(C, A, p);
     if (s3 < 0) continue;
     // p is in the closed triangle and is not a corner.
     if (s2 == 0 || s3 == 0) return Verdict::CrossesFront;  // AC or BC runs through a front node
@@ -362,8 +351,10 @@ Verdict AdvancingFront::checkTriangle(int a, int b, int c, const Vec2& C, int ba
                       std::max(U.x(), V.x()), std::max(U.y(), V.y())))
       continue;
     const bool touchesC = u == c || v == c;
-    if (!touchesC && u != a && v != a && properlyCross(A, C, U, V)) return Verdict::CrossesFront;
-    if (!touchesC && u != b && v != b && properlyCross(B, C, U, V)) return Verdict::CrossesFront;
+    if (!touchesC && u != a && v != a && segmentsCrossProperly(A, C, U, V))
+      return Verdict::CrossesFront;
+    if (!touchesC && u != b && v != b && segmentsCrossProperly(B, C, U, V))
+      return Verdict::CrossesFront;
   }
   return Verdict::Accepted;
 }
@@ -371,7 +362,7 @@ Verdict AdvancingFront::checkTriangle(int a, int b, int c, const Vec2& C, int ba
 Verdict AdvancingFront::checkNewPoint(int a, int b, const Vec2& p, double s, int base) const {
   const Vec2& A = mesh_.point(a);
   const Vec2& B = mesh_.point(b);
-  if (orientSign(A, B, p) <= 0) return Verdict::Inverted;
+  if (orient2dSign(A, B, p) <= 0) return Verdict::Inverted;
   const double node2 = options_.nodeProximity * options_.nodeProximity * s * s;
   for (int v : nearNodes_) {
     if (v == a || v == b) continue;
@@ -456,7 +447,7 @@ std::optional<AdvancingFront::Apex> AdvancingFront::chooseApex(int base, int a, 
         if (record) record->candidates.push_back({v, p, Verdict::OutsideWall, 0.0});
         continue;
       }
-      if (orientSign(A, B, p) <= 0) {
+      if (orient2dSign(A, B, p) <= 0) {
         if (record) record->candidates.push_back({v, p, Verdict::Inverted, 0.0});
         continue;
       }
@@ -510,7 +501,7 @@ std::optional<AdvancingFront::Apex> AdvancingFront::fallbackApex(int base, int a
     std::uint32_t& stamp = gatherStamp_[static_cast<size_t>(v)];
     if (stamp == gatherCounter_) return;
     stamp = gatherCounter_;
-    if (v != a && v != b && orientSign(A, B, mesh_.point(v)) > 0) fallbackNodes_.push_back(v);
+    if (v != a && v != b && orient2dSign(A, B, mesh_.point(v)) > 0) fallbackNodes_.push_back(v);
   };
   for (int e = 0; e < front_.idLimit(); ++e) {
     const Front::Edge& edge = front_.edge(e);

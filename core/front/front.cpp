@@ -10,11 +10,6 @@ void Front::reserveVertices(int n) {
   if (n > static_cast<int>(outHead_.size())) outHead_.resize(static_cast<size_t>(n), -1);
 }
 
-void Front::reserveEdges(int n) {
-  edges_.reserve(static_cast<size_t>(n));
-  queue_.reserve(static_cast<size_t>(n));
-}
-
 int Front::add(int a, int b, int tag, double length2) {
   int e;
   if (!freeIds_.empty()) {

@@ -29,7 +29,6 @@ class Front {
 
   // Makes room for vertex ids below n (ids grow as the mesher adds points).
   void reserveVertices(int n);
-  void reserveEdges(int n);
 
   // Adds a -> b and queues it by its squared length; returns its id.
   int add(int a, int b, int tag, double length2);
@@ -53,7 +52,6 @@ class Front {
 
   bool empty() const { return alive_ == 0; }
   int size() const { return alive_; }
-  int parkedCount() const { return parked_; }
   int queuedCount() const { return alive_ - parked_; }  // alive edges not parked
   const Edge& edge(int e) const { return edges_[static_cast<size_t>(e)]; }
   int idLimit() const { return static_cast<int>(edges_.size()); }  // every id is below this

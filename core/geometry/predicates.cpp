@@ -358,10 +358,6 @@ SegmentRelation classifySegments(const Vec2& a, const Vec2& b, const Vec2& c, co
   return SegmentRelation::ProperCross;
 }
 
-bool segmentsCrossProperly(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  return classifySegments(a, b, c, d) == SegmentRelation::ProperCross;
-}
-
 TriangleLocation locateInTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p) {
   const int s = orient2dSign(a, b, c);
   if (s == 0) return TriangleLocation::Outside;

@@ -107,8 +107,12 @@ enum class SegmentRelation {
 };
 SegmentRelation classifySegments(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 
-// True if ab and cd share exactly one point and it is interior to both.
-bool segmentsCrossProperly(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+// True if ab and cd share exactly one point and it is interior to both (classifySegments says
+// ProperCross). Inline: the front asks it in its hot loop.
+inline bool segmentsCrossProperly(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (orient2dSign(a, b, c) * orient2dSign(a, b, d) >= 0) return false;
+  return orient2dSign(c, d, a) * orient2dSign(c, d, b) < 0;
+}
 
 // True if p lies on the closed segment ab (exact; for a == b, true iff p == a).
 bool pointOnSegment(const Vec2& a, const Vec2& b, const Vec2& p);

@@ -6,15 +6,6 @@ namespace fm {
 
 namespace {
 
-// In triangle t, the index of the edge joining p and q.
-int edgeIndex(const Triangle& tri, int p, int q) {
-  for (int i = 0; i < 3; ++i) {
-    const int u = tri[(i + 1) % 3], w = tri[(i + 2) % 3];
-    if ((u == p && w == q) || (u == q && w == p)) return i;
-  }
-  return -1;
-}
-
 // Points the neighbour across p-q (if any) at `to` instead of its old triangle.
 void repointNeighbour(TriMesh& mesh, int neighbour, int p, int q, int to) {
   if (neighbour < 0) return;

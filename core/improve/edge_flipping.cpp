@@ -40,11 +40,6 @@ QuadCosines quadCosines(const TriMesh& mesh, const EdgeQuad& q) {
 // A flip must win by more than rounding, so no edge flips back and forth.
 constexpr double kAngleMargin = 1e-12;
 
-double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r) {
-  const Vec2 u = q - p, v = r - p;
-  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
-}
-
 }  // namespace
 
 std::string_view flipCriterionName(FlipCriterion c) {

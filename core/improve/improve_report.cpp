@@ -10,16 +10,7 @@
 
 namespace fm {
 
-namespace {
-
-// The angle at corner p of triangle (p, q, r), in radians; atan2 keeps tiny and obtuse angles
-// accurate.
-double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r) {
-  const Vec2 u = q - p, v = r - p;
-  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
-}
-
-}  // namespace
+namespace {}  // namespace
 
 QualitySnapshot measureQuality(const TriMesh& mesh, double threshold) {
   QualitySnapshot s;

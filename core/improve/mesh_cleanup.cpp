@@ -13,15 +13,6 @@ namespace fm {
 
 namespace {
 
-// In triangle t, the index of the edge joining p and q, or -1.
-int edgeIndex(const Triangle& t, int p, int q) {
-  for (int i = 0; i < 3; ++i) {
-    const int u = t[(i + 1) % 3], w = t[(i + 2) % 3];
-    if ((u == p && w == q) || (u == q && w == p)) return i;
-  }
-  return -1;
-}
-
 void setConstrained(TriMesh& mesh, int t, int edge, bool constrained) {
   std::uint8_t& flags = mesh.constrainedEdges[static_cast<size_t>(t)];
   const auto bit = static_cast<std::uint8_t>(1u << edge);

@@ -12,6 +12,15 @@ namespace fm {
 
 using Triangle = std::array<int, 3>;
 
+// In a triangle, the index of the edge joining p and q (edge i is opposite corner i), or -1.
+inline int edgeIndex(const Triangle& tri, int p, int q) {
+  for (int i = 0; i < 3; ++i) {
+    const int u = tri[(i + 1) % 3], w = tri[(i + 2) % 3];
+    if ((u == p && w == q) || (u == q && w == p)) return i;
+  }
+  return -1;
+}
+
 // An index-based triangle mesh.
 //
 // Conventions, used everywhere in the core:
@@ -35,6 +44,7 @@ class TriMesh {
 
   int numPoints() const { return static_cast<int>(points.size()); }
   int numTriangles() const { return static_cast<int>(triangles.size()); }
+  bool hasPoint(int v) const { return v >= 0 && v < numPoints(); }
 
   int addPoint(const Vec2& p) {
     points.push_back(p);

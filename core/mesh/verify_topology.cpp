@@ -14,19 +14,6 @@ namespace {
 
 using Kind = TopologyIssue::Kind;
 
-bool finite(const Vec2& p) {
-  return std::isfinite(p.x()) && std::isfinite(p.y());
-}
-
-bool lexLess(const Vec2& p, const Vec2& q) {
-  return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
-}
-
-// True if the direction o -> p lies in [0, 180) degrees from the +x axis.
-bool upperHalf(const Vec2& o, const Vec2& p) {
-  return p.y() > o.y() || (p.y() == o.y() && p.x() > o.x());
-}
-
 // Exact: does direction o -> p come strictly before o -> q counter-clockwise from +x?
 bool directionBefore(const Vec2& o, const Vec2& p, const Vec2& q) {
   const bool pu = upperHalf(o, p), qu = upperHalf(o, q);

@@ -6,16 +6,13 @@
 
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
+#include "core/operation/stopwatch.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/domain_size_field.h"
 
 namespace fm {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string number(double value) {
   char text[32];

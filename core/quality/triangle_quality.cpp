@@ -22,6 +22,11 @@ std::array<double, 3> angles(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 }  // namespace
 
+double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r) {
+  const Vec2 u = q - p, v = r - p;
+  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+}
+
 double signedArea(const Vec2& a, const Vec2& b, const Vec2& c) {
   return 0.5 * cross(a, b, c);
 }

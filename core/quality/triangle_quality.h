@@ -15,6 +15,10 @@ double signedArea(const Vec2& a, const Vec2& b, const Vec2& c);
 // triangle, 0 for a degenerate one; negative (same magnitude) for a clockwise triangle.
 double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c);
 
+// The angle at corner p of the triangle (p, q, r), in radians, either orientation; atan2 keeps
+// tiny and obtuse angles accurate.
+double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r);
+
 // Smallest and largest interior angle, in degrees.
 double minAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c);
 double maxAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c);

@@ -48,12 +48,6 @@ Chain asChain(const std::vector<DirectedEdge>& edges) {
   return chain;
 }
 
-bool properlyCross(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
-  const int o1 = sign(orient2d(p, q, u)), o2 = sign(orient2d(p, q, v));
-  const int o3 = sign(orient2d(u, v, p)), o4 = sign(orient2d(u, v, q));
-  return o1 * o2 < 0 && o3 * o4 < 0;
-}
-
 struct Start {
   std::vector<Vec2> points;
   std::vector<AdvancingFront::SeedEdge> seeds;
@@ -250,8 +244,8 @@ class TestFrontWalls : public QObject {
     QVERIFY(mesh.numTriangles() > 50);
     for (const Triangle& t : mesh.triangles)
       for (int i = 0; i < 3; ++i)
-        QVERIFY(!properlyCross(mesh.point(t[i]), mesh.point(t[(i + 1) % 3]), domain.point(p),
-                               domain.point(q)));
+        QVERIFY(!segmentsCrossProperly(mesh.point(t[i]), mesh.point(t[(i + 1) % 3]),
+                                       domain.point(p), domain.point(q)));
     std::vector<DirectedEdge> rest = af.exposedEdges();
     for (const DirectedEdge& e : obstacles)  // obstacles are not exposed: they are not its own
       QVERIFY(std::find(rest.begin(), rest.end(), e) == rest.end());

@@ -11,10 +11,6 @@ namespace {
 
 using namespace step_colours;
 
-bool validVertex(const TriMesh& mesh, int v) {
-  return v >= 0 && v < mesh.numPoints();
-}
-
 void showPoint(PolyActor& actor, const Vec2& p) {
   actor.setGeometry({p}, {0});
 }
@@ -93,8 +89,8 @@ void ImproveOverlayLayer::show(const StepEvent& event, const TriMesh& mesh) {
       markedPoint_ = move->from;
     }
   } else if (const auto* flip = std::get_if<EdgeFlip>(&event)) {
-    if (validVertex(mesh, flip->a) && validVertex(mesh, flip->b) && validVertex(mesh, flip->c) &&
-        validVertex(mesh, flip->d)) {
+    if (mesh.hasPoint(flip->a) && mesh.hasPoint(flip->b) && mesh.hasPoint(flip->c) &&
+        mesh.hasPoint(flip->d)) {
       const Vec2 a = mesh.point(flip->a), b = mesh.point(flip->b), c = mesh.point(flip->c),
                  d = mesh.point(flip->d);
       showLines(quad_, {a, c, c, b, b, d, d, a});
