@@ -54,6 +54,7 @@
 #include "ui/stepper/improve_panel.h"
 #include "ui/stepper/step_controller.h"
 #include "ui/stepper/stepper.h"
+#include "ui/style/actions.h"
 #include "ui/style/quality_colours.h"
 #include "ui/view/vtk_view.h"
 
@@ -72,34 +73,6 @@ constexpr int kValidationDelayMs = 60;
 constexpr QSize kDefaultWindowSize(1480, 920);
 // The default layout keeps at least this share of the window's width for the view.
 constexpr double kLeastViewShare = 0.4;
-
-QIcon icon(const char* name) {
-  return QIcon(QStringLiteral(":/icons/%1.svg").arg(name));
-}
-
-// An action whose tooltip names its shortcut, so the toolbar teaches the keyboard.
-QAction* makeAction(QObject* parent, const QString& objectName, const QString& text,
-                    const char* iconName, const QKeySequence& shortcut, const QString& tip) {
-  auto* a = new QAction(text, parent);
-  a->setObjectName(objectName);
-  if (iconName) a->setIcon(icon(iconName));
-  if (!shortcut.isEmpty()) a->setShortcut(shortcut);
-  QString tooltip =
-      tip.isEmpty() ? QString(text).remove('&').remove(QStringLiteral("\u2026")) : tip;
-  if (!shortcut.isEmpty())
-    tooltip += QStringLiteral(" (%1)").arg(shortcut.toString(QKeySequence::NativeText));
-  a->setToolTip(tooltip);
-  a->setStatusTip(tooltip);
-  return a;
-}
-
-QAction* makeToggle(QObject* parent, const QString& objectName, const QString& text, bool on,
-                    const QString& tip) {
-  auto* a = makeAction(parent, objectName, text, nullptr, {}, tip);
-  a->setCheckable(true);
-  a->setChecked(on);
-  return a;
-}
 
 QString formatCoordinate(double value, double worldPerPixel) {
   // Enough decimals to tell neighbouring pixels apart.
@@ -146,6 +119,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
       {[this](const QString& title, const QString& message) { reportError(title, message); },
        [this](const QString& message) { messageLabel_->setFullText(message); },
        [this] { return maybeSave(); }});
+  stepper_->tabifyDocks(docks_.mesher, docks_.quality);
   createMenus();
   createToolBars();
   createStatusBar();
@@ -197,8 +171,14 @@ void MainWindow::createLayers() {
 }
 
 void MainWindow::createActions() {
-  QUndoStack* stack = document_->undoStack();
-  // File
+  createFileActions();
+  createEditActions();
+  createToolActions();
+  createViewActions();
+  createMeshActions();
+}
+
+void MainWindow::createFileActions() {
   auto* newAction = makeAction(this, "actionNew", tr("&New"), "new", QKeySequence::New,
                                tr("Start an empty domain"));
   connect(newAction, &QAction::triggered, this, &MainWindow::newDocument);
@@ -209,7 +189,8 @@ void MainWindow::createActions() {
                                 tr("Save the project"));
   connect(saveAction, &QAction::triggered, this, &MainWindow::save);
   auto* saveAs = makeAction(this, "actionSaveAs", tr("Save &As\u2026"), "save-as",
-                            QKeySequence::SaveAs, tr("Save the project under a new name"));
+                            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),
+                            tr("Save the project under a new name"));
   connect(saveAs, &QAction::triggered, this, &MainWindow::saveAsDialog);
   auto* exportAction = makeAction(
       this, "actionExport", tr("&Export\u2026"), "export", QKeySequence(Qt::CTRL | Qt::Key_E),
@@ -217,8 +198,10 @@ void MainWindow::createActions() {
   connect(exportAction, &QAction::triggered, this, &MainWindow::exportDialog);
   auto* quit = makeAction(this, "actionQuit", tr("&Quit"), nullptr, QKeySequence::Quit, {});
   connect(quit, &QAction::triggered, this, &QWidget::close);
+}
 
-  // Edit
+void MainWindow::createEditActions() {
+  QUndoStack* stack = document_->undoStack();
   QAction* undo = stack->createUndoAction(this, tr("&Undo"));
   undo->setObjectName("actionUndo");
   undo->setIcon(icon("undo"));
@@ -243,8 +226,9 @@ void MainWindow::createActions() {
                              QKeySequence(Qt::SHIFT | Qt::Key_Delete),
                              tr("Delete the whole loops the selection touches, with their holes"));
   connect(delLoop, &QAction::triggered, editor_, &BoundaryEditor::deleteSelectedChains);
+}
 
-  // Tools
+void MainWindow::createToolActions() {
   toolGroup_ = new QActionGroup(this);
   struct ToolSpec {
     BoundaryEditor::Tool tool;
@@ -287,8 +271,9 @@ void MainWindow::createActions() {
     gridLayer_->setVisible(on);
     if (QAction* grid = action("actionShowGrid")) grid->setChecked(on);
   });
+}
 
-  // View
+void MainWindow::createViewActions() {
   auto* fit = makeAction(this, "actionFit", tr("&Fit to Data"), "fit", QKeySequence(Qt::Key_F),
                          tr("Show everything"));
   connect(fit, &QAction::triggered, view_, &VtkView::fitToData);
@@ -332,13 +317,13 @@ void MainWindow::createActions() {
             [this](bool on) { markerLayer_->setVisible(on); });
   bindLayer(makeToggle(this, "actionShowGrid", tr("&Grid"), false, tr("Show the snapping grid")),
             [this](bool on) { gridLayer_->setVisible(on); });
+}
 
-  // Mesh
-  auto* mesh =
-      makeAction(this, "actionMesh", tr("&Mesh"), "mesh", QKeySequence(Qt::CTRL | Qt::Key_M),
-                 tr("Mesh the domain with the Mesher dock's options"));
-  auto* cancel = makeAction(this, "actionCancelMesh", tr("&Cancel Meshing"), "cancel",
-                            QKeySequence(Qt::CTRL | Qt::Key_Period), tr("Stop the running mesher"));
+void MainWindow::createMeshActions() {
+  makeAction(this, "actionMesh", tr("&Mesh"), "mesh", QKeySequence(Qt::CTRL | Qt::Key_M),
+             tr("Mesh the domain with the Mesher dock's options"));
+  makeAction(this, "actionCancelMesh", tr("&Cancel Meshing"), "cancel",
+             QKeySequence(Qt::CTRL | Qt::Key_Period), tr("Stop the running mesher"));
   auto* clear = makeAction(this, "actionClearMesh", tr("C&lear Mesh"), "clear-mesh", {},
                            tr("Remove the mesh (undoable)"));
   connect(clear, &QAction::triggered, this, [this] {
@@ -346,8 +331,6 @@ void MainWindow::createActions() {
       document_->undoStack()->push(
           new SetMeshCommand(*document_, tr("Clear mesh"), nullptr, nullptr));
   });
-  Q_UNUSED(mesh);
-  Q_UNUSED(cancel);
 }
 
 void MainWindow::createDocks() {
@@ -359,7 +342,8 @@ void MainWindow::createDocks() {
   boundaryPanel_ = new BoundaryPanel(*document_, *editor_, action("actionSnap"));
   connect(boundaryPanel_, &BoundaryPanel::gridSpacingChanged, gridLayer_, &GridLayer::setSpacing);
   connect(boundaryPanel_, &BoundaryPanel::resampleRequested, this, &MainWindow::resampleSelection);
-  makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
+  docks_.boundary =
+      makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
 
   // Display: the layer toggles as check boxes, and how to colour the mesh.
   auto* display = new QWidget;
@@ -397,16 +381,16 @@ void MainWindow::createDocks() {
     displayLayout->addWidget(box);
   }
   displayLayout->addStretch(1);
-  auto* displayDock = makeDock("displayDock", tr("Display"), display, Qt::LeftDockWidgetArea);
+  docks_.display = makeDock("displayDock", tr("Display"), display, Qt::LeftDockWidgetArea);
 
   undoView_ = new QUndoView(document_->undoStack());
   undoView_->setEmptyLabel(tr("<opened>"));
   undoView_->setObjectName("undoView");
-  auto* historyDock = makeDock("historyDock", tr("History"), undoView_, Qt::LeftDockWidgetArea);
+  docks_.history = makeDock("historyDock", tr("History"), undoView_, Qt::LeftDockWidgetArea);
 
   problemsPanel_ = new ProblemsPanel;
   connect(problemsPanel_, &ProblemsPanel::issueActivated, this, &MainWindow::showIssue);
-  auto* problemsDock =
+  docks_.problems =
       makeDock("problemsDock", tr("Problems"), problemsPanel_, Qt::LeftDockWidgetArea);
 
   mesherPanel_ = new MesherPanel(*document_);
@@ -420,7 +404,7 @@ void MainWindow::createDocks() {
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
   connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
           &MesherPanel::cancelMeshing);
-  makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
+  docks_.mesher = makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
 
   qualityPanel_ = new QualityPanel(*document_);
   connect(qualityPanel_, &QualityPanel::metricChanged, meshLayer_, &MeshLayer::setMetric);
@@ -430,24 +414,22 @@ void MainWindow::createDocks() {
             if (!text.isEmpty()) messageLabel_->setFullText(text);
           });
   connect(qualityPanel_, &QualityPanel::zoomToTriangleRequested, this, &MainWindow::zoomToTriangle);
-  auto* qualityDock =
-      makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
+  docks_.quality = makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
 
   improvePanel_ = new ImprovePanel(*document_);
   connect(improvePanel_, &ImprovePanel::status, this,
           [this](const QString& text) { messageLabel_->setFullText(text); });
-  auto* improveDock =
-      makeDock("improveDock", tr("Improve"), improvePanel_, Qt::RightDockWidgetArea);
+  docks_.improve = makeDock("improveDock", tr("Improve"), improvePanel_, Qt::RightDockWidgetArea);
   // Its runs are shown in the view, the mesh updated step by step.
   improveDisplay_ =
       new ImproveDisplay(improvePanel_->controller(), *document_, *view_, *meshLayer_, this);
 
-  tabifyDockWidget(displayDock, historyDock);
-  tabifyDockWidget(historyDock, problemsDock);
+  tabifyDockWidget(docks_.display, docks_.history);
+  tabifyDockWidget(docks_.history, docks_.problems);
   // The Improve dock has its own before/after histogram, so it can share the Quality dock's room.
-  tabifyDockWidget(qualityDock, improveDock);
-  displayDock->raise();
-  qualityDock->raise();
+  tabifyDockWidget(docks_.quality, docks_.improve);
+  docks_.display->raise();
+  docks_.quality->raise();
 }
 
 void MainWindow::createMenus() {
@@ -882,10 +864,10 @@ void MainWindow::showEvent(QShowEvent* event) {
   // Dock sizes apply once the window has its size; a restored state already has them.
   if (layoutRestored_) return;
   layoutRestored_ = true;
-  auto* boundary = findChild<QDockWidget*>("boundaryDock");
-  auto* display = findChild<QDockWidget*>("displayDock");
-  auto* mesher = findChild<QDockWidget*>("mesherDock");
-  auto* quality = findChild<QDockWidget*>("qualityDock");
+  QDockWidget* boundary = docks_.boundary;
+  QDockWidget* display = docks_.display;
+  QDockWidget* mesher = docks_.mesher;
+  QDockWidget* quality = docks_.quality;
   // Wide enough for the panels' contents, so they do not scroll sideways.
   const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
   const int left = std::max(300, boundaryPanel_->minimumSizeHint().width() + scrollBar);
@@ -897,8 +879,8 @@ void MainWindow::showEvent(QShowEvent* event) {
   if (view_->width() < kLeastViewShare * width()) {
     // Two columns of docks leave the view a strip of a small window: the left column's docks
     // join the right column's top tabs, and the one column leaves the view most of the width.
-    for (const char* name : {"boundaryDock", "displayDock", "historyDock", "problemsDock"})
-      tabifyDockWidget(mesher, findChild<QDockWidget*>(name));
+    for (QDockWidget* dock : {docks_.boundary, docks_.display, docks_.history, docks_.problems})
+      tabifyDockWidget(mesher, dock);
     mesher->raise();
     const int column =
         std::min(right, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));

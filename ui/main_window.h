@@ -11,6 +11,7 @@
 class QAction;
 class QActionGroup;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QUndoView;
@@ -87,6 +88,11 @@ class MainWindow : public QMainWindow {
  private:
   void createLayers();
   void createActions();
+  void createFileActions();
+  void createEditActions();
+  void createToolActions();
+  void createViewActions();
+  void createMeshActions();
   void createMenus();
   void createToolBars();
   void createDocks();
@@ -135,6 +141,15 @@ class MainWindow : public QMainWindow {
   BoundaryPanel* boundaryPanel_;
   Stepper* stepper_;
   QUndoView* undoView_;
+  struct Docks {
+    QDockWidget* boundary = nullptr;
+    QDockWidget* display = nullptr;
+    QDockWidget* history = nullptr;
+    QDockWidget* problems = nullptr;
+    QDockWidget* mesher = nullptr;
+    QDockWidget* quality = nullptr;
+    QDockWidget* improve = nullptr;
+  } docks_;
 
   QActionGroup* toolGroup_;
   QMenu* recentMenu_;

@@ -11,6 +11,7 @@
 #include "core/front/front.h"
 #include "core/front/front_index.h"
 #include "core/front/front_options.h"
+#include "core/front/front_view.h"
 #include "core/operation/operation.h"
 #include "core/sizing/size_field.h"
 
@@ -24,7 +25,7 @@ namespace fm {
 // When the ball has doubled maxBallDoublings times in vain, the constrained-Delaunay choice among
 // the visible front nodes decides, which always exists for a valid front, so the run ends.
 // A broken front is an OperationError event, never a hang.
-class AdvancingFront final : public Operation {
+class AdvancingFront final : public Operation, public FrontView {
  public:
   // A front edge to start from, with the tag of the triangles that will be built on its side.
   struct SeedEdge {
@@ -69,7 +70,6 @@ class AdvancingFront final : public Operation {
   // Fill the FrontStep records (radii, candidates, front edges removed and added). Off by
   // default: batch runs do not pay for them.
   void setRecording(bool on) override { recording_ = on; }
-  bool recording() const { return recording_; }
 
   // Room for this many more triangles (and their new vertices) before any array grows: a run
   // whose size is known ahead (a divide and conquer leaf) then fills its arrays in place, instead
@@ -89,13 +89,16 @@ class AdvancingFront final : public Operation {
   TriMesh takeMesh() { return std::move(mesh_); }
 
   bool failed() const { return failed_; }
-  const Front& front() const { return front_; }
+  const Front& front() const override { return front_; }
   std::int64_t stepsTaken() const { return steps_; }
   // The front edge the next step will build on (the queue's head), or -1 when done.
-  int nextBaseEdge() { return done() ? -1 : front_.peekShortest(); }
+  int nextBaseEdge() override { return done() ? -1 : front_.peekShortest(); }
   int fallbackSteps() const { return fallbackSteps_; }
   // The vertices not yet reached by the front (isolated domain vertices).
-  std::vector<int> freeVertices() const;
+  std::vector<int> freeVertices() const override;
+  void* view(const std::type_info& type) override {
+    return type == typeid(FrontView) ? static_cast<FrontView*>(this) : nullptr;
+  }
   // The front edges a walled run could not advance (after the run: the whole front but the
   // obstacles), in front-id order.
   std::vector<DirectedEdge> exposedEdges() const;

@@ -32,7 +32,7 @@ double TraceReplay::progress() const {
   return n == 0 ? 1.0 : static_cast<double>(next_) / static_cast<double>(n);
 }
 
-int TraceReplay::nextBaseEdge() const {
+int TraceReplay::nextBaseEdge() {
   if (next_ >= trace_->steps.size()) return -1;
   const DirectedEdge& base = trace_->steps[next_].base;
   return base.first < 0 || base.first >= mesh_.numPoints() ? -1

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "core/front/front.h"
+#include "core/front/front_view.h"
 #include "core/io/step_trace.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/operation.h"
@@ -14,7 +15,7 @@ namespace fm {
 // against the front it keeps, and returns the recorded step. A trace that contradicts itself
 // (an edge removed that is not on the front, a vertex id out of order) ends in an error event
 // that names the step; a trace that ended in an error replays that error last.
-class TraceReplay final : public Operation {
+class TraceReplay final : public Operation, public FrontView {
  public:
   explicit TraceReplay(std::shared_ptr<const StepTrace> trace);
 
@@ -24,10 +25,13 @@ class TraceReplay final : public Operation {
   const TriMesh& mesh() const override { return mesh_; }
   std::unique_ptr<Operation> clone() const override { return std::make_unique<TraceReplay>(*this); }
 
-  const Front& front() const { return front_; }
+  const Front& front() const override { return front_; }
   const StepTrace& trace() const { return *trace_; }
   // The front edge the next step builds on, or -1.
-  int nextBaseEdge() const;
+  int nextBaseEdge() override;
+  void* view(const std::type_info& type) override {
+    return type == typeid(FrontView) ? static_cast<FrontView*>(this) : nullptr;
+  }
 
  private:
   OperationError fail(std::string message, const Vec2& where, std::vector<int> vertices);

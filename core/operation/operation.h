@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <typeinfo>
 
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/step_event.h"
@@ -33,7 +34,16 @@ class Operation {
   // one's (steps are deterministic). Null when the operation cannot be copied; a timeline then
   // rewinds by replaying from the start.
   virtual std::unique_ptr<Operation> clone() const { return nullptr; }
+  // What the operation offers its viewers beyond the mesh (the front it advances, ...), as the
+  // type asked for, or null: use viewOf<View>(operation).
+  virtual void* view(const std::type_info&) { return nullptr; }
 };
+
+// The operation's view of type View, or null when it has none.
+template <class View>
+View* viewOf(Operation& operation) {
+  return static_cast<View*>(operation.view(typeid(View)));
+}
 
 class CancelToken {
  public:

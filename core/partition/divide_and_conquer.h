@@ -55,6 +55,10 @@ class DivideAndConquer final : public Operation {
   TriMesh takeMesh() { return std::move(mesh_); }
 
   const PartitionTree& tree() const { return tree_; }
+  // Viewers ask for the cut tree as viewOf<const PartitionTree>.
+  void* view(const std::type_info& type) override {
+    return type == typeid(PartitionTree) ? &tree_ : nullptr;
+  }
   bool failed() const { return failed_; }
   int eventCount() const { return static_cast<int>(plan_.size()); }
   int fallbackSteps() const { return fallbackSteps_; }     // the root's constrained-Delaunay steps

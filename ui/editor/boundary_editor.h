@@ -6,7 +6,7 @@
 
 #include "ui/editor/domain_edits.h"
 #include "ui/editor/domain_pick.h"
-#include "ui/editor/domain_selection.h"
+#include "ui/document/domain_selection.h"
 #include "ui/view/view_tool.h"
 
 namespace fm::ui {

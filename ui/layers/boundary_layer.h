@@ -8,7 +8,7 @@
 
 #include "core/domain/domain.h"
 #include "core/domain/domain_issue.h"
-#include "ui/editor/domain_selection.h"
+#include "ui/document/domain_selection.h"
 #include "ui/view/poly_actor.h"
 #include "ui/view/view_layer.h"
 

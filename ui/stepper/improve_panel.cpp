@@ -22,6 +22,7 @@
 #include "ui/panels/before_after_histogram.h"
 #include "ui/stepper/step_controller.h"
 #include "ui/stepper/step_panel.h"
+#include "ui/style/actions.h"
 
 namespace fm::ui {
 
@@ -58,14 +59,6 @@ TimelineOptions timelineFor(const TriMesh& mesh) {
   options.maxSnapshots = static_cast<int>(
       std::clamp(kSnapshotBudgetBytes / bytes, 4.0, static_cast<double>(options.maxSnapshots)));
   return options;
-}
-
-QAction* makeAction(QObject* parent, const char* name, const QString& text, const QString& tip) {
-  auto* a = new QAction(text, parent);
-  a->setObjectName(name);
-  a->setToolTip(tip);
-  a->setStatusTip(tip);
-  return a;
 }
 
 struct OperationChoice {
@@ -161,17 +154,18 @@ ImprovePanel::ImprovePanel(Document& document, QWidget* parent)
   balance_ = new QCheckBox(tr("Balance valences by flips"));
   balance_->setChecked(cleanupDefaults.balanceValence);
 
-  reset_ = makeAction(this, "improveReset", tr("Reset"), tr("Back to the mesh before the run"));
-  back_ = makeAction(this, "improveBack", tr("Back"),
+  reset_ = makeAction(this, "improveReset", tr("Reset"), nullptr, {},
+                      tr("Back to the mesh before the run"));
+  back_ = makeAction(this, "improveBack", tr("Back"), nullptr, {},
                      tr("Undo the last step (replayed from a kept snapshot)"));
-  step_ = makeAction(this, "improveStep", tr("Step"),
+  step_ = makeAction(this, "improveStep", tr("Step"), nullptr, {},
                      tr("One vertex move, flip or cleanup edit (opens a run)"));
-  play_ = makeAction(this, "improvePlay", tr("Play"),
+  play_ = makeAction(this, "improvePlay", tr("Play"), nullptr, {},
                      tr("Step at the chosen speed and show the mesh as it changes"));
   play_->setCheckable(true);
-  runToEnd_ = makeAction(this, "improveRunToEnd", tr("Run to End"),
+  runToEnd_ = makeAction(this, "improveRunToEnd", tr("Run to End"), nullptr, {},
                          tr("Run the operation to its end (the editor stays live)"));
-  apply_ = makeAction(this, "improveApply", tr("Apply"),
+  apply_ = makeAction(this, "improveApply", tr("Apply"), nullptr, {},
                       tr("Keep the mesh as the run left it at this step, as one undoable step, "
                          "and close the run (at the start: nothing changes)"));
   connect(reset_, &QAction::triggered, controller_, &StepController::reset);

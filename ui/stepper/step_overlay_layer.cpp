@@ -55,10 +55,6 @@ void show(PolyActor& actor, const Lines& lines) {
   actor.setGeometry(lines.points, lines.ids);
 }
 
-bool validVertex(const TriMesh& mesh, int v) {
-  return v >= 0 && v < mesh.numPoints();
-}
-
 std::optional<Vec2> crossingPoint(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
   if (!segmentsCrossProperly(p, q, u, v)) return std::nullopt;
   const Vec2 r = q - p, s = v - u;
@@ -183,6 +179,14 @@ void StepOverlayLayer::clearAll() {
   emit changed();
 }
 
+// What the step itself draws, gathered before it is shown.
+struct StepOverlayLayer::StepShapes {
+  Lines base, opt, balls, removed, added, triangleOutline, trial, marks, ring;
+  std::array<Lines, kVerdictCount> byVerdict;
+  std::vector<Vec2> trianglePoints;
+  std::vector<int> triangleIds;
+};
+
 void StepOverlayLayer::setState(const State& state) {
   labels_.clear();
   bounds_ = BBox();
@@ -192,23 +196,46 @@ void StepOverlayLayer::setState(const State& state) {
   }
   const TriMesh& mesh = *state.mesh;
   const FrontStep* step = state.step;
-  const int phase = static_cast<int>(state.phase);
-  auto at = [&mesh](int v) { return mesh.point(v); };
-  const bool hasStep =
-      step && validVertex(mesh, step->base.first) && validVertex(mesh, step->base.second);
+  const bool hasStep = step && mesh.hasPoint(step->base.first) && mesh.hasPoint(step->base.second);
+  const bool frontUpdated = !hasStep || state.phase >= StepPhase::UpdateFront;
 
   // The front as the phase sees it: before the step until the front is updated.
   std::vector<DirectedEdge> front = state.front;
-  if (hasStep && phase < static_cast<int>(StepPhase::UpdateFront)) {
+  if (!frontUpdated) {
     std::erase_if(front, [step](const DirectedEdge& e) {
       return std::find(step->added.begin(), step->added.end(), e) != step->added.end();
     });
     front.insert(front.end(), step->removed.begin(), step->removed.end());
   }
+  showFront(mesh, front);
+
+  Lines head;
+  if (frontUpdated && mesh.hasPoint(state.queueHead.first) && mesh.hasPoint(state.queueHead.second))
+    head.add(mesh.point(state.queueHead.first), mesh.point(state.queueHead.second));
+  show(queueHead_, head);
+
+  StepShapes shapes;
+  if (hasStep) addStep(state, front, shapes);
+  showStep(shapes, state.selectedCandidate);
+  const bool problems = showProblems(mesh, state.problems);
+
+  legendContent_ = {};
+  for (size_t v = 0; v < shapes.byVerdict.size(); ++v)
+    legendContent_.verdicts[v] = !shapes.byVerdict[v].ids.empty();
+  legendContent_.crossing = crossingMarks_ > 0;
+  legendContent_.problem = problems;
+  legendContent_.picked = selected_ >= 0;
+
+  applyVisibility();
+  placeLabels();
+  emit changed();
+}
+
+void StepOverlayLayer::showFront(const TriMesh& mesh, const std::vector<DirectedEdge>& front) {
   Lines frontLines, ticks;
   for (const auto& [a, b] : front) {
-    if (!validVertex(mesh, a) || !validVertex(mesh, b)) continue;
-    const Vec2 p = at(a), q = at(b);
+    if (!mesh.hasPoint(a) || !mesh.hasPoint(b)) continue;
+    const Vec2 p = mesh.point(a), q = mesh.point(b);
     frontLines.add(p, q);
     const Vec2 d = q - p;
     const Vec2 mid = 0.5 * (p + q);
@@ -217,128 +244,122 @@ void StepOverlayLayer::setState(const State& state) {
   }
   show(frontLines_, frontLines);
   show(frontTicks_, ticks);
+}
 
-  Lines head;
-  if ((!hasStep || phase >= static_cast<int>(StepPhase::UpdateFront)) &&
-      validVertex(mesh, state.queueHead.first) && validVertex(mesh, state.queueHead.second))
-    head.add(at(state.queueHead.first), at(state.queueHead.second));
-  show(queueHead_, head);
+void StepOverlayLayer::addStep(const State& state, const std::vector<DirectedEdge>& front,
+                               StepShapes& shapes) {
+  const TriMesh& mesh = *state.mesh;
+  const FrontStep& step = *state.step;
+  const StepPhase phase = state.phase;
+  const Vec2 A = mesh.point(step.base.first), B = mesh.point(step.base.second);
+  shapes.base.add(A, B);
+  labels_.push_back({A, QStringLiteral("A %1").arg(step.base.first), kBase});
+  labels_.push_back({B, QStringLiteral("B %1").arg(step.base.second), kBase});
+  if (phase >= StepPhase::PlaceOpt) {
+    shapes.opt.point(step.opt);
+    // Opt is candidate 1 once gathered; its label says both.
+    const bool numbered = phase >= StepPhase::Gather && !step.candidates.empty() &&
+                          step.candidates.front().vertex < 0;
+    if (!numbered) labels_.push_back({step.opt, tr("Opt"), kOpt});
+  }
+  if (phase >= StepPhase::Gather && !step.radii.empty()) {
+    const size_t shownRadii = phase >= StepPhase::GrowBall ? step.radii.size() : 1;
+    for (size_t r = 0; r < shownRadii; ++r) shapes.balls.circle(step.opt, step.radii[r]);
+  }
+  if (phase >= StepPhase::Gather) addCandidates(state, front, shapes);
+  if (phase >= StepPhase::Emit) {
+    for (int k = 0; k < 3; ++k) {
+      const int v = step.triangle[static_cast<size_t>(k)];
+      if (!mesh.hasPoint(v)) continue;
+      shapes.trianglePoints.push_back(mesh.point(v));
+      shapes.triangleIds.push_back(k);
+    }
+    if (shapes.triangleIds.size() == 3) {
+      for (int k = 0; k < 3; ++k)
+        shapes.triangleOutline.add(shapes.trianglePoints[static_cast<size_t>(k)],
+                                   shapes.trianglePoints[static_cast<size_t>((k + 1) % 3)]);
+    } else {
+      shapes.trianglePoints.clear();
+      shapes.triangleIds.clear();
+    }
+  }
+  if (phase >= StepPhase::UpdateFront) {
+    for (const auto& [a, b] : step.removed)
+      if (mesh.hasPoint(a) && mesh.hasPoint(b)) shapes.removed.add(mesh.point(a), mesh.point(b));
+    for (const auto& [a, b] : step.added)
+      if (mesh.hasPoint(a) && mesh.hasPoint(b)) shapes.added.add(mesh.point(a), mesh.point(b));
+  }
+  bounds_.extend(A);
+  bounds_.extend(B);
+  bounds_.extend(step.opt);
+}
 
-  Lines base, opt, balls, removed, added, triangleOutline, trial, marks, ring;
-  std::array<Lines, kVerdictCount> byVerdict;
-  std::vector<Vec2> trianglePoints;
-  std::vector<int> triangleIds;
-  if (hasStep) {
-    const Vec2 A = at(step->base.first), B = at(step->base.second);
-    const double markSize = 0.07 * (B - A).norm();
-    base.add(A, B);
-    labels_.push_back({A, QStringLiteral("A %1").arg(step->base.first), kBase});
-    labels_.push_back({B, QStringLiteral("B %1").arg(step->base.second), kBase});
-    if (phase >= static_cast<int>(StepPhase::PlaceOpt)) {
-      opt.point(step->opt);
-      // Opt is candidate 1 once gathered; its label says both.
-      const bool numbered = phase >= static_cast<int>(StepPhase::Gather) &&
-                            !step->candidates.empty() && step->candidates.front().vertex < 0;
-      if (!numbered) labels_.push_back({step->opt, tr("Opt"), kOpt});
-    }
-    if (phase >= static_cast<int>(StepPhase::Gather) && !step->radii.empty()) {
-      const size_t shownRadii =
-          phase >= static_cast<int>(StepPhase::GrowBall) ? step->radii.size() : 1;
-      for (size_t r = 0; r < shownRadii; ++r) balls.circle(step->opt, step->radii[r]);
-    }
-    if (phase >= static_cast<int>(StepPhase::Gather)) {
-      const bool verdictsShown = phase >= static_cast<int>(StepPhase::Reject);
-      const bool scoresShown = phase >= static_cast<int>(StepPhase::Score);
-      for (size_t i = 0; i < step->candidates.size(); ++i) {
-        const Candidate& c = step->candidates[i];
-        Verdict shown = c.verdict;
-        const bool survives = c.verdict == Verdict::Accepted || c.verdict == Verdict::LowerScore;
-        if (!verdictsShown || (survives && !scoresShown)) shown = Verdict::LowerScore;
-        byVerdict[static_cast<size_t>(shown)].point(c.position);
-        // A and B are labelled already.
-        if (c.verdict != Verdict::IsBaseVertex)
-          labels_.push_back({c.position,
-                             c.vertex < 0 ? tr("%1 Opt").arg(i + 1) : QString::number(i + 1),
-                             c.vertex < 0 ? kOpt : verdictColour(shown)});
-        bounds_.extend(c.position);
-        if (static_cast<int>(i) == state.selectedCandidate) ring.point(c.position);
-        if (verdictsShown && c.verdict == Verdict::CrossesFront) {
-          // The sides AC and BC it would have made, and where they cross the front.
-          trial.add(A, c.position);
-          trial.add(B, c.position);
-          for (const auto& [u, v] : front) {
-            if (!validVertex(mesh, u) || !validVertex(mesh, v)) continue;
-            for (const auto& [end, endId] :
-                 {std::pair{A, step->base.first}, std::pair{B, step->base.second}}) {
-              if (u == endId || v == endId || u == c.vertex || v == c.vertex) continue;
-              if (auto x = crossingPoint(end, c.position, at(u), at(v))) {
-                marks.add(*x + markSize * Vec2(-1, -1), *x + markSize * Vec2(1, 1));
-                marks.add(*x + markSize * Vec2(-1, 1), *x + markSize * Vec2(1, -1));
-              }
-            }
-          }
+void StepOverlayLayer::addCandidates(const State& state, const std::vector<DirectedEdge>& front,
+                                     StepShapes& shapes) {
+  const TriMesh& mesh = *state.mesh;
+  const FrontStep& step = *state.step;
+  const Vec2 A = mesh.point(step.base.first), B = mesh.point(step.base.second);
+  const double markSize = 0.07 * (B - A).norm();
+  const bool verdictsShown = state.phase >= StepPhase::Reject;
+  const bool scoresShown = state.phase >= StepPhase::Score;
+  for (size_t i = 0; i < step.candidates.size(); ++i) {
+    const Candidate& c = step.candidates[i];
+    Verdict shown = c.verdict;
+    const bool survives = c.verdict == Verdict::Accepted || c.verdict == Verdict::LowerScore;
+    if (!verdictsShown || (survives && !scoresShown)) shown = Verdict::LowerScore;
+    shapes.byVerdict[static_cast<size_t>(shown)].point(c.position);
+    // A and B are labelled already.
+    if (c.verdict != Verdict::IsBaseVertex)
+      labels_.push_back({c.position,
+                         c.vertex < 0 ? tr("%1 Opt").arg(i + 1) : QString::number(i + 1),
+                         c.vertex < 0 ? kOpt : verdictColour(shown)});
+    bounds_.extend(c.position);
+    if (static_cast<int>(i) == state.selectedCandidate) shapes.ring.point(c.position);
+    if (!verdictsShown || c.verdict != Verdict::CrossesFront) continue;
+    // The sides AC and BC it would have made, and where they cross the front.
+    shapes.trial.add(A, c.position);
+    shapes.trial.add(B, c.position);
+    for (const auto& [u, v] : front) {
+      if (!mesh.hasPoint(u) || !mesh.hasPoint(v)) continue;
+      for (const auto& [end, endId] :
+           {std::pair{A, step.base.first}, std::pair{B, step.base.second}}) {
+        if (u == endId || v == endId || u == c.vertex || v == c.vertex) continue;
+        if (auto x = crossingPoint(end, c.position, mesh.point(u), mesh.point(v))) {
+          shapes.marks.add(*x + markSize * Vec2(-1, -1), *x + markSize * Vec2(1, 1));
+          shapes.marks.add(*x + markSize * Vec2(-1, 1), *x + markSize * Vec2(1, -1));
         }
       }
     }
-    if (phase >= static_cast<int>(StepPhase::Emit)) {
-      for (int k = 0; k < 3; ++k) {
-        const int v = step->triangle[static_cast<size_t>(k)];
-        if (!validVertex(mesh, v)) continue;
-        trianglePoints.push_back(at(v));
-        triangleIds.push_back(k);
-      }
-      if (triangleIds.size() == 3) {
-        triangleOutline.add(trianglePoints[0], trianglePoints[1]);
-        triangleOutline.add(trianglePoints[1], trianglePoints[2]);
-        triangleOutline.add(trianglePoints[2], trianglePoints[0]);
-      } else {
-        trianglePoints.clear();
-        triangleIds.clear();
-      }
-    }
-    if (phase >= static_cast<int>(StepPhase::UpdateFront)) {
-      for (const auto& [a, b] : step->removed)
-        if (validVertex(mesh, a) && validVertex(mesh, b)) removed.add(at(a), at(b));
-      for (const auto& [a, b] : step->added)
-        if (validVertex(mesh, a) && validVertex(mesh, b)) added.add(at(a), at(b));
-    }
-    bounds_.extend(A);
-    bounds_.extend(B);
-    bounds_.extend(step->opt);
   }
-  show(base_, base);
-  show(opt_, opt);
-  show(balls_, balls);
-  show(removed_, removed);
-  show(added_, added);
-  show(trialSides_, trial);
-  show(crossMarks_, marks);
-  show(selectedRing_, ring);
-  show(newTriangleOutline_, triangleOutline);
-  newTriangle_.setGeometry(trianglePoints, triangleIds);
-  for (size_t v = 0; v < byVerdict.size(); ++v) show(*candidates_[v], byVerdict[v]);
-  selected_ = ring.ids.empty() ? -1 : state.selectedCandidate;
-  crossingMarks_ = static_cast<int>(marks.ids.size() / 4);  // two strokes per mark
+}
 
+void StepOverlayLayer::showStep(const StepShapes& shapes, int selectedCandidate) {
+  show(base_, shapes.base);
+  show(opt_, shapes.opt);
+  show(balls_, shapes.balls);
+  show(removed_, shapes.removed);
+  show(added_, shapes.added);
+  show(trialSides_, shapes.trial);
+  show(crossMarks_, shapes.marks);
+  show(selectedRing_, shapes.ring);
+  show(newTriangleOutline_, shapes.triangleOutline);
+  newTriangle_.setGeometry(shapes.trianglePoints, shapes.triangleIds);
+  for (size_t v = 0; v < shapes.byVerdict.size(); ++v) show(*candidates_[v], shapes.byVerdict[v]);
+  selected_ = shapes.ring.ids.empty() ? -1 : selectedCandidate;
+  crossingMarks_ = static_cast<int>(shapes.marks.ids.size() / 4);  // two strokes per mark
+}
+
+bool StepOverlayLayer::showProblems(const TriMesh& mesh,
+                                    const std::vector<FrontProblem>& problems) {
   Lines problemEdges, problemPoints;
-  for (const FrontProblem& p : state.problems) {
+  for (const FrontProblem& p : problems) {
     for (const auto& [a, b] : p.edges)
-      if (validVertex(mesh, a) && validVertex(mesh, b)) problemEdges.add(at(a), at(b));
+      if (mesh.hasPoint(a) && mesh.hasPoint(b)) problemEdges.add(mesh.point(a), mesh.point(b));
     problemPoints.point(p.where);
   }
   show(problemEdges_, problemEdges);
   show(problemPoints_, problemPoints);
-
-  legendContent_ = {};
-  for (size_t v = 0; v < byVerdict.size(); ++v)
-    legendContent_.verdicts[v] = !byVerdict[v].ids.empty();
-  legendContent_.crossing = crossingMarks_ > 0;
-  legendContent_.problem = !problemPoints.ids.empty();
-  legendContent_.picked = selected_ >= 0;
-
-  applyVisibility();
-  placeLabels();
-  emit changed();
+  return !problemPoints.ids.empty();
 }
 
 void StepOverlayLayer::placeLabels() {

@@ -81,7 +81,15 @@ class StepOverlayLayer : public ViewLayer {
     QString text;
     QColor colour;
   };
+  struct StepShapes;
   std::vector<PolyActor*> actors();
+  void showFront(const TriMesh& mesh, const std::vector<DirectedEdge>& front);
+  void addStep(const State& state, const std::vector<DirectedEdge>& front, StepShapes& shapes);
+  void addCandidates(const State& state, const std::vector<DirectedEdge>& front,
+                     StepShapes& shapes);
+  void showStep(const StepShapes& shapes, int selectedCandidate);
+  // Draws the problems' edges and points; true when there were any.
+  bool showProblems(const TriMesh& mesh, const std::vector<FrontProblem>& problems);
   void placeLabels();
 
   PolyActor frontLines_;

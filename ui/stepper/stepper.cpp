@@ -20,12 +20,13 @@
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/front/front_state.h"
+#include "core/front/front_view.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
 #include "core/io/trace_replay.h"
 #include "core/io/triangle_format.h"
-#include "core/partition/divide_and_conquer.h"
-#include "core/sizing/domain_size_field.h"
+#include "core/partition/partition_tree.h"
+#include "core/pipeline/make_mesher.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
 #include "ui/document/mesh_failure.h"
@@ -41,6 +42,7 @@
 #include "ui/stepper/step_overlay_layer.h"
 #include "ui/stepper/step_panel.h"
 #include "ui/stepper/teaching_panel.h"
+#include "ui/style/actions.h"
 #include "ui/view/vtk_view.h"
 
 namespace fm::ui {
@@ -51,19 +53,6 @@ constexpr int kLegendMargin = 10;
 // A partition run has a few hundred events at most, each costing a node's assembly to replay:
 // a snapshot at every one of them (thinned as the run grows) makes scrubbing instant.
 constexpr TimelineOptions kPartitionTimeline{1, 40};
-
-QAction* makeAction(QObject* parent, const QString& name, const QString& text,
-                    const QKeySequence& shortcut, const QString& tip) {
-  auto* a = new QAction(text, parent);
-  a->setObjectName(name);
-  if (!shortcut.isEmpty()) a->setShortcut(shortcut);
-  QString tooltip = tip;
-  if (!shortcut.isEmpty())
-    tooltip += QStringLiteral(" (%1)").arg(shortcut.toString(QKeySequence::NativeText));
-  a->setToolTip(tooltip);
-  a->setStatusTip(tooltip);
-  return a;
-}
 
 // A caption box along the bottom of an exported step image.
 void paintCaption(QPainter& painter, const QSize& size, const QString& text) {
@@ -107,7 +96,7 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
   legend_->move(kLegendMargin, kLegendMargin);
   legend_->hide();
   createActions();
-  createDocks(window);
+  createDocks();
 
   controller_->setCheck([this](const StepEvent& event) { return check(event); });
   connect(controller_, &StepController::stepped, this, &Stepper::refresh);
@@ -173,23 +162,24 @@ bool Stepper::eventFilter(QObject* watched, QEvent* event) {
 
 void Stepper::createActions() {
   auto add = [this](QAction* a) {
-    actions_.push_back(a);
     window_.addAction(a);
     return a;
   };
-  auto* step = add(makeAction(this, "actionStep", tr("Step"), QKeySequence(Qt::Key_Right),
-                              tr("Make one triangle")));
+  auto* step = actions_.step =
+      add(makeAction(this, "actionStep", tr("Step"), nullptr, QKeySequence(Qt::Key_Right),
+                     tr("Make one triangle")));
   connect(step, &QAction::triggered, this, [this] {
     if (ensureSession()) controller_->step();
   });
-  auto* many = add(makeAction(this, "actionStepMany", tr("Step \u00d7N"),
-                              QKeySequence(Qt::SHIFT | Qt::Key_Right),
-                              tr("Make N triangles (N in the Step controls)")));
+  auto* many = actions_.stepMany = add(makeAction(this, "actionStepMany", tr("Step \u00d7N"),
+                                                  nullptr, QKeySequence(Qt::SHIFT | Qt::Key_Right),
+                                                  tr("Make N triangles (N in the Step controls)")));
   connect(many, &QAction::triggered, this, [this] {
     if (ensureSession()) controller_->stepMany(panel_->stepCount());
   });
-  auto* play = add(makeAction(this, "actionPlay", tr("Play"), QKeySequence(Qt::Key_P),
-                              tr("Play or pause at the chosen speed")));
+  auto* play = actions_.play =
+      add(makeAction(this, "actionPlay", tr("Play"), nullptr, QKeySequence(Qt::Key_P),
+                     tr("Play or pause at the chosen speed")));
   play->setCheckable(true);
   connect(play, &QAction::triggered, this, [this](bool on) {
     if (on && ensureSession())
@@ -198,56 +188,68 @@ void Stepper::createActions() {
       controller_->pause();
     updateActions();
   });
-  auto* back = add(makeAction(this, "actionStepBack", tr("Back"), QKeySequence(Qt::Key_Left),
-                              tr("Undo the last step (replayed from a kept snapshot)")));
+  auto* back = actions_.back =
+      add(makeAction(this, "actionStepBack", tr("Back"), nullptr, QKeySequence(Qt::Key_Left),
+                     tr("Undo the last step (replayed from a kept snapshot)")));
   connect(back, &QAction::triggered, controller_, &StepController::back);
-  auto* reset = add(makeAction(this, "actionStepReset", tr("Reset"), QKeySequence(Qt::Key_Home),
-                               tr("Back to the starting front")));
+  auto* reset = actions_.reset =
+      add(makeAction(this, "actionStepReset", tr("Reset"), nullptr, QKeySequence(Qt::Key_Home),
+                     tr("Back to the starting front")));
   connect(reset, &QAction::triggered, controller_, &StepController::reset);
-  auto* end = add(makeAction(this, "actionRunToEnd", tr("Run to End"), QKeySequence(Qt::Key_End),
-                             tr("Step until the front is closed (or a problem halts it)")));
+  auto* end = actions_.runToEnd =
+      add(makeAction(this, "actionRunToEnd", tr("Run to End"), nullptr, QKeySequence(Qt::Key_End),
+                     tr("Step until the front is closed (or a problem halts it)")));
   connect(end, &QAction::triggered, this, [this] {
     if (ensureSession()) controller_->runToEnd();
   });
 
-  auto* exportStep =
-      add(makeAction(this, "actionExportStepImage", tr("Export Step Image\u2026"), {},
+  auto* exportStep = actions_.exportStepImage =
+      add(makeAction(this, "actionExportStepImage", tr("Export Step Image\u2026"), nullptr, {},
                      tr("Save the view with the legend and the step's caption")));
   connect(exportStep, &QAction::triggered, this, &Stepper::exportStepDialog);
-  auto* frames = add(makeAction(this, "actionExportFrames", tr("Export Frame Sequence\u2026"), {},
-                                tr("Save a PNG every k steps of the run, for slides and videos")));
+  auto* frames = actions_.exportFrames =
+      add(makeAction(this, "actionExportFrames", tr("Export Frame Sequence\u2026"), nullptr, {},
+                     tr("Save a PNG every k steps of the run, for slides and videos")));
   connect(frames, &QAction::triggered, this, &Stepper::exportFramesDialog);
-  auto* trace = add(makeAction(this, "actionLoadTrace", tr("Load Trace\u2026"), {},
-                               tr("Replay a trace written by frontmesh-cli mesh --trace")));
+  auto* trace = actions_.loadTrace =
+      add(makeAction(this, "actionLoadTrace", tr("Load Trace\u2026"), nullptr, {},
+                     tr("Replay a trace written by frontmesh-cli mesh --trace")));
   connect(trace, &QAction::triggered, this, &Stepper::loadTraceDialog);
-  auto* saveFront = add(makeAction(this, "actionSaveFront", tr("Save Front\u2026"), {},
-                                   tr("Save the current front as a domain (.poly)")));
+  auto* saveFront = actions_.saveFront =
+      add(makeAction(this, "actionSaveFront", tr("Save Front\u2026"), nullptr, {},
+                     tr("Save the current front as a domain (.poly)")));
   connect(saveFront, &QAction::triggered, this, &Stepper::saveFrontDialog);
-  auto* loadFront = add(makeAction(this, "actionLoadFront", tr("Load Front\u2026"), {},
-                                   tr("Step the advancing front from a saved front (.poly), "
-                                      "even a broken one")));
+  auto* loadFront = actions_.loadFront =
+      add(makeAction(this, "actionLoadFront", tr("Load Front\u2026"), nullptr, {},
+                     tr("Step the advancing front from a saved front (.poly), "
+                        "even a broken one")));
   connect(loadFront, &QAction::triggered, this, &Stepper::loadFrontDialog);
-  auto* keep = add(makeAction(this, "actionKeepSteppedMesh", tr("Keep Stepped Mesh"), {},
-                              tr("Make the mesh stepped so far the document's mesh (undoable)")));
+  auto* keep = actions_.keepMesh =
+      add(makeAction(this, "actionKeepSteppedMesh", tr("Keep Stepped Mesh"), nullptr, {},
+                     tr("Make the mesh stepped so far the document's mesh (undoable)")));
   connect(keep, &QAction::triggered, this, &Stepper::keepMesh);
-  auto* stop = add(makeAction(this, "actionEndStepping", tr("End Stepping"), {},
-                              tr("Leave the stepping session and show the document's mesh")));
+  auto* stop = actions_.endStepping =
+      add(makeAction(this, "actionEndStepping", tr("End Stepping"), nullptr, {},
+                     tr("Leave the stepping session and show the document's mesh")));
   connect(stop, &QAction::triggered, this, &Stepper::endSession);
-  auto* legend = add(makeAction(this, "actionShowStepLegend", tr("Step &Legend"), {},
-                                tr("Show what the step overlay's colours mean")));
+  auto* legend = actions_.showLegend =
+      add(makeAction(this, "actionShowStepLegend", tr("Step &Legend"), nullptr, {},
+                     tr("Show what the step overlay's colours mean")));
   legend->setCheckable(true);
   legend->setChecked(true);
   connect(legend, &QAction::toggled, this, [this] { updateActions(); });
-  auto* follow = add(makeAction(this, "actionFollowStep", tr("&Follow the Step"), {},
-                                tr("Pan and zoom to each step's neighbourhood (not while play "
-                                   "takes several steps a frame)")));
+  auto* follow = actions_.followStep =
+      add(makeAction(this, "actionFollowStep", tr("&Follow the Step"), nullptr, {},
+                     tr("Pan and zoom to each step's neighbourhood (not while play "
+                        "takes several steps a frame)")));
   follow->setCheckable(true);
   follow->setChecked(true);
   connect(follow, &QAction::toggled, this, [this](bool on) {
     if (on && controller_->active()) followStep();
   });
-  auto* labels = add(makeAction(this, "actionShowStepLabels", tr("Step L&abels"), {},
-                                tr("Number the candidates and name A, B and Opt in the view")));
+  auto* labels = actions_.showLabels =
+      add(makeAction(this, "actionShowStepLabels", tr("Step L&abels"), nullptr, {},
+                     tr("Number the candidates and name A, B and Opt in the view")));
   labels->setCheckable(true);
   labels->setChecked(true);
   connect(labels, &QAction::toggled, overlay_, &StepOverlayLayer::setLabelsVisible);
@@ -259,58 +261,51 @@ void Stepper::createActions() {
 }
 
 void Stepper::fillMenu(QMenu* menu) {
-  auto action = [this](const char* name) { return window_.findChild<QAction*>(name); };
-  for (const char* name : {"actionStep", "actionStepMany", "actionPlay", "actionStepBack",
-                           "actionStepReset", "actionRunToEnd"})
-    menu->addAction(action(name));
+  const Actions& a = actions_;
+  menu->addActions({a.step, a.stepMany, a.play, a.back, a.reset, a.runToEnd});
   menu->addSeparator();
-  for (const char* name : {"actionLoadTrace", "actionSaveFront", "actionLoadFront"})
-    menu->addAction(action(name));
+  menu->addActions({a.loadTrace, a.saveFront, a.loadFront});
   menu->addSeparator();
-  menu->addAction(action("actionExportStepImage"));
-  menu->addAction(action("actionExportFrames"));
+  menu->addActions({a.exportStepImage, a.exportFrames});
   menu->addSeparator();
-  menu->addAction(action("actionShowStepLegend"));
-  menu->addAction(action("actionShowStepLabels"));
-  menu->addAction(action("actionFollowStep"));
+  menu->addActions({a.showLegend, a.showLabels, a.followStep});
   menu->addSeparator();
-  menu->addAction(action("actionKeepSteppedMesh"));
-  menu->addAction(action("actionEndStepping"));
+  menu->addActions({a.keepMesh, a.endStepping});
 }
 
-void Stepper::createDocks(QMainWindow& window) {
-  auto action = [this](const char* name) { return window_.findChild<QAction*>(name); };
+void Stepper::createDocks() {
+  const Actions& a = actions_;
   StepPanel::Options controls;
-  controls.toggles = {action("actionFollowStep")};
+  controls.toggles = {a.followStep};
   controls.idleText = tr("No stepping session: press Step to start on the domain.");
-  panel_ = new StepPanel(*controller_,
-                         {action("actionStepReset"), action("actionStepBack"), action("actionStep"),
-                          action("actionStepMany"), action("actionPlay"), action("actionRunToEnd")},
+  panel_ = new StepPanel(*controller_, {a.reset, a.back, a.step, a.stepMany, a.play, a.runToEnd},
                          controls);
   inspector_ = new InspectorPanel;
   teaching_ = new TeachingPanel;
-  debugger_ = new DebuggerPanel(
-      {action("actionLoadTrace"), action("actionSaveFront"), action("actionLoadFront")});
+  debugger_ = new DebuggerPanel({a.loadTrace, a.saveFront, a.loadFront});
   connect(debugger_, &DebuggerPanel::haltChanged, this, [this] { updateActions(); });
 
   auto makeDock = [&](const char* name, const QString& title, QWidget* content) {
-    QDockWidget* dock = addPanelDock(window, name, title, content, Qt::RightDockWidgetArea);
+    QDockWidget* dock = addPanelDock(window_, name, title, content, Qt::RightDockWidgetArea);
     docks_.push_back(dock);
     return dock;
   };
-  QDockWidget* steps = makeDock("stepDock", tr("Step Controls"), panel_);
-  QDockWidget* inspector = makeDock("inspectorDock", tr("Inspector"), inspector_);
-  QDockWidget* teaching = makeDock("teachingDock", tr("Teaching"), teaching_);
-  QDockWidget* debugger = makeDock("debuggerDock", tr("Front Debugger"), debugger_);
-  if (auto* mesher = window.findChild<QDockWidget*>("mesherDock"))
-    window.tabifyDockWidget(mesher, steps);
-  if (auto* quality = window.findChild<QDockWidget*>("qualityDock")) {
-    window.tabifyDockWidget(quality, inspector);
-    window.tabifyDockWidget(inspector, teaching);
-    window.tabifyDockWidget(teaching, debugger);
-    quality->raise();
+  makeDock("stepDock", tr("Step Controls"), panel_);
+  makeDock("inspectorDock", tr("Inspector"), inspector_);
+  makeDock("teachingDock", tr("Teaching"), teaching_);
+  makeDock("debuggerDock", tr("Front Debugger"), debugger_);
+}
+
+void Stepper::tabifyDocks(QDockWidget* mesherDock, QDockWidget* qualityDock) {
+  QDockWidget* steps = docks_[0];
+  window_.tabifyDockWidget(mesherDock, steps);
+  QDockWidget* previous = qualityDock;
+  for (size_t i = 1; i < docks_.size(); ++i) {
+    window_.tabifyDockWidget(previous, docks_[i]);
+    previous = docks_[i];
   }
-  if (auto* mesher = window.findChild<QDockWidget*>("mesherDock")) mesher->raise();
+  qualityDock->raise();
+  mesherDock->raise();
 }
 
 // --- sessions --------------------------------------------------------------------------------
@@ -326,54 +321,40 @@ bool Stepper::startFromDocument() {
                        tr("There is no domain: draw or open one, then step the front."));
     return false;
   }
-  const std::vector<DomainIssue> issues = validate(domain);
-  if (hasErrors(issues)) {
-    const QStringList lines = domainErrorLines(issues, domain.idBase);
+  MeshPlan plan = planMesh(domain, document_.options());
+  if (hasErrors(plan.issues)) {
+    const QStringList lines = domainErrorLines(plan.issues, domain.idBase);
     hooks_.reportError(tr("Cannot step"),
                        tr("The domain is not valid (see the Problems dock):\n%1\n\nTo step a "
                           "broken front on purpose, use Step \u203a Load Front.")
                            .arg(lines.join('\n')));
     return false;
   }
-  const MeshOptions options = document_.options();
-  if (!options.size.automatic && !(options.size.h > 0)) {
-    hooks_.reportError(tr("Cannot step"), tr("The uniform size h must be positive."));
+  if (!plan.ok()) {
+    QStringList lines;
+    for (const OptionProblem& problem : plan.optionProblems)
+      lines << QString::fromStdString(problem.message);
+    hooks_.reportError(tr("Cannot step"),
+                       tr("The meshing options are not valid:\n%1").arg(lines.join('\n')));
     return false;
   }
-  if (options.algorithm == Algorithm::DivideAndConquer) return startPartition(domain, options);
-  auto shared = std::make_shared<const Domain>(domain);
-  auto topology = std::make_shared<const DomainTopology>(analyseTopology(*shared));
-  std::shared_ptr<const SizeField> size = makeSizeField(*shared, *topology, options.size);
-  start(
-      [shared, topology, size, front = options.front] {
-        return std::make_unique<AdvancingFront>(*shared, *topology, size, front);
-      },
-      Source::Document, document_.displayName());
+  const MeshSetup setup = std::move(*plan.setup);
+  StepTimeline::Factory factory = [setup] { return makeMesher(setup); };
+  if (setup.options.algorithm == Algorithm::DivideAndConquer) {
+    startPartition(std::move(factory), setup.domain->bounds());
+    return true;
+  }
+  start(std::move(factory), Source::Document, document_.displayName());
   return true;
 }
 
-bool Stepper::startPartition(const Domain& domain, const MeshOptions& options) {
-  if (const std::string problem = partitionOptionsProblem(options.partition); !problem.empty()) {
-    hooks_.reportError(
-        tr("Cannot animate the partition"),
-        tr("The partition options are not valid: %1").arg(QString::fromStdString(problem)));
-    return false;
-  }
-  auto shared = std::make_shared<const Domain>(domain);
-  auto topology = std::make_shared<const DomainTopology>(analyseTopology(*shared));
-  std::shared_ptr<const SizeField> size = makeSizeField(*shared, *topology, options.size);
-  StepTimeline::Factory factory = [shared, topology, size, options] {
-    return std::make_unique<DivideAndConquer>(*shared, *topology, size, options.front,
-                                              options.partition, options.threads);
-  };
+void Stepper::startPartition(StepTimeline::Factory factory, const BBox& bounds) {
   // Every run cuts the same tree: the first one's, shared by the mesh and cut layers.
-  partitionTree_ = std::make_shared<const PartitionTree>(
-      static_cast<const DivideAndConquer&>(*factory()).tree());
+  partitionTree_ = std::make_shared<const PartitionTree>(*viewOf<const PartitionTree>(*factory()));
   meshLayer_.setPartition(partitionTree_);
   meshLayer_.setCountingOutOfTree(true);
-  partitionLayer_.setTree(partitionTree_, shared->bounds());
+  partitionLayer_.setTree(partitionTree_, bounds);
   start(std::move(factory), Source::Partition, document_.displayName(), kPartitionTimeline);
-  return true;
 }
 
 bool Stepper::startFromTrace(const QString& path) {
@@ -471,7 +452,7 @@ void Stepper::start(StepTimeline::Factory factory, Source source, const QString&
           tr("Animating the divide-and-conquer partition of %1 (%2 events): P plays, Right "
              "steps, Left goes back.")
               .arg(what)
-              .arg(static_cast<const DivideAndConquer&>(controller_->operation()).eventCount()));
+              .arg(controller_->operation().plannedSteps()));
     else if (!problems_.empty())
       hooks_.showStatus(tr("Stepping %1: the starting front already has %n problem(s).", nullptr,
                            static_cast<int>(problems_.size()))
@@ -532,9 +513,7 @@ bool Stepper::saveFrontState(const QString& path) {
     hooks_.reportError(tr("Cannot save the front"), tr("There is no front: start stepping first."));
     return false;
   }
-  std::vector<int> freeVertices;
-  if (auto* af = dynamic_cast<const AdvancingFront*>(&controller_->operation()))
-    freeVertices = af->freeVertices();
+  const std::vector<int> freeVertices = viewOf<FrontView>(controller_->operation())->freeVertices();
   // Each vertex keeps the length of its shortest front edge as its target size, so the loaded
   // front is meshed at about the same size.
   const TriMesh& mesh = controller_->operation().mesh();
@@ -570,22 +549,15 @@ void Stepper::setHaltOnProblem(bool on) {
 
 const Front* Stepper::currentFront() const {
   if (!controller_->active()) return nullptr;
-  const Operation& op = controller_->operation();
-  if (auto* af = dynamic_cast<const AdvancingFront*>(&op)) return &af->front();
-  if (auto* replay = dynamic_cast<const TraceReplay*>(&op)) return &replay->front();
-  return nullptr;
+  const FrontView* view = viewOf<FrontView>(controller_->operation());
+  return view ? &view->front() : nullptr;
 }
 
 DirectedEdge Stepper::queueHead() {
-  Operation& op = controller_->operation();
-  int e = -1;
-  const Front* front = currentFront();
-  if (auto* af = dynamic_cast<AdvancingFront*>(&op))
-    e = af->nextBaseEdge();
-  else if (auto* replay = dynamic_cast<const TraceReplay*>(&op))
-    e = replay->nextBaseEdge();
-  if (!front || e < 0) return {-1, -1};
-  return {front->edge(e).a, front->edge(e).b};
+  FrontView* view = viewOf<FrontView>(controller_->operation());
+  const int e = view ? view->nextBaseEdge() : -1;
+  if (e < 0) return {-1, -1};
+  return {view->front().edge(e).a, view->front().edge(e).b};
 }
 
 bool Stepper::check(const StepEvent& event) {
@@ -710,7 +682,7 @@ QString Stepper::stepCaptionText() const {
         .arg(controller_->position())
         .arg(QString::fromStdString(error->message));
   if (source_ == Source::Partition) {
-    const int events = static_cast<const DivideAndConquer&>(controller_->operation()).eventCount();
+    const std::int64_t events = controller_->operation().plannedSteps();
     const auto* event = std::get_if<PartitionEvent>(&last);
     if (!event || !partitionTree_)
       return tr("Divide and conquer on %1: %2 leaves, %3 events")
@@ -727,10 +699,9 @@ QString Stepper::stepCaptionText() const {
 }
 
 void Stepper::updateLegend() {
-  const QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
   // The front's legend; a partition is explained by the mesh layer's own.
   const bool show =
-      controller_->active() && source_ != Source::Partition && legend && legend->isChecked();
+      controller_->active() && source_ != Source::Partition && actions_.showLegend->isChecked();
   legend_->setVisible(show);
   if (show == !overlay_->legendRoom().isNull()) return;
   QMargins room;
@@ -754,8 +725,7 @@ void Stepper::updateLegend() {
 }
 
 void Stepper::followStep(bool zoom) {
-  const QAction* follow = window_.findChild<QAction*>("actionFollowStep");
-  if (!follow || !follow->isChecked() || source_ == Source::Partition) return;
+  if (!actions_.followStep->isChecked() || source_ == Source::Partition) return;
   // Play that batches steps into frames would pan the view every frame.
   if (controller_->running() && controller_->lastFrameSteps() > 1) return;
   const TriMesh& mesh = controller_->operation().mesh();
@@ -811,24 +781,22 @@ void Stepper::updateActions() {
   const bool active = controller_->active();
   const bool done = controller_->done();
   const bool atStart = controller_->position() == 0;
-  auto set = [this](const char* name, bool enabled) {
-    if (QAction* a = window_.findChild<QAction*>(name)) a->setEnabled(enabled);
-  };
-  set("actionStep", !done);
-  set("actionStepMany", !done);
-  set("actionPlay", !done || controller_->playing());
-  set("actionRunToEnd", !done);
-  set("actionStepBack", active && !atStart);
-  set("actionStepReset", active && !atStart);
-  set("actionSaveFront", active && currentFront() != nullptr);
-  set("actionShowStepLabels", source_ != Source::Partition);
-  set("actionExportStepImage", active);
-  set("actionKeepSteppedMesh", active && controller_->operation().mesh().numTriangles() > 0);
-  set("actionEndStepping", active);
-  if (QAction* play = window_.findChild<QAction*>("actionPlay")) {
-    const QSignalBlocker blocker(play);
-    play->setChecked(controller_->playing());
-    play->setText(controller_->playing() ? tr("Pause") : tr("Play"));
+  const Actions& a = actions_;
+  a.step->setEnabled(!done);
+  a.stepMany->setEnabled(!done);
+  a.play->setEnabled(!done || controller_->playing());
+  a.runToEnd->setEnabled(!done);
+  a.back->setEnabled(active && !atStart);
+  a.reset->setEnabled(active && !atStart);
+  a.saveFront->setEnabled(active && currentFront() != nullptr);
+  a.showLabels->setEnabled(source_ != Source::Partition);
+  a.exportStepImage->setEnabled(active);
+  a.keepMesh->setEnabled(active && controller_->operation().mesh().numTriangles() > 0);
+  a.endStepping->setEnabled(active);
+  {
+    const QSignalBlocker blocker(a.play);
+    a.play->setChecked(controller_->playing());
+    a.play->setText(controller_->playing() ? tr("Pause") : tr("Play"));
   }
   updateLegend();
 }
@@ -854,8 +822,7 @@ QImage Stepper::stepImage() {
   if (image.isNull() || !controller_->active()) return image;
   QPainter painter(&image);
   const QSize logical = image.deviceIndependentSize().toSize();
-  QAction* legend = window_.findChild<QAction*>("actionShowStepLegend");
-  if (legend && legend->isChecked() && source_ != Source::Partition)
+  if (actions_.showLegend->isChecked() && source_ != Source::Partition)
     paintStepLegend(painter, QPoint(kLegendMargin, kLegendMargin), legend_->font(),
                     legend_->content());
   paintCaption(painter, logical, stepCaptionText());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/front/front_check.h"
+#include "core/geometry/bbox.h"
 #include "core/operation/step_timeline.h"
 #include "core/pipeline/mesh_options.h"
 
@@ -68,6 +69,29 @@ class Stepper : public QObject {
   TeachingPanel& teaching() { return *teaching_; }
   DebuggerPanel& debugger() { return *debugger_; }
   StepPanel& panel() { return *panel_; }
+  // The stepper's actions, by name (they are also the window's, for their shortcuts).
+  struct Actions {
+    QAction* step = nullptr;
+    QAction* stepMany = nullptr;
+    QAction* play = nullptr;
+    QAction* back = nullptr;
+    QAction* reset = nullptr;
+    QAction* runToEnd = nullptr;
+    QAction* exportStepImage = nullptr;
+    QAction* exportFrames = nullptr;
+    QAction* loadTrace = nullptr;
+    QAction* saveFront = nullptr;
+    QAction* loadFront = nullptr;
+    QAction* keepMesh = nullptr;
+    QAction* endStepping = nullptr;
+    QAction* showLegend = nullptr;
+    QAction* followStep = nullptr;
+    QAction* showLabels = nullptr;
+  };
+  const Actions& actions() const { return actions_; }
+  // Tabs the step controls beside the Mesher dock and the Inspector, Teaching and Front debugger
+  // docks beside the Quality dock.
+  void tabifyDocks(QDockWidget* mesherDock, QDockWidget* qualityDock);
   QToolBar* toolBar() const { return toolBar_; }
   const std::vector<QDockWidget*>& docks() const { return docks_; }
   void fillMenu(QMenu* menu);
@@ -107,10 +131,11 @@ class Stepper : public QObject {
 
  private:
   void createActions();
-  void createDocks(QMainWindow& window);
+  void createDocks();
   void start(StepTimeline::Factory factory, Source source, const QString& what,
              const TimelineOptions& options = {});
-  bool startPartition(const Domain& domain, const MeshOptions& options);
+  // A divide-and-conquer run of the document's domain (within bounds), animated event by event.
+  void startPartition(StepTimeline::Factory factory, const BBox& bounds);
   void refreshPartition();
   // The mesh and cut layers back on the document's mesh and cut tree.
   void restorePartitionLayers();
@@ -148,7 +173,7 @@ class Stepper : public QObject {
   DebuggerPanel* debugger_ = nullptr;
   QToolBar* toolBar_ = nullptr;
   std::vector<QDockWidget*> docks_;
-  std::vector<QAction*> actions_;
+  Actions actions_;
 
   Source source_ = Source::None;
   std::shared_ptr<const PartitionTree> partitionTree_;
