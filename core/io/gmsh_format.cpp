@@ -525,119 +525,129 @@ void writePhysical(TextWriter& out, int value) {
     out << " 0";
 }
 
-void writeModel(const std::string& path, const MshModel& input, MshVersion version) {
-  struct {
-    const std::vector<Vec2>& positions;
-    const std::vector<std::pair<int, int>>& points;
-    const std::vector<Segment>& segments;
-    const std::vector<Triangle>& triangles;
-    const std::vector<int>& tags;
-  } model{*input.positions, input.points, *input.segments, *input.triangles, input.tags};
-  for (const auto& [v, marker] : model.points) checkPhysical(path, marker, "vertex marker");
-  for (const Segment& s : model.segments) checkPhysical(path, s.marker, "segment marker");
-  for (int tag : model.tags) checkPhysical(path, tag, "triangle tag");
-  if (model.points.empty() && model.segments.empty() && model.triangles.empty())
-    throw FormatError(path, 0, "nothing to write: no points, segments or triangles");
+// What a .msh file is written from: the model's arrays, by reference.
+struct ModelView {
+  const std::vector<Vec2>& positions;
+  const std::vector<std::pair<int, int>>& points;
+  const std::vector<Segment>& segments;
+  const std::vector<Triangle>& triangles;
+  const std::vector<int>& tags;
+  size_t numElements() const { return points.size() + segments.size() + triangles.size(); }
+};
 
-  std::vector<int> segmentMarkers, tags = model.tags;
-  for (const Segment& s : model.segments) segmentMarkers.push_back(s.marker);
-  const EntityTable curves(segmentMarkers), surfaces(tags);
+void writeMsh22(TextWriter& out, const ModelView& model, const EntityTable& curves,
+                const EntityTable& surfaces) {
   const size_t numNodes = model.positions.size();
-  const size_t numElements = model.points.size() + model.segments.size() + model.triangles.size();
-
-  TextWriter out;
-  if (version == MshVersion::V22) {
-    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << numNodes << '\n';
-    for (size_t v = 0; v < numNodes; ++v)
-      out << v + 1 << ' ' << model.positions[v].x() << ' ' << model.positions[v].y() << " 0\n";
-    out << "$EndNodes\n$Elements\n" << numElements << '\n';
-    size_t id = 0;
-    for (size_t i = 0; i < model.points.size(); ++i)
-      out << ++id << " 15 2 " << model.points[i].second << ' ' << i + 1 << ' '
-          << model.points[i].first + 1 << '\n';
-    for (const Segment& s : model.segments)
-      out << ++id << " 1 2 " << s.marker << ' ' << curves.tagOf(s.marker) << ' ' << s.a + 1 << ' '
-          << s.b + 1 << '\n';
-    for (size_t t = 0; t < model.triangles.size(); ++t) {
-      const Triangle& tri = model.triangles[t];
-      out << ++id << " 2 2 " << model.tags[t] << ' ' << surfaces.tagOf(model.tags[t]) << ' '
-          << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << '\n';
-    }
-    out << "$EndElements\n";
-    out.save(path);
-    return;
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n" << numNodes << '\n';
+  for (size_t v = 0; v < numNodes; ++v)
+    out << v + 1 << ' ' << model.positions[v].x() << ' ' << model.positions[v].y() << " 0\n";
+  out << "$EndNodes\n$Elements\n" << model.numElements() << '\n';
+  size_t id = 0;
+  for (size_t i = 0; i < model.points.size(); ++i)
+    out << ++id << " 15 2 " << model.points[i].second << ' ' << i + 1 << ' '
+        << model.points[i].first + 1 << '\n';
+  for (const Segment& s : model.segments)
+    out << ++id << " 1 2 " << s.marker << ' ' << curves.tagOf(s.marker) << ' ' << s.a + 1 << ' '
+        << s.b + 1 << '\n';
+  for (size_t t = 0; t < model.triangles.size(); ++t) {
+    const Triangle& tri = model.triangles[t];
+    out << ++id << " 2 2 " << model.tags[t] << ' ' << surfaces.tagOf(model.tags[t]) << ' '
+        << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1 << '\n';
   }
+  out << "$EndElements\n";
+}
 
-  // 4.1: every node is listed once, in the block of the first entity that uses it: a point
-  // entity, else a curve, else a surface. Unused nodes go with the first curve or surface.
+// The 4.1 entities: one point entity per marked vertex, one curve per segment marker, one
+// surface per triangle tag; the nodes each entity's elements use, and the node blocks: every
+// node is listed once, in the block of the first entity that uses it (a point entity, else a
+// curve, else a surface). Unused nodes go with the first surface or curve.
+struct Entities41 {
+  std::vector<std::vector<int>> curveUses, surfaceUses;  // per entity: the nodes its elements use
+  std::vector<std::vector<int>> pointNodes, curveNodes, surfaceNodes;  // the node blocks
+};
+
+Entities41 placeNodes(const std::string& path, const ModelView& model, const EntityTable& curves,
+                      const EntityTable& surfaces) {
+  const size_t numNodes = model.positions.size();
   const size_t numCurves = curves.values.size(), numSurfaces = surfaces.values.size();
-  std::vector<std::vector<int>> pointNodes(model.points.size()), curveNodes(numCurves),
-      surfaceNodes(numSurfaces);
+  Entities41 e{std::vector<std::vector<int>>(numCurves), std::vector<std::vector<int>>(numSurfaces),
+               std::vector<std::vector<int>>(model.points.size()),
+               std::vector<std::vector<int>>(numCurves),
+               std::vector<std::vector<int>>(numSurfaces)};
   std::vector<char> placed(numNodes, 0);
   for (size_t i = 0; i < model.points.size(); ++i) {
     const int v = model.points[i].first;
-    pointNodes[i].push_back(v);
+    e.pointNodes[i].push_back(v);
     placed[static_cast<size_t>(v)] = 1;
   }
-  std::vector<std::vector<int>> curveUses(numCurves), surfaceUses(numSurfaces);
   for (const Segment& s : model.segments)
     for (int v : {s.a, s.b})
-      curveUses[static_cast<size_t>(curves.tagOf(s.marker) - 1)].push_back(v);
+      e.curveUses[static_cast<size_t>(curves.tagOf(s.marker) - 1)].push_back(v);
   for (size_t t = 0; t < model.triangles.size(); ++t)
     for (int v : model.triangles[t])
-      surfaceUses[static_cast<size_t>(surfaces.tagOf(model.tags[t]) - 1)].push_back(v);
+      e.surfaceUses[static_cast<size_t>(surfaces.tagOf(model.tags[t]) - 1)].push_back(v);
   auto place = [&](const std::vector<std::vector<int>>& uses,
                    std::vector<std::vector<int>>& blocks) {
-    for (size_t e = 0; e < uses.size(); ++e)
-      for (int v : uses[e])
+    for (size_t entity = 0; entity < uses.size(); ++entity)
+      for (int v : uses[entity])
         if (!placed[static_cast<size_t>(v)]) {
           placed[static_cast<size_t>(v)] = 1;
-          blocks[e].push_back(v);
+          blocks[entity].push_back(v);
         }
   };
-  place(curveUses, curveNodes);
-  place(surfaceUses, surfaceNodes);
+  place(e.curveUses, e.curveNodes);
+  place(e.surfaceUses, e.surfaceNodes);
   for (size_t v = 0; v < numNodes; ++v) {
     if (placed[v]) continue;
     if (numSurfaces > 0)
-      surfaceNodes[0].push_back(static_cast<int>(v));
+      e.surfaceNodes[0].push_back(static_cast<int>(v));
     else if (numCurves > 0)
-      curveNodes[0].push_back(static_cast<int>(v));
+      e.curveNodes[0].push_back(static_cast<int>(v));
     else
       throw FormatError(path, 0, "vertex " + std::to_string(v) + " is on no element");
   }
+  return e;
+}
 
-  out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n"
-      << model.points.size() << ' ' << numCurves << ' ' << numSurfaces << " 0\n";
+void writeEntities41(TextWriter& out, const ModelView& model, const Entities41& e,
+                     const EntityTable& curves, const EntityTable& surfaces) {
+  out << "$Entities\n"
+      << model.points.size() << ' ' << curves.values.size() << ' ' << surfaces.values.size()
+      << " 0\n";
   for (size_t i = 0; i < model.points.size(); ++i) {
     const Vec2& p = model.positions[static_cast<size_t>(model.points[i].first)];
     out << i + 1 << ' ' << p.x() << ' ' << p.y() << " 0";
     writePhysical(out, model.points[i].second);
     out << '\n';
   }
-  for (size_t e = 0; e < numCurves; ++e) {
-    out << e + 1 << ' ';
-    writeBox(out, model.positions, curveUses[e]);
-    writePhysical(out, curves.values[e]);
+  for (size_t c = 0; c < curves.values.size(); ++c) {
+    out << c + 1 << ' ';
+    writeBox(out, model.positions, e.curveUses[c]);
+    writePhysical(out, curves.values[c]);
     out << " 0\n";
   }
-  for (size_t e = 0; e < numSurfaces; ++e) {
-    out << e + 1 << ' ';
-    writeBox(out, model.positions, surfaceUses[e]);
-    writePhysical(out, surfaces.values[e]);
+  for (size_t f = 0; f < surfaces.values.size(); ++f) {
+    out << f + 1 << ' ';
+    writeBox(out, model.positions, e.surfaceUses[f]);
+    writePhysical(out, surfaces.values[f]);
     out << " 0\n";
   }
-  out << "$EndEntities\n$Nodes\n";
+  out << "$EndEntities\n";
+}
+
+void writeNodes41(TextWriter& out, const ModelView& model, const Entities41& e) {
+  const size_t numNodes = model.positions.size();
   size_t blocks = 0;
-  for (const auto* group : {&pointNodes, &curveNodes, &surfaceNodes})
+  for (const auto* group : {&e.pointNodes, &e.curveNodes, &e.surfaceNodes})
     for (const auto& nodes : *group) blocks += nodes.empty() ? 0 : 1;
-  out << blocks << ' ' << numNodes << ' ' << (numNodes ? 1 : 0) << ' ' << numNodes << '\n';
+  out << "$Nodes\n"
+      << blocks << ' ' << numNodes << ' ' << (numNodes ? 1 : 0) << ' ' << numNodes << '\n';
   int dim = 0;
-  for (const auto* group : {&pointNodes, &curveNodes, &surfaceNodes}) {
-    for (size_t e = 0; e < group->size(); ++e) {
-      const std::vector<int>& nodes = (*group)[e];
+  for (const auto* group : {&e.pointNodes, &e.curveNodes, &e.surfaceNodes}) {
+    for (size_t entity = 0; entity < group->size(); ++entity) {
+      const std::vector<int>& nodes = (*group)[entity];
       if (nodes.empty()) continue;
-      out << dim << ' ' << e + 1 << " 0 " << nodes.size() << '\n';
+      out << dim << ' ' << entity + 1 << " 0 " << nodes.size() << '\n';
       for (int v : nodes) out << v + 1 << '\n';
       for (int v : nodes)
         out << model.positions[static_cast<size_t>(v)].x() << ' '
@@ -645,12 +655,19 @@ void writeModel(const std::string& path, const MshModel& input, MshVersion versi
     }
     ++dim;
   }
+  out << "$EndNodes\n";
+}
+
+void writeElements41(TextWriter& out, const ModelView& model, const EntityTable& curves,
+                     const EntityTable& surfaces) {
+  const size_t numCurves = curves.values.size(), numSurfaces = surfaces.values.size();
   std::vector<std::vector<size_t>> curveSegments(numCurves), surfaceTriangles(numSurfaces);
   for (size_t i = 0; i < model.segments.size(); ++i)
     curveSegments[static_cast<size_t>(curves.tagOf(model.segments[i].marker) - 1)].push_back(i);
   for (size_t t = 0; t < model.triangles.size(); ++t)
     surfaceTriangles[static_cast<size_t>(surfaces.tagOf(model.tags[t]) - 1)].push_back(t);
-  out << "$EndNodes\n$Elements\n";
+  const size_t numElements = model.numElements();
+  out << "$Elements\n";
   out << model.points.size() + numCurves + numSurfaces << ' ' << numElements << ' '
       << (numElements ? 1 : 0) << ' ' << numElements << '\n';
   // Element tags follow the model's order, whatever block an element is in.
@@ -658,21 +675,45 @@ void writeModel(const std::string& path, const MshModel& input, MshVersion versi
   const size_t firstTriangle = firstSegment + model.segments.size();
   for (size_t i = 0; i < model.points.size(); ++i)
     out << "0 " << i + 1 << " 15 1\n" << i + 1 << ' ' << model.points[i].first + 1 << '\n';
-  for (size_t e = 0; e < numCurves; ++e) {
-    out << "1 " << e + 1 << " 1 " << curveSegments[e].size() << '\n';
-    for (size_t i : curveSegments[e])
+  for (size_t c = 0; c < numCurves; ++c) {
+    out << "1 " << c + 1 << " 1 " << curveSegments[c].size() << '\n';
+    for (size_t i : curveSegments[c])
       out << firstSegment + i << ' ' << model.segments[i].a + 1 << ' ' << model.segments[i].b + 1
           << '\n';
   }
-  for (size_t e = 0; e < numSurfaces; ++e) {
-    out << "2 " << e + 1 << " 2 " << surfaceTriangles[e].size() << '\n';
-    for (size_t t : surfaceTriangles[e]) {
+  for (size_t f = 0; f < numSurfaces; ++f) {
+    out << "2 " << f + 1 << " 2 " << surfaceTriangles[f].size() << '\n';
+    for (size_t t : surfaceTriangles[f]) {
       const Triangle& tri = model.triangles[t];
       out << firstTriangle + t << ' ' << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1
           << '\n';
     }
   }
   out << "$EndElements\n";
+}
+
+void writeModel(const std::string& path, const MshModel& input, MshVersion version) {
+  const ModelView model{*input.positions, input.points, *input.segments, *input.triangles,
+                        input.tags};
+  for (const auto& [v, marker] : model.points) checkPhysical(path, marker, "vertex marker");
+  for (const Segment& s : model.segments) checkPhysical(path, s.marker, "segment marker");
+  for (int tag : model.tags) checkPhysical(path, tag, "triangle tag");
+  if (model.numElements() == 0)
+    throw FormatError(path, 0, "nothing to write: no points, segments or triangles");
+
+  std::vector<int> segmentMarkers;
+  for (const Segment& s : model.segments) segmentMarkers.push_back(s.marker);
+  const EntityTable curves(segmentMarkers), surfaces(model.tags);
+  TextWriter out;
+  if (version == MshVersion::V22) {
+    writeMsh22(out, model, curves, surfaces);
+  } else {
+    const Entities41 entities = placeNodes(path, model, curves, surfaces);
+    out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+    writeEntities41(out, model, entities, curves, surfaces);
+    writeNodes41(out, model, entities);
+    writeElements41(out, model, curves, surfaces);
+  }
   out.save(path);
 }
 

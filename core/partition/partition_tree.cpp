@@ -205,102 +205,85 @@ int PartitionTree::maxDepth() const {
   return depth;
 }
 
-PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& topology,
-                                 const SizeField& size, const PartitionOptions& options) {
-  PartitionTree tree;
-  // The front nodes: the ends of the front edges and the isolated vertices.
+namespace {
+
+// The front nodes: the ends of the front edges and the isolated vertices.
+std::vector<Vec2> frontNodes(const Domain& domain, const DomainTopology& topology) {
   std::vector<char> onFront(domain.vertices.size(), 0);
   for (const DomainTopology::BoundaryEdge& be : topology.boundaryEdges) {
     onFront[static_cast<size_t>(be.edge.first)] = 1;
     onFront[static_cast<size_t>(be.edge.second)] = 1;
   }
   for (int v : topology.isolatedVertices) onFront[static_cast<size_t>(v)] = 1;
-  std::vector<Vec2> frontNodes;
+  std::vector<Vec2> nodes;
   for (size_t v = 0; v < onFront.size(); ++v)
-    if (onFront[v]) frontNodes.push_back(domain.vertices[v].position);
+    if (onFront[v]) nodes.push_back(domain.vertices[v].position);
+  return nodes;
+}
 
-  BBox bounds = domain.bounds();
-  if (bounds.empty()) bounds = BBox{Vec2(0, 0), Vec2(1, 1)};
-  PartitionNode root;
-  root.id = 1;
-  root.box = bounds.inflated(0.01 * std::max(bounds.diagonal(), 1e-300));
-  root.wall = root.box;
-  root.walled = false;
-  tree.nodes.push_back(root);
-  const int firstAxis = root.box.size().x() >= root.box.size().y() ? 0 : 1;
-  const DensityMap densities(root.box, size, domain, topology);
+// A node still to be cut, with the front nodes inside its box.
+struct PendingNode {
+  int id;
+  std::vector<Vec2> frontNodes;
+};
 
-  struct Pending {
-    int id;
-    std::vector<Vec2> frontNodes;
-  };
-  std::deque<Pending> queue;
-  queue.push_back({1, std::move(frontNodes)});
-  while (!queue.empty()) {
-    Pending pending = std::move(queue.front());
-    queue.pop_front();
-    const int id = pending.id;
-    const BBox box = tree.node(id).box;
-    const int depth = tree.node(id).depth;
-    const double density = densities.mean(box);
-    const double expected =
-        regionAreaInBox(domain, topology, box) * density / kEquilateralAreaFactor;
-    tree.node(id).expectedTriangles = expected;
-    const int axis = (firstAxis + depth) % 2;
-    const double lo = box.min[axis], hi = box.max[axis], extent = hi - lo;
-    const double h = 1.0 / std::sqrt(std::max(density, 1e-300));
-    // Each child must keep room for its empty zone and a layer of triangles.
-    if (!(expected > options.leafTriangles) || depth >= kMaxDepth ||
-        !(extent >= 4.0 * (options.emptyZone + 1.0) * h))
-      continue;
-
-    std::vector<Vec2>& nodesIn = pending.frontNodes;
-    double cut = 0.5 * (lo + hi);
-    if (nodesIn.size() >= 2) {
-      const size_t m = nodesIn.size() / 2;
-      auto less = [axis](const Vec2& p, const Vec2& q) { return p[axis] < q[axis]; };
-      std::nth_element(nodesIn.begin(), nodesIn.begin() + static_cast<std::ptrdiff_t>(m),
-                       nodesIn.end(), less);
-      const double upper = nodesIn[m][axis];
-      const double lower = (*std::max_element(
-          nodesIn.begin(), nodesIn.begin() + static_cast<std::ptrdiff_t>(m), less))[axis];
-      cut = 0.5 * (lower + upper);  // between two nodes, on none of them
-    }
-    cut = std::clamp(cut, lo + 0.25 * extent, hi - 0.25 * extent);
-    PartitionNode& parent = tree.node(id);
-    parent.axis = axis;
-    parent.cut = cut;
-    Vec2 from = box.min, to = box.max;
-    from[axis] = cut;
-    to[axis] = cut;
-    parent.zoneWidth = options.emptyZone * meanSizeAlong(size, from, to);
-    const std::array<double, 4> parentZone = parent.zone;
-    std::array<PartitionNode, 2> children;
-    for (int side = 0; side < 2; ++side) {
-      PartitionNode& c = children[static_cast<size_t>(side)];
-      c.id = tree.size() + 1 + side;
-      c.parent = id;
-      c.depth = depth + 1;
-      c.box = box;
-      c.zone = parentZone;
-      if (side == 0) {
-        c.box.max[axis] = cut;
-        c.zone[static_cast<size_t>(2 * axis + 1)] = options.emptyZone;
-      } else {
-        c.box.min[axis] = cut;
-        c.zone[static_cast<size_t>(2 * axis)] = options.emptyZone;
-      }
-    }
-    std::array<std::vector<Vec2>, 2> split;
-    for (const Vec2& p : nodesIn) split[p[axis] < cut ? 0 : 1].push_back(p);
-    tree.node(id).children = {children[0].id, children[1].id};
-    for (int side = 0; side < 2; ++side) {
-      tree.nodes.push_back(children[static_cast<size_t>(side)]);
-      queue.push_back(
-          {children[static_cast<size_t>(side)].id, std::move(split[static_cast<size_t>(side)])});
+// Cuts node id across `axis` between two of its front nodes (the median, kept off the box's
+// outer quarters) and queues its two children with their front nodes.
+void splitNode(PartitionTree& tree, int id, int axis, std::vector<Vec2>& nodesIn,
+               const SizeField& size, const PartitionOptions& options,
+               std::deque<PendingNode>& queue) {
+  const BBox box = tree.node(id).box;
+  const int depth = tree.node(id).depth;
+  const double lo = box.min[axis], hi = box.max[axis], extent = hi - lo;
+  double cut = 0.5 * (lo + hi);
+  if (nodesIn.size() >= 2) {
+    const size_t m = nodesIn.size() / 2;
+    auto less = [axis](const Vec2& p, const Vec2& q) { return p[axis] < q[axis]; };
+    std::nth_element(nodesIn.begin(), nodesIn.begin() + static_cast<std::ptrdiff_t>(m),
+                     nodesIn.end(), less);
+    const double upper = nodesIn[m][axis];
+    const double lower = (*std::max_element(
+        nodesIn.begin(), nodesIn.begin() + static_cast<std::ptrdiff_t>(m), less))[axis];
+    cut = 0.5 * (lower + upper);  // between two nodes, on none of them
+  }
+  cut = std::clamp(cut, lo + 0.25 * extent, hi - 0.25 * extent);
+  PartitionNode& parent = tree.node(id);
+  parent.axis = axis;
+  parent.cut = cut;
+  Vec2 from = box.min, to = box.max;
+  from[axis] = cut;
+  to[axis] = cut;
+  parent.zoneWidth = options.emptyZone * meanSizeAlong(size, from, to);
+  const std::array<double, 4> parentZone = parent.zone;
+  std::array<PartitionNode, 2> children;
+  for (int side = 0; side < 2; ++side) {
+    PartitionNode& c = children[static_cast<size_t>(side)];
+    c.id = tree.size() + 1 + side;
+    c.parent = id;
+    c.depth = depth + 1;
+    c.box = box;
+    c.zone = parentZone;
+    if (side == 0) {
+      c.box.max[axis] = cut;
+      c.zone[static_cast<size_t>(2 * axis + 1)] = options.emptyZone;
+    } else {
+      c.box.min[axis] = cut;
+      c.zone[static_cast<size_t>(2 * axis)] = options.emptyZone;
     }
   }
-  tree.expectedTriangles = tree.root().expectedTriangles;
+  std::array<std::vector<Vec2>, 2> split;
+  for (const Vec2& p : nodesIn) split[p[axis] < cut ? 0 : 1].push_back(p);
+  tree.node(id).children = {children[0].id, children[1].id};
+  for (int side = 0; side < 2; ++side) {
+    tree.nodes.push_back(children[static_cast<size_t>(side)]);
+    queue.push_back(PendingNode{children[static_cast<size_t>(side)].id,
+                                std::move(split[static_cast<size_t>(side)])});
+  }
+}
+
+// Each node's wall: its box less its empty zones, each as wide as the zone's share of the size
+// along that side.
+void placeWalls(PartitionTree& tree, const SizeField& size) {
   for (PartitionNode& n : tree.nodes) {
     const Vec2 lo = n.box.min, hi = n.box.max;
     n.wall = n.box;
@@ -309,15 +292,21 @@ PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& top
     if (n.zone[2] > 0) n.wall.min.y() += n.zone[2] * meanSizeAlong(size, lo, Vec2(hi.x(), lo.y()));
     if (n.zone[3] > 0) n.wall.max.y() -= n.zone[3] * meanSizeAlong(size, Vec2(lo.x(), hi.y()), hi);
   }
+}
 
-  // Breadth-first ids: children come after their parents.
+// Each node's height above its deepest leaf. Breadth-first ids: children come after parents.
+void computeHeights(PartitionTree& tree) {
   for (int id = tree.size(); id >= 1; --id) {
     PartitionNode& n = tree.node(id);
     n.height = n.leaf()
                    ? 0
                    : 1 + std::max(tree.node(n.children[0]).height, tree.node(n.children[1]).height);
   }
+}
 
+// Each front edge and free vertex goes to the deepest node whose box holds it; an inner node's
+// own edges cross into its descendants' boxes, obstacles there.
+void assignEdges(PartitionTree& tree, const Domain& domain, const DomainTopology& topology) {
   auto owner = [&tree](const Vec2& a, const Vec2& b) {
     int id = 1;
     for (;;) {
@@ -336,8 +325,7 @@ PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& top
   for (int v : topology.isolatedVertices)
     tree.node(owner(domain.point(v), domain.point(v))).freeVertices.push_back(v);
 
-  // An inner node's own edges cross into its descendants' boxes: obstacles there. A descendant
-  // is visited only when its parent's box meets the edge.
+  // A descendant is visited only when its parent's box meets the edge.
   std::vector<int> stack;
   for (int id = 1; id <= tree.size(); ++id) {
     if (tree.node(id).leaf()) continue;
@@ -355,9 +343,12 @@ PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& top
       }
     }
   }
+}
 
-  // A leaf that nothing passes through lies wholly inside or outside the region. Its seed goes
-  // at the centre of its wall, which must have room for it.
+// A leaf that nothing passes through lies wholly inside or outside the region. Its seed goes at
+// the centre of its wall, which must have room for it.
+void seedEmptyLeaves(PartitionTree& tree, const Domain& domain, const DomainTopology& topology,
+                     const SizeField& size) {
   for (PartitionNode& n : tree.nodes) {
     if (!n.leaf() || !n.walled || !n.edges.empty() || !n.obstacles.empty() ||
         !n.freeVertices.empty() || n.wall.empty())
@@ -367,6 +358,50 @@ PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& top
     n.seeded =
         std::min(half.x(), half.y()) > size.size(centre) && insideRegion(domain, topology, centre);
   }
+}
+
+}  // namespace
+
+PartitionTree buildPartitionTree(const Domain& domain, const DomainTopology& topology,
+                                 const SizeField& size, const PartitionOptions& options) {
+  PartitionTree tree;
+  BBox bounds = domain.bounds();
+  if (bounds.empty()) bounds = BBox{Vec2(0, 0), Vec2(1, 1)};
+  PartitionNode root;
+  root.id = 1;
+  root.box = bounds.inflated(0.01 * std::max(bounds.diagonal(), 1e-300));
+  root.wall = root.box;
+  root.walled = false;
+  tree.nodes.push_back(root);
+  const int firstAxis = root.box.size().x() >= root.box.size().y() ? 0 : 1;
+  const DensityMap densities(root.box, size, domain, topology);
+
+  std::deque<PendingNode> queue;
+  queue.push_back({1, frontNodes(domain, topology)});
+  while (!queue.empty()) {
+    PendingNode pending = std::move(queue.front());
+    queue.pop_front();
+    const int id = pending.id;
+    const BBox box = tree.node(id).box;
+    const int depth = tree.node(id).depth;
+    const double density = densities.mean(box);
+    const double expected =
+        regionAreaInBox(domain, topology, box) * density / kEquilateralAreaFactor;
+    tree.node(id).expectedTriangles = expected;
+    const int axis = (firstAxis + depth) % 2;
+    const double extent = box.max[axis] - box.min[axis];
+    const double h = 1.0 / std::sqrt(std::max(density, 1e-300));
+    // Each child must keep room for its empty zone and a layer of triangles.
+    if (!(expected > options.leafTriangles) || depth >= kMaxDepth ||
+        !(extent >= 4.0 * (options.emptyZone + 1.0) * h))
+      continue;
+    splitNode(tree, id, axis, pending.frontNodes, size, options, queue);
+  }
+  tree.expectedTriangles = tree.root().expectedTriangles;
+  placeWalls(tree, size);
+  computeHeights(tree);
+  assignEdges(tree, domain, topology);
+  seedEmptyLeaves(tree, domain, topology, size);
   return tree;
 }
 

@@ -37,7 +37,17 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
   unit_ = width_ / static_cast<double>(1 << kMaxDepth);
   cells_.push_back({});
 
-  // Refine: around each sample to its size, around each source to its blended size.
+  refineToSamples(samples);
+  refineToSources(sources);
+  balance();
+  const NodeGraph graph = buildNodeGraph();
+  nodeCount_ = static_cast<int>(graph.positions.size());
+  storeValues(graph, solveSizes(graph, samples, sources));
+  buildStartGrid();
+}
+
+// Refines around each sample until its leaf is about its size.
+void BackgroundSizeField::refineToSamples(const std::vector<SizeSample>& samples) {
   for (const SizeSample& s : samples) {
     if (!(s.size > 0)) continue;
     std::int32_t x, y;
@@ -49,6 +59,10 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
       c = locate(x, y);
     }
   }
+}
+
+// Refines every leaf to the minimum depth and around each source to its blended size.
+void BackgroundSizeField::refineToSources(const std::vector<PointSource>& sources) {
   std::vector<int> work;
   for (int c = 0; c < static_cast<int>(cells_.size()); ++c)
     if (cells_[static_cast<size_t>(c)].child < 0) work.push_back(c);
@@ -71,8 +85,11 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
     const int first = cells_[static_cast<size_t>(c)].child;
     for (int k = 0; k < 4; ++k) work.push_back(first + k);
   }
+}
 
-  // 2:1 balance: no leaf is next to a leaf more than twice its size.
+// 2:1 balance: no leaf is next to a leaf more than twice its size.
+void BackgroundSizeField::balance() {
+  std::vector<int> work;
   for (int c = 0; c < static_cast<int>(cells_.size()); ++c)
     if (cells_[static_cast<size_t>(c)].child < 0) work.push_back(c);
   const std::int64_t limit = std::int64_t{1} << kMaxDepth;
@@ -95,33 +112,33 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
       work.push_back(c);  // the new neighbour may still be too coarse
     }
   }
+}
 
-  // Leaves, their corner nodes, and the node graph along the leaf sides (hanging midpoints
-  // split a side in two).
+// Leaves, their corner nodes, and the node graph along the leaf sides (hanging midpoints split a
+// side in two). Numbers the leaves (cell.child = -leaf - 1).
+BackgroundSizeField::NodeGraph BackgroundSizeField::buildNodeGraph() {
+  NodeGraph g;
   std::unordered_map<std::uint64_t, int> nodeOf;
-  std::vector<Vec2> nodePosition;
   auto node = [&](std::int64_t x, std::int64_t y) {
-    auto [it, inserted] = nodeOf.try_emplace(nodeKey(x, y), static_cast<int>(nodePosition.size()));
-    if (inserted) nodePosition.push_back(origin_ + Vec2(double(x), double(y)) * unit_);
+    auto [it, inserted] = nodeOf.try_emplace(nodeKey(x, y), static_cast<int>(g.positions.size()));
+    if (inserted) g.positions.push_back(origin_ + Vec2(double(x), double(y)) * unit_);
     return it->second;
   };
-  std::vector<std::array<int, 4>> leafNodes;
   std::vector<int> leafCell;
   for (int c = 0; c < static_cast<int>(cells_.size()); ++c) {
     Cell& cell = cells_[static_cast<size_t>(c)];
     if (cell.child >= 0) continue;
     const std::int64_t s = side(c);
-    cell.child = -static_cast<int>(leafNodes.size()) - 1;
-    leafNodes.push_back({node(cell.x, cell.y), node(cell.x + s, cell.y), node(cell.x, cell.y + s),
-                         node(cell.x + s, cell.y + s)});
+    cell.child = -static_cast<int>(g.leafNodes.size()) - 1;
+    g.leafNodes.push_back({node(cell.x, cell.y), node(cell.x + s, cell.y), node(cell.x, cell.y + s),
+                           node(cell.x + s, cell.y + s)});
     leafCell.push_back(c);
   }
-  std::vector<std::pair<int, int>> graph;
-  graph.reserve(leafNodes.size() * 6);
-  for (size_t leaf = 0; leaf < leafNodes.size(); ++leaf) {
+  g.edges.reserve(g.leafNodes.size() * 6);
+  for (size_t leaf = 0; leaf < g.leafNodes.size(); ++leaf) {
     const Cell& cell = cells_[static_cast<size_t>(leafCell[leaf])];
     const std::int64_t s = side(leafCell[leaf]), x = cell.x, y = cell.y;
-    const std::array<int, 4>& n = leafNodes[leaf];
+    const std::array<int, 4>& n = g.leafNodes[leaf];
     const int sides[4][2] = {{n[0], n[1]}, {n[2], n[3]}, {n[0], n[2]}, {n[1], n[3]}};
     const std::int64_t mids[4][2] = {
         {x + s / 2, y}, {x + s / 2, y + s}, {x, y + s / 2}, {x + s, y + s / 2}};
@@ -129,22 +146,27 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
       const int p = sides[k][0], q = sides[k][1];
       const auto mid = s >= 2 ? nodeOf.find(nodeKey(mids[k][0], mids[k][1])) : nodeOf.end();
       if (mid == nodeOf.end()) {
-        graph.emplace_back(std::min(p, q), std::max(p, q));
+        g.edges.emplace_back(std::min(p, q), std::max(p, q));
       } else {
-        graph.emplace_back(std::min(p, mid->second), std::max(p, mid->second));
-        graph.emplace_back(std::min(q, mid->second), std::max(q, mid->second));
+        g.edges.emplace_back(std::min(p, mid->second), std::max(p, mid->second));
+        g.edges.emplace_back(std::min(q, mid->second), std::max(q, mid->second));
       }
     }
   }
-  std::sort(graph.begin(), graph.end());
-  graph.erase(std::unique(graph.begin(), graph.end()), graph.end());
-  nodeCount_ = static_cast<int>(nodePosition.size());
+  std::sort(g.edges.begin(), g.edges.end());
+  g.edges.erase(std::unique(g.edges.begin(), g.edges.end()), g.edges.end());
+  return g;
+}
 
-  // The discrete Laplace problem: min sum_edges (u_i - u_j)^2 + w sum_samples (u(p) - s)^2.
-  const auto n = static_cast<Eigen::Index>(nodeCount_);
+// The discrete Laplace problem: min sum_edges (u_i - u_j)^2 + w sum_samples (u(p) - s)^2, then
+// the sources lower the nodal sizes around them.
+Eigen::VectorXd BackgroundSizeField::solveSizes(const NodeGraph& g,
+                                                const std::vector<SizeSample>& samples,
+                                                const std::vector<PointSource>& sources) const {
+  const auto n = static_cast<Eigen::Index>(g.positions.size());
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(graph.size() * 4 + samples.size() * 16);
-  for (const auto& [i, j] : graph) {
+  triplets.reserve(g.edges.size() * 4 + samples.size() * 16);
+  for (const auto& [i, j] : g.edges) {
     triplets.emplace_back(i, i, 1.0);
     triplets.emplace_back(j, j, 1.0);
     triplets.emplace_back(i, j, -1.0);
@@ -165,7 +187,7 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
     const double u = std::clamp((s.position.x() - lo.x()) / cs, 0.0, 1.0);
     const double v = std::clamp((s.position.y() - lo.y()) / cs, 0.0, 1.0);
     const double w[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
-    const std::array<int, 4>& ids = leafNodes[static_cast<size_t>(-cell.child - 1)];
+    const std::array<int, 4>& ids = g.leafNodes[static_cast<size_t>(-cell.child - 1)];
     for (int a = 0; a < 4; ++a) {
       rhs[ids[a]] += kSampleWeight * w[a] * s.size;
       for (int b = 0; b < 4; ++b)
@@ -189,16 +211,20 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
   for (Eigen::Index i = 0; i < n; ++i)
     for (const PointSource& s : sources) {
       if (!(s.size > 0)) continue;
-      const double d = (nodePosition[static_cast<size_t>(i)] - s.position).norm();
+      const double d = (g.positions[static_cast<size_t>(i)] - s.position).norm();
       const double blended =
           d < s.radius ? s.size + (values[i] - s.size) * d / s.radius : values[i];
       values[i] = std::min(values[i], std::max(blended, s.size));
     }
+  return values;
+}
 
-  leafValues_.resize(leafNodes.size());
-  for (size_t leaf = 0; leaf < leafNodes.size(); ++leaf)
+// The leaves' corner values and every cell's minimum, for size() and minSize().
+void BackgroundSizeField::storeValues(const NodeGraph& g, const Eigen::VectorXd& values) {
+  leafValues_.resize(g.leafNodes.size());
+  for (size_t leaf = 0; leaf < g.leafNodes.size(); ++leaf)
     for (int k = 0; k < 4; ++k)
-      leafValues_[leaf][static_cast<size_t>(k)] = values[leafNodes[leaf][static_cast<size_t>(k)]];
+      leafValues_[leaf][static_cast<size_t>(k)] = values[g.leafNodes[leaf][static_cast<size_t>(k)]];
   maxSize_ = values.size() > 0 ? values.maxCoeff() : 1.0;
   cellMin_.assign(cells_.size(), std::numeric_limits<double>::infinity());
   for (int c = static_cast<int>(cells_.size()) - 1; c >= 0; --c) {
@@ -211,8 +237,10 @@ BackgroundSizeField::BackgroundSizeField(const BBox& bounds, const std::vector<S
       for (int k = 0; k < 4; ++k) m = std::min(m, cellMin_[static_cast<size_t>(cell.child + k)]);
     }
   }
+}
 
-  // The start grid skips the first levels of every descent.
+// The start grid skips the first levels of every descent.
+void BackgroundSizeField::buildStartGrid() {
   int deepest = 0;
   for (const Cell& cell : cells_) deepest = std::max(deepest, static_cast<int>(cell.depth));
   startDepth_ = std::min(deepest, 7);

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/sizing/size_field.h"
@@ -47,6 +49,21 @@ class BackgroundSizeField final : public SizeField {
   int side(int cell) const { return 1 << (kMaxDepth - cells_[static_cast<size_t>(cell)].depth); }
   void split(int cell);
   double cellMin(int cell, const BBox& box) const;
+
+  // The leaves' corner nodes and the graph of the leaf sides between them.
+  struct NodeGraph {
+    std::vector<Vec2> positions;                // per node
+    std::vector<std::array<int, 4>> leafNodes;  // per leaf: corners (x0y0, x1y0, x0y1, x1y1)
+    std::vector<std::pair<int, int>> edges;     // (i, j), i < j, sorted
+  };
+  void refineToSamples(const std::vector<SizeSample>& samples);
+  void refineToSources(const std::vector<PointSource>& sources);
+  void balance();
+  NodeGraph buildNodeGraph();
+  Eigen::VectorXd solveSizes(const NodeGraph& graph, const std::vector<SizeSample>& samples,
+                             const std::vector<PointSource>& sources) const;
+  void storeValues(const NodeGraph& graph, const Eigen::VectorXd& values);
+  void buildStartGrid();
 
   Vec2 origin_{0, 0};
   double width_ = 1.0;  // the root square's side
