@@ -86,16 +86,23 @@ inline QString checkAgainstBaseline(const QString& baselineDir, const QString& n
   return {};
 }
 
+// True under continuous integration (CI=true, as CI services and .ci/run set it): a missing
+// baseline is then a failure, not a skip.
+inline bool underCi() {
+  const QByteArray ci = qgetenv("CI").toLower();
+  return !ci.isEmpty() && ci != "0" && ci != "false";
+}
+
 }  // namespace fm::test
 
 // In a test function: compares `image` with the baseline NAME.png in baselineDir(); the test is
-// skipped when there was no baseline (it has just been written, to look at and commit), and fails
-// when the two differ.
+// skipped when there was no baseline (it has just been written, to look at and commit), except
+// under CI, where a missing baseline fails; and it fails when the two differ.
 #define FM_VERIFY_GOLDEN(name, image)                                                    \
   do {                                                                                   \
     bool missing_ = false;                                                               \
     const QString problem_ =                                                             \
         fm::test::checkAgainstBaseline(fm::test::baselineDir(), name, image, &missing_); \
-    if (missing_) QSKIP(qPrintable(problem_));                                           \
+    if (missing_ && !fm::test::underCi()) QSKIP(qPrintable(problem_));                   \
     QVERIFY2(problem_.isEmpty(), qPrintable(problem_));                                  \
   } while (false)

@@ -22,7 +22,7 @@
 
 namespace fm::ui {
 
-vtkStandardNewMacro(SceneCachePass);
+vtkStandardNewMacro(SceneCachePass)
 
 SceneCachePass::SceneCachePass() {
   vtkNew<vtkRenderPassCollection> steps;

@@ -37,7 +37,7 @@ enum class PropRole {
 class SceneCachePass : public vtkRenderPass {
  public:
   static SceneCachePass* New();
-  vtkTypeMacro(SceneCachePass, vtkRenderPass);
+  vtkTypeMacro(SceneCachePass, vtkRenderPass)
 
   void Render(const vtkRenderState* state) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
