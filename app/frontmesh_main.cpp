@@ -25,12 +25,13 @@
 
 namespace {
 
-// The sample opened when no file is given: next to the build tree or the installed program.
+// The sample opened when no file is given: the installed copy beside the program (cmake
+// --install), else the source tree's when the program runs from its build tree.
 QString defaultSample() {
   const QDir exe(QCoreApplication::applicationDirPath());
-  for (const QString& relative : {QStringLiteral("../../samples"), QStringLiteral("../samples"),
-                                  QStringLiteral("../share/frontmesh/samples")}) {
-    const QString path = exe.filePath(relative + "/plate_with_holes.poly");
+  for (const QString& directory : {exe.filePath(QString::fromUtf8(FRONTMESH_SAMPLES_FROM_BIN)),
+                                   QString::fromUtf8(FRONTMESH_SOURCE_SAMPLES)}) {
+    const QString path = QDir(directory).filePath(QStringLiteral("plate_with_holes.poly"));
     if (QFileInfo::exists(path)) return QFileInfo(path).absoluteFilePath();
   }
   return {};
