@@ -73,6 +73,35 @@ nlohmann::json partitionSummary(const PartitionTree& tree, const MeshOptions& op
           {"merge_zones", part(merge)}};
 }
 
+// Ruppert's counts and every triangle left below the angle bound with its cause (the input
+// angle that forces it), mesh vertex ids.
+nlohmann::json delaunaySummary(const DelaunayReport& report) {
+  nlohmann::json below = nlohmann::json::array();
+  int forced = 0;
+  for (const SmallAngleTriangle& t : report.belowBound) {
+    nlohmann::json entry = {{"corners", t.corners}, {"min_angle", t.minAngle}};
+    if (t.inputVertex >= 0) {
+      entry["cause"] = "input angle";
+      entry["input_vertex"] = t.inputVertex;
+      entry["input_angle"] = t.inputAngle;
+      ++forced;
+    } else {
+      entry["cause"] = "none found";
+    }
+    below.push_back(std::move(entry));
+  }
+  return {{"input_vertices", report.inputVertices},
+          {"duplicate_vertices", report.duplicateVertices},
+          {"steiner_points", report.steinerPoints},
+          {"segment_splits", report.segmentSplits},
+          {"circumcentres", report.circumcentres},
+          {"rejected_centres", report.rejectedCentres},
+          {"min_angle_bound", report.minAngleBound},
+          {"below_bound", report.belowBound.size()},
+          {"below_bound_forced_by_input_angle", forced},
+          {"below_bound_triangles", std::move(below)}};
+}
+
 int runMesh(const Arguments& args) {
   const std::string input = args.positionals().at(0);
   const std::string output = args.value("--output");
@@ -117,8 +146,22 @@ int runMesh(const Arguments& args) {
   if (options.algorithm != Algorithm::DivideAndConquer &&
       (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
     throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
-  if (options.algorithm == Algorithm::DivideAndConquer && args.has("--trace"))
+  if (options.algorithm != Algorithm::AdvancingFront && args.has("--trace"))
     throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
+  if (args.has("--min-angle")) {
+    options.delaunay.minAngle = args.number("--min-angle", -1.0);
+    if (!(options.delaunay.minAngle >= 0 && options.delaunay.minAngle <= kMaxRefinementAngle))
+      throw UsageError("option --min-angle expects an angle from 0 to " +
+                       shortNumber(kMaxRefinementAngle) + " degrees");
+  }
+  if (args.has("--max-area")) {
+    options.delaunay.maxArea = args.number("--max-area", -1.0);
+    if (!(options.delaunay.maxArea > 0))
+      throw UsageError("option --max-area expects a positive area");
+  }
+  if (options.algorithm != Algorithm::Ruppert &&
+      (args.has("--min-angle") || args.has("--max-area")))
+    throw UsageError("--min-angle and --max-area apply to --algorithm ruppert only");
 
   std::ofstream traceFile;
   std::unique_ptr<StepTraceWriter> trace;
@@ -192,6 +235,7 @@ int runMesh(const Arguments& args) {
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
+    if (result.delaunay) stats["delaunay"] = delaunaySummary(*result.delaunay);
     std::cout << stats.dump() << "\n";
   }
   return kExitOk;
@@ -206,9 +250,15 @@ Command meshCommand() {
            1,
            1,
            {{"--output", "OUT", "the mesh to write, by extension (.msh, .ele, .fmproj, ...)", "-o"},
-            {"--algorithm", "af|dc",
-             "the mesher: af (advancing front, the default) or dc (divide "
-             "and conquer: parallel leaves sewn by merges)"},
+            {"--algorithm", "af|dc|cdt|ruppert",
+             "the mesher: af (advancing front, the default), dc (divide and conquer: parallel "
+             "leaves sewn by merges), cdt (constrained Delaunay, no new points) or ruppert "
+             "(Delaunay refinement)"},
+            {"--min-angle", "D",
+             "ruppert: the smallest angle wanted, 0 to " + shortNumber(kMaxRefinementAngle) +
+                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) + ")"},
+            {"--max-area", "A",
+             "ruppert: the largest triangle area (a .poly region's own applies too)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
             {"--leaf-size", "N",
@@ -219,11 +269,14 @@ Command meshCommand() {
                  shortNumber(PartitionOptions{}.emptyZone) + ")"},
             {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
-            {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
+            {"--stats", "",
+             "one JSON object: counts, seconds per phase, quality, cleanup report; ruppert: "
+             "Steiner points and the triangles left below the angle bound with their cause"}},
            "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
            "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain.\n"
            "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
-           "node that made it, and the mesh is the same for any --threads."},
+           "node that made it, and the mesh is the same for any --threads.\n"
+           "cdt and ruppert skip the light cleanup, which would undo their Delaunay property."},
           runMesh};
 }
 

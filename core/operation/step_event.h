@@ -92,12 +92,37 @@ struct EdgeFlip {
   int c = -1, d = -1;
 };
 
-// One point insertion (Delaunay refinement, edge splits, collapses...).
+// One point insertion (Delaunay triangulation and refinement, edge splits...).
 struct InsertionStep {
-  int vertex = -1;
+  // Why the point went in.
+  enum class Reason {
+    InputVertex,        // a domain vertex of a constrained Delaunay triangulation
+    EncroachedSegment,  // the midpoint (or shell point) of a segment piece a vertex encroached
+    RejectedCentre,     // a segment split instead of a circumcentre that would encroach on it
+    BadAngle,           // the circumcentre of a triangle whose smallest angle is below the bound
+    TooLarge,           // the circumcentre of a triangle larger than its area bound
+  };
+  Reason reason = Reason::InputVertex;
+  int vertex = -1;  // the new vertex; for an input vertex its id (an equal earlier one if any)
   Vec2 position{0, 0};
-  std::vector<int> trianglesRemoved;
+  std::vector<int> trianglesRemoved;  // ids, where the operation's triangle ids are stable
   std::vector<int> trianglesAdded;
+  std::array<int, 2> segment{-1, -1};          // the segment piece split (its two vertices)
+  std::array<int, 3> badTriangle{-1, -1, -1};  // the triangle that asked for the point
+  Vec2 centre{0, 0};  // RejectedCentre: the circumcentre that was not inserted
+  // Filled when recording: the corners of the triangles the point's cavity removed and of those
+  // made around it.
+  std::vector<std::array<int, 3>> cavity;
+  std::vector<std::array<int, 3>> fan;
+};
+
+// One constrained edge recovered: the triangles that segment crossed, removed, and the
+// constrained Delaunay triangles put in their place (corners filled when recording).
+struct SegmentRecovery {
+  int segment = -1;  // the domain segment
+  int a = -1, b = -1;
+  std::vector<std::array<int, 3>> removed;
+  std::vector<std::array<int, 3>> added;
 };
 
 // One local change of the mesh cleanup. Ids stay dense: the last vertex takes the removed
@@ -130,6 +155,6 @@ struct OperationError {
 };
 
 using StepEvent = std::variant<std::monostate, FrontStep, PartitionEvent, VertexMove, EdgeFlip,
-                               InsertionStep, OperationError, LocalEdit>;
+                               InsertionStep, OperationError, LocalEdit, SegmentRecovery>;
 
 }  // namespace fm

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/partition/divide_and_conquer.h"
@@ -47,6 +48,9 @@ std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allPa
       problems.push_back({"threads", "the thread count must be 0 (all) or positive, not " +
                                          std::to_string(options.threads)});
   }
+  if (allParts || options.algorithm == Algorithm::Ruppert)
+    for (const DelaunayOptionProblem& problem : delaunayOptionProblems(options.delaunay))
+      problems.push_back({"delaunay/" + problem.field, problem.message});
   return problems;
 }
 
@@ -77,6 +81,12 @@ std::unique_ptr<Operation> makeMesher(const MeshSetup& setup) {
     case Algorithm::DivideAndConquer:
       return std::make_unique<DivideAndConquer>(*setup.domain, *setup.topology, setup.size,
                                                 options.front, options.partition, options.threads);
+    case Algorithm::ConstrainedDelaunay:
+      return std::make_unique<DelaunayMesher>(setup.domain, setup.topology,
+                                              DelaunayMesher::Mode::Triangulate);
+    case Algorithm::Ruppert:
+      return std::make_unique<DelaunayMesher>(setup.domain, setup.topology,
+                                              DelaunayMesher::Mode::Refine, options.delaunay);
     case Algorithm::AdvancingFront:
       break;
   }

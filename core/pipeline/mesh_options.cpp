@@ -8,12 +8,17 @@ std::string_view algorithmName(Algorithm a) {
       return "af";
     case Algorithm::DivideAndConquer:
       return "dc";
+    case Algorithm::ConstrainedDelaunay:
+      return "cdt";
+    case Algorithm::Ruppert:
+      return "ruppert";
   }
   return "unknown";
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
+                      Algorithm::ConstrainedDelaunay, Algorithm::Ruppert})
     if (algorithmName(a) == name) return a;
   return std::nullopt;
 }

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string_view>
 
+#include "core/delaunay/delaunay_options.h"
 #include "core/front/front_options.h"
 #include "core/partition/partition_options.h"
 #include "core/sizing/size_options.h"
@@ -11,9 +12,9 @@
 // file all read and write this struct. Each algorithm owns its own options; this aggregates them.
 namespace fm {
 
-enum class Algorithm { AdvancingFront, DivideAndConquer };
+enum class Algorithm { AdvancingFront, DivideAndConquer, ConstrainedDelaunay, Ruppert };
 
-std::string_view algorithmName(Algorithm a);  // "af", "dc"
+std::string_view algorithmName(Algorithm a);  // "af", "dc", "cdt", "ruppert"
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
 struct MeshOptions {
@@ -21,8 +22,9 @@ struct MeshOptions {
   SizeOptions size;
   FrontOptions front;
   PartitionOptions partition;
-  bool cleanup = true;  // the light smoothing-and-flips pass after meshing
-  int threads = 0;      // 0: all hardware threads (divide and conquer)
+  DelaunayOptions delaunay;  // ruppert
+  bool cleanup = true;       // the light smoothing-and-flips pass after af and dc
+  int threads = 0;           // 0: all hardware threads (divide and conquer)
 };
 
 }  // namespace fm

@@ -57,6 +57,9 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
   } else if (auto* af = dynamic_cast<AdvancingFront*>(mesher.get())) {
     result.fallbackSteps = af->fallbackSteps();
     result.mesh = af->takeMesh();
+  } else if (auto* delaunay = dynamic_cast<DelaunayMesher*>(mesher.get())) {
+    result.delaunay = delaunay->report();
+    result.mesh = delaunay->mesh();
   } else {
     result.mesh = mesher->mesh();
   }
@@ -71,7 +74,7 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     return result;
   }
 
-  if (options.cleanup) {
+  if (options.cleanup && !result.delaunay) {
     result.cleanupReport = lightCleanup(result.mesh);
     result.seconds.cleanup = clock.lap();
   }

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/domain.h"
 #include "core/domain/domain_issue.h"
 #include "core/improve/improve_report.h"
@@ -31,12 +32,14 @@ struct MeshResult {
   std::int64_t steps = 0;  // triangles the advancing front made (all fronts, divide and conquer)
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
   std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
-  std::optional<PartitionTree> partition;  // divide and conquer: the cut tree (triangle tags)
+  std::optional<PartitionTree> partition;      // divide and conquer: the cut tree (triangle tags)
+  std::optional<DelaunayReport> delaunay;  // cdt and ruppert: counts, what is left below the bound
   bool ok() const { return status == Status::Ok; }
 };
 
 // The end-to-end path the CLI and the editor share: validate, build the size field, mesh with the
-// chosen algorithm, run the light cleanup if asked. Never throws for a bad domain. An observer
+// chosen algorithm, run the light cleanup if asked (af and dc only: it would undo what cdt and
+// ruppert guarantee). Never throws for a bad domain. An observer
 // receives every mesher step with its full record (the trace writer); without one, batch runs
 // do not build records. A failed run keeps the partial mesh.
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options,
