@@ -273,6 +273,10 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
           {"partition",
            {{"leaf_triangles", options.partition.leafTriangles},
             {"empty_zone", options.partition.emptyZone}}},
+          {"delaunay",
+           {{"min_angle", options.delaunay.minAngle},
+            {"max_area", options.delaunay.maxArea},
+            {"steiner_budget", options.delaunay.steinerBudget}}},
           {"cleanup", options.cleanup},
           {"threads", options.threads}};
 }
@@ -320,6 +324,16 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
     const std::string at = child(pointer, "partition");
     document.read(*partition, at, "leaf_triangles", options.partition.leafTriangles);
     document.read(*partition, at, "empty_zone", options.partition.emptyZone);
+  }
+  if (const Json* delaunay = document.member(json, pointer, "delaunay")) {
+    const std::string at = child(pointer, "delaunay");
+    document.read(*delaunay, at, "min_angle", options.delaunay.minAngle);
+    document.read(*delaunay, at, "max_area", options.delaunay.maxArea);
+    double budget = static_cast<double>(options.delaunay.steinerBudget);
+    document.read(*delaunay, at, "steiner_budget", budget);
+    if (budget != std::floor(budget) || std::abs(budget) > 9e15)
+      document.fail(child(at, "steiner_budget"), "expected an integer count");
+    options.delaunay.steinerBudget = static_cast<std::int64_t>(budget);
   }
   document.read(json, pointer, "cleanup", options.cleanup);
   document.read(json, pointer, "threads", options.threads);

@@ -28,6 +28,9 @@ Project sampleProject() {
   p.options.front.existingNodeBonus = 1.5;
   p.options.partition.leafTriangles = 5000;
   p.options.partition.emptyZone = 0.5;
+  p.options.delaunay.minAngle = 28.5;
+  p.options.delaunay.maxArea = 0.25;
+  p.options.delaunay.steinerBudget = 12345;
   TriMesh mesh;
   for (Vec2 q : {Vec2(0, 0), Vec2(3, 0), Vec2(3, 3), Vec2(0, 3), Vec2(1, 1), Vec2(2, 1), Vec2(2, 2),
                  Vec2(1, 2)})
@@ -138,7 +141,8 @@ class TestIoProject : public QObject {
 
   void optionsWriteEveryField() {
     const nlohmann::ordered_json json = meshOptionsToJson(MeshOptions{});
-    for (const char* key : {"algorithm", "size", "front", "partition", "cleanup", "threads"})
+    for (const char* key :
+         {"algorithm", "size", "front", "partition", "delaunay", "cleanup", "threads"})
       QVERIFY2(json.contains(key), key);
     for (const char* key : {"automatic", "h", "sources"}) QVERIFY2(json["size"].contains(key), key);
   }

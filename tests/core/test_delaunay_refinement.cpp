@@ -1,0 +1,325 @@
+// Ruppert / Shewchuk refinement (`--algorithm ruppert`): the angle bound on every sample, real
+// outline and random polygon except where an input angle below it forces less (checked against
+// the geometry, not only the report), area bounds global and per region, the Steiner budget,
+// the steps and their records, and the command line.
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QtTest>
+#include <cmath>
+#include <memory>
+
+#include "core/delaunay/delaunay_mesher.h"
+#include "core/domain/domain_topology.h"
+#include "core/io/file_io.h"
+#include "core/mesh/verify_topology.h"
+#include "core/pipeline/make_mesher.h"
+#include "core/pipeline/mesh_pipeline.h"
+#include "core/quality/triangle_quality.h"
+#include "support/cli_run.h"
+#include "support/delaunay_checks.h"
+#include "support/random_domains.h"
+
+using namespace fm;
+using fm::testing::emptyCircleViolation;
+
+namespace {
+
+MeshResult ruppert(const Domain& domain, double minAngle, double maxArea = 0.0,
+                   std::int64_t budget = 0) {
+  MeshOptions options;
+  options.algorithm = Algorithm::Ruppert;
+  options.delaunay.minAngle = minAngle;
+  options.delaunay.maxArea = maxArea;
+  options.delaunay.steinerBudget = budget;
+  return meshDomain(domain, options);
+}
+
+// Empty when the mesh is a valid constrained Delaunay mesh of the domain whose every triangle
+// below the bound is reported, and forced: its shortest edge joins two points equally far from
+// an input vertex whose angle is below the bound.
+QString refinementProblem(const MeshResult& result, const Domain& domain, double minAngle) {
+  if (!result.ok())
+    return QString::fromStdString(result.error ? result.error->message : "invalid domain");
+  const TriMesh& mesh = result.mesh;
+  const TopologyReport topology = verifyTopology(mesh, domain);
+  if (!topology.ok()) return QString::fromStdString(topology.summary(3));
+  for (size_t v = 0; v < domain.vertices.size(); ++v)
+    if (mesh.points[v] != domain.vertices[v].position) return QString("vertex %1 moved").arg(v);
+  if (const std::string e = emptyCircleViolation(mesh); !e.empty())
+    return QString::fromStdString(e);
+  if (!result.delaunay) return "no report";
+  const DelaunayReport& report = *result.delaunay;
+  int below = 0;
+  for (const Triangle& c : mesh.triangles)
+    if (minAngleDegrees(mesh.point(c[0]), mesh.point(c[1]), mesh.point(c[2])) < minAngle - 1e-9)
+      ++below;
+  if (below != static_cast<int>(report.belowBound.size()))
+    return QString("%1 triangles below %2 degrees, %3 reported")
+        .arg(below)
+        .arg(minAngle)
+        .arg(report.belowBound.size());
+  for (const SmallAngleTriangle& t : report.belowBound) {
+    if (t.inputVertex < 0)
+      return QString("a triangle of %1 degrees without a cause").arg(t.minAngle);
+    if (!(t.inputAngle < minAngle))
+      return QString("input angle %1 at vertex %2 is not below the bound")
+          .arg(t.inputAngle)
+          .arg(t.inputVertex);
+    const Vec2& v = domain.point(t.inputVertex);
+    double shortest = -1;
+    double d1 = 0, d2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      const Vec2& p = mesh.point(t.corners[static_cast<size_t>((i + 1) % 3)]);
+      const Vec2& q = mesh.point(t.corners[static_cast<size_t>((i + 2) % 3)]);
+      if (shortest < 0 || (p - q).norm() < shortest) {
+        shortest = (p - q).norm();
+        d1 = (p - v).norm();
+        d2 = (q - v).norm();
+      }
+    }
+    if (std::abs(d1 - d2) > 1e-3 * std::max(d1, d2))
+      return QString("a forced triangle's short edge is not on a shell about vertex %1")
+          .arg(t.inputVertex);
+  }
+  return {};
+}
+
+QStringList polyFiles(const QString& dir) {
+  QStringList paths;
+  for (const QString& name : QDir(dir).entryList({"*.poly"}, QDir::Files))
+    paths << dir + "/" + name;
+  return paths;
+}
+
+Domain scaled(const Domain& domain, double factor) {
+  Domain d = domain;
+  for (DomainVertex& v : d.vertices) v.position *= factor;
+  for (Vec2& h : d.holes) h *= factor;
+  for (Region& r : d.regions) r.point *= factor;
+  return d;
+}
+
+}  // namespace
+
+class TestDelaunayRefinement : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void angleBoundOnEverySample_data() {
+    QTest::addColumn<double>("minAngle");
+    for (double d : {20.0, 25.0, 30.0, 33.0}) QTest::newRow(qPrintable(QString::number(d))) << d;
+  }
+  void angleBoundOnEverySample() {
+    QFETCH(double, minAngle);
+    for (const QString& path : polyFiles(FRONTMESH_SAMPLES)) {
+      const Project project = readFile(path.toStdString());
+      const MeshResult result = ruppert(project.domain, minAngle);
+      const QString problem = refinementProblem(result, project.domain, minAngle);
+      QVERIFY2(problem.isEmpty(), qPrintable(path + ": " + problem));
+      QVERIFY(result.delaunay->steinerPoints > 0);
+    }
+  }
+
+  void angleBoundOnRandomPolygons_data() { angleBoundOnEverySample_data(); }
+  void angleBoundOnRandomPolygons() {
+    QFETCH(double, minAngle);
+    for (const auto& random : fm::testing::randomDomainSet(10, 31, 250)) {
+      const MeshResult result = ruppert(random.domain, minAngle);
+      const QString problem = refinementProblem(result, random.domain, minAngle);
+      QVERIFY2(problem.isEmpty(),
+               qPrintable(QString::fromStdString(random.description) + ": " + problem));
+    }
+  }
+
+  void realOutlinesAt28Degrees() {
+    const QStringList paths = polyFiles(FRONTMESH_TEST_DATA "/real");
+    QVERIFY(paths.size() >= 10);
+    for (const QString& path : paths) {
+      const Project project = readFile(path.toStdString());
+      const MeshResult result = ruppert(project.domain, 28.0);
+      const QString problem = refinementProblem(result, project.domain, 28.0);
+      QVERIFY2(problem.isEmpty(), qPrintable(path + ": " + problem));
+    }
+  }
+
+  void theGigoNeedleIsReportedNotLoopedOn() {
+    const Project project = readFile(FRONTMESH_SAMPLES "/gigo_tiny_angle.poly");
+    const MeshResult result = ruppert(project.domain, 30.0);
+    QVERIFY2(refinementProblem(result, project.domain, 30.0).isEmpty(),
+             qPrintable(refinementProblem(result, project.domain, 30.0)));
+    QCOMPARE(result.delaunay->belowBound.size(), size_t(1));
+    QVERIFY(std::abs(result.delaunay->belowBound[0].inputAngle - 1.15) < 0.01);
+  }
+
+  void areaBoundsGlobalAndPerRegion() {
+    const Project project = readFile(FRONTMESH_SAMPLES "/square_circle_hole.poly");
+    const MeshResult global = ruppert(project.domain, 25.0, 0.001);
+    QVERIFY2(refinementProblem(global, project.domain, 25.0).isEmpty(),
+             qPrintable(refinementProblem(global, project.domain, 25.0)));
+    for (const Triangle& c : global.mesh.triangles)
+      QVERIFY(signedArea(global.mesh.point(c[0]), global.mesh.point(c[1]),
+                         global.mesh.point(c[2])) <= 0.001);
+
+    // A square cut in two by an interior segment; the left region asks for small triangles.
+    Domain d;
+    for (const Vec2& p : {Vec2(0, 0), Vec2(1, 0), Vec2(2, 0), Vec2(2, 1), Vec2(1, 1), Vec2(0, 1)})
+      d.addVertex(p);
+    for (int i = 0; i < 6; ++i) d.addSegment(i, (i + 1) % 6, 1);
+    d.addSegment(1, 4, 3);
+    d.regions.push_back({Vec2(0.5, 0.5), 7.0, 0.002});
+    d.regions.push_back({Vec2(1.5, 0.5), 9.0, -1.0});
+    const MeshResult regions = ruppert(d, 20.0);
+    QVERIFY2(refinementProblem(regions, d, 20.0).isEmpty(),
+             qPrintable(refinementProblem(regions, d, 20.0)));
+    double leftMax = 0, rightMax = 0;
+    for (int t = 0; t < regions.mesh.numTriangles(); ++t) {
+      const Triangle& c = regions.mesh.triangle(t);
+      const double area =
+          signedArea(regions.mesh.point(c[0]), regions.mesh.point(c[1]), regions.mesh.point(c[2]));
+      const int tag = regions.mesh.tags[static_cast<size_t>(t)];
+      QVERIFY(tag == 7 || tag == 9);
+      (tag == 7 ? leftMax : rightMax) = std::max(tag == 7 ? leftMax : rightMax, area);
+    }
+    QVERIFY(leftMax <= 0.002);
+    QVERIFY(rightMax > 0.01);  // only the angle bound on the right
+  }
+
+  void extremeScalesAndOneUlpGaps() {
+    const Project project = readFile(FRONTMESH_SAMPLES "/plate_with_holes.poly");
+    const MeshResult unit = ruppert(project.domain, 30.0);
+    for (double factor : {1e-6, 1e6}) {
+      const Domain d = scaled(project.domain, factor);
+      const MeshResult result = ruppert(d, 30.0);
+      QVERIFY2(refinementProblem(result, d, 30.0).isEmpty(),
+               qPrintable(refinementProblem(result, d, 30.0)));
+      QCOMPARE(result.mesh.numTriangles(), unit.mesh.numTriangles());
+    }
+    // Two vertices 1 ulp apart ask for triangles below double precision: the run ends, valid or
+    // with a clear error, within its budget.
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}, 1);
+    d.addVertex(Vec2(0.5, 0.5));
+    d.addVertex(Vec2(std::nextafter(0.5, 1.0), 0.5));
+    const MeshResult tight = ruppert(d, 25.0, 0.0, 50000);
+    if (tight.ok())
+      QVERIFY(verifyTopology(tight.mesh, d).ok());
+    else
+      QVERIFY(tight.error && !tight.error->message.empty());
+  }
+
+  void theBudgetStopsARunWithAClearError() {
+    const Project project = readFile(FRONTMESH_SAMPLES "/naca0012.poly");
+    const MeshResult result = ruppert(project.domain, 33.0, 0.0, 100);
+    QCOMPARE(result.status, MeshResult::Status::Failed);
+    QVERIFY(result.error);
+    QVERIFY2(QString::fromStdString(result.error->message).contains("budget of 100 Steiner"),
+             result.error->message.c_str());
+  }
+
+  void optionProblemsOnePerBadOption() {
+    MeshOptions options;
+    options.algorithm = Algorithm::Ruppert;
+    options.delaunay.minAngle = 40;
+    options.delaunay.maxArea = -1;
+    options.delaunay.steinerBudget = -5;
+    const std::vector<OptionProblem> problems = optionProblems(options);
+    QCOMPARE(problems.size(), size_t(3));
+    QCOMPARE(problems[0].option, std::string("delaunay/min_angle"));
+    QVERIFY(problems[0].message.find("not 40") != std::string::npos);
+    QCOMPARE(problems[1].option, std::string("delaunay/max_area"));
+    QCOMPARE(problems[2].option, std::string("delaunay/steiner_budget"));
+    options.algorithm = Algorithm::ConstrainedDelaunay;  // cdt adds no points: no bounds
+    QVERIFY(optionProblems(options).empty());
+    QCOMPARE(optionProblems(options, true).size(), size_t(3));
+  }
+
+  void stepsRecordWhyEachPointWentIn() {
+    // Two nearby nodes: vertices encroach on segments from the start, and circumcentres near
+    // them on the boundary are refused.
+    const Project project = readFile(FRONTMESH_SAMPLES "/gigo_nearby_nodes.poly");
+    auto domain = std::make_shared<const Domain>(project.domain);
+    auto topology = std::make_shared<const DomainTopology>(analyseTopology(*domain));
+    DelaunayOptions options;
+    options.minAngle = 30;
+    DelaunayMesher mesher(domain, topology, DelaunayMesher::Mode::Refine, options);
+    mesher.setRecording(true);
+    std::map<InsertionStep::Reason, int> reasons;
+    std::unique_ptr<Operation> copy;
+    std::int64_t steps = 0;
+    while (!mesher.done()) {
+      const StepEvent event = mesher.step();
+      QVERIFY(!std::holds_alternative<OperationError>(event));
+      if (const auto* insertion = std::get_if<InsertionStep>(&event)) {
+        ++reasons[insertion->reason];
+        if (insertion->reason != InsertionStep::Reason::InputVertex) {
+          QVERIFY(!insertion->cavity.empty());
+          QVERIFY(insertion->fan.size() >= insertion->cavity.size());
+          QCOMPARE(mesher.mesh().point(insertion->vertex), insertion->position);
+        }
+        if (insertion->reason == InsertionStep::Reason::BadAngle) {
+          const auto& c = insertion->badTriangle;
+          const TriMesh& now = mesher.mesh();
+          QVERIFY(minAngleDegrees(now.point(c[0]), now.point(c[1]), now.point(c[2])) < 30);
+        }
+        if (insertion->reason == InsertionStep::Reason::EncroachedSegment ||
+            insertion->reason == InsertionStep::Reason::RejectedCentre)
+          QVERIFY(insertion->segment[0] >= 0 && insertion->segment[1] >= 0);
+      }
+      if (++steps == 500) copy = mesher.clone();
+    }
+    QVERIFY(reasons[InsertionStep::Reason::EncroachedSegment] > 0);
+    QVERIFY(reasons[InsertionStep::Reason::RejectedCentre] > 0);
+    QVERIFY(reasons[InsertionStep::Reason::BadAngle] > 0);
+    QCOMPARE(reasons[InsertionStep::Reason::InputVertex],
+             static_cast<int>(domain->vertices.size()));
+    QVERIFY(copy);
+    while (!copy->done()) copy->step();
+    QCOMPARE(copy->mesh().triangles, mesher.mesh().triangles);
+    QCOMPARE(copy->mesh().points, mesher.mesh().points);
+  }
+
+  void commandLine() {
+    const QString out = QDir::tempPath() + "/fm_ruppert_plate.msh";
+    const fm::test::CliRun r =
+        fm::test::runCli({"mesh", FRONTMESH_SAMPLES "/plate_with_holes.poly", "-o", out,
+                          "--algorithm", "ruppert", "--min-angle", "30", "--stats"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject o = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    QCOMPARE(o["algorithm"].toString(), QString("ruppert"));
+    QVERIFY(o["quality"].toObject()["min_angle"].toObject()["min"].toDouble() >= 30.0);
+    const QJsonObject d = o["delaunay"].toObject();
+    QVERIFY(d["steiner_points"].toInt() > 0);
+    QCOMPARE(d["below_bound"].toInt(), 0);
+    QCOMPARE(d["steiner_points"].toInt(), o["vertices"].toInt() - d["input_vertices"].toInt());
+
+    const fm::test::CliRun tiny =
+        fm::test::runCli({"mesh", FRONTMESH_SAMPLES "/gigo_tiny_angle.poly", "-o", out,
+                          "--algorithm", "ruppert", "--stats"});
+    QVERIFY2(tiny.exitCode == 0, qPrintable(tiny.err));
+    const QJsonArray below = QJsonDocument::fromJson(tiny.out.toUtf8())
+                                 .object()["delaunay"]
+                                 .toObject()["below_bound_triangles"]
+                                 .toArray();
+    QCOMPARE(below.size(), 1);
+    QCOMPARE(below[0].toObject()["cause"].toString(), QString("input angle"));
+
+    for (const QStringList& bad : {QStringList{"--algorithm", "ruppert", "--min-angle", "40"},
+                                   QStringList{"--algorithm", "cdt", "--min-angle", "20"},
+                                   QStringList{"--algorithm", "ruppert", "--max-area", "-1"}}) {
+      const fm::test::CliRun u =
+          fm::test::runCli(QStringList{"mesh", FRONTMESH_SAMPLES "/e_shape.poly", "-o", out} + bad);
+      QVERIFY2(u.exitCode == 2, qPrintable(bad.join(' ') + ": " + u.err));
+      QVERIFY(!u.err.isEmpty());
+    }
+    const fm::test::CliRun cdt = fm::test::runCli(
+        {"mesh", FRONTMESH_SAMPLES "/e_shape.poly", "-o", out, "--algorithm", "cdt", "--stats"});
+    QVERIFY2(cdt.exitCode == 0, qPrintable(cdt.err));
+    const QJsonObject c = QJsonDocument::fromJson(cdt.out.toUtf8()).object();
+    QCOMPARE(c["delaunay"].toObject()["steiner_points"].toInt(), 0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestDelaunayRefinement)
+#include "test_delaunay_refinement.moc"
