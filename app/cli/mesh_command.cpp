@@ -12,6 +12,7 @@
 #include "app/cli/improve_report_json.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
+#include "core/operation/stopwatch.h"
 #include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
@@ -25,10 +26,6 @@ std::string shortNumber(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 nlohmann::json qualitySummary(const TriMesh& mesh) {
@@ -71,6 +68,35 @@ nlohmann::json partitionSummary(const PartitionTree& tree, const MeshOptions& op
           {"depth", tree.maxDepth()},
           {"leaf_zones", part(leaf)},
           {"merge_zones", part(merge)}};
+}
+
+// Ruppert's counts and every triangle left below the angle bound with its cause (the input
+// angle that forces it), mesh vertex ids.
+nlohmann::json delaunaySummary(const DelaunayReport& report) {
+  nlohmann::json below = nlohmann::json::array();
+  int forced = 0;
+  for (const SmallAngleTriangle& t : report.belowBound) {
+    nlohmann::json entry = {{"corners", t.corners}, {"min_angle", t.minAngle}};
+    if (t.inputVertex >= 0) {
+      entry["cause"] = "input angle";
+      entry["input_vertex"] = t.inputVertex;
+      entry["input_angle"] = t.inputAngle;
+      ++forced;
+    } else {
+      entry["cause"] = "none found";
+    }
+    below.push_back(std::move(entry));
+  }
+  return {{"input_vertices", report.inputVertices},
+          {"duplicate_vertices", report.duplicateVertices},
+          {"steiner_points", report.steinerPoints},
+          {"segment_splits", report.segmentSplits},
+          {"circumcentres", report.circumcentres},
+          {"rejected_centres", report.rejectedCentres},
+          {"min_angle_bound", report.minAngleBound},
+          {"below_bound", report.belowBound.size()},
+          {"below_bound_forced_by_input_angle", forced},
+          {"below_bound_triangles", std::move(below)}};
 }
 
 int runMesh(const Arguments& args) {
@@ -118,8 +144,22 @@ int runMesh(const Arguments& args) {
   if (options.algorithm != Algorithm::DivideAndConquer &&
       (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
     throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
-  if (options.algorithm == Algorithm::DivideAndConquer && args.has("--trace"))
+  if (options.algorithm != Algorithm::AdvancingFront && args.has("--trace"))
     throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
+  if (args.has("--min-angle")) {
+    options.delaunay.minAngle = args.number("--min-angle", -1.0);
+    if (!(options.delaunay.minAngle >= 0 && options.delaunay.minAngle <= kMaxRefinementAngle))
+      throw UsageError("option --min-angle expects an angle from 0 to " +
+                       shortNumber(kMaxRefinementAngle) + " degrees");
+  }
+  if (args.has("--max-area")) {
+    options.delaunay.maxArea = args.number("--max-area", -1.0);
+    if (!(options.delaunay.maxArea > 0))
+      throw UsageError("option --max-area expects a positive area");
+  }
+  if (options.algorithm != Algorithm::Ruppert &&
+      (args.has("--min-angle") || args.has("--max-area")))
+    throw UsageError("--min-angle and --max-area apply to --algorithm ruppert only");
 
   MeshPlan plan = planMesh(project.domain, options);
   std::ofstream traceFile;
@@ -191,6 +231,7 @@ int runMesh(const Arguments& args) {
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
+    if (result.delaunay) stats["delaunay"] = delaunaySummary(*result.delaunay);
     std::cout << stats.dump() << "\n";
   }
   return kExitOk;
@@ -205,9 +246,15 @@ Command meshCommand() {
            1,
            1,
            {{"--output", "OUT", "the mesh to write, by extension (.msh, .ele, .fmproj, ...)", "-o"},
-            {"--algorithm", "af|dc",
-             "the mesher: af (advancing front, the default) or dc (divide "
-             "and conquer: parallel leaves sewn by merges)"},
+            {"--algorithm", "af|dc|cdt|ruppert",
+             "the mesher: af (advancing front, the default), dc (divide and conquer: parallel "
+             "leaves sewn by merges), cdt (constrained Delaunay, no new points) or ruppert "
+             "(Delaunay refinement)"},
+            {"--min-angle", "D",
+             "ruppert: the smallest angle wanted, 0 to " + shortNumber(kMaxRefinementAngle) +
+                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) + ")"},
+            {"--max-area", "A",
+             "ruppert: the largest triangle area (a .poly region's own applies too)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
             {"--keep-boundary", "",
@@ -221,14 +268,17 @@ Command meshCommand() {
                  shortNumber(PartitionOptions{}.emptyZone) + ")"},
             {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
-            {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
-           "Mesh vertices 0..n-1 are the domain's vertices. A segment longer than the local size\n"
-           "(1.5 times it or more) is split into the nearest number of equal pieces, whose new\n"
-           "vertices follow the domain's and take the segment's marker; --keep-boundary keeps\n"
-           "every segment whole. --stats counts the split segments and the vertices added.\n"
-           "Exit 1 with located messages on an invalid domain.\n"
+            {"--stats", "",
+             "one JSON object: counts, seconds per phase, quality, cleanup report; ruppert: "
+             "Steiner points and the triangles left below the angle bound with their cause"}},
+           "Mesh vertices 0..n-1 are the domain's vertices. With af and dc a segment longer than\n"
+           "the local size (1.5 times it or more) is split into the nearest number of equal\n"
+           "pieces, whose new vertices follow the domain's and take the segment's marker;\n"
+           "--keep-boundary keeps every segment whole. --stats counts the split segments and the\n"
+           "vertices added. Exit 1 with located messages on an invalid domain.\n"
            "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
-           "node that made it, and the mesh is the same for any --threads."},
+           "node that made it, and the mesh is the same for any --threads.\n"
+           "cdt and ruppert skip the light cleanup, which would undo their Delaunay property."},
           runMesh};
 }
 

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
+#include "core/operation/stopwatch.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/boundary_discretisation.h"
 #include "core/sizing/domain_size_field.h"
@@ -13,10 +15,6 @@
 namespace fm {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::string number(double value) {
   char text[32];
@@ -48,6 +46,9 @@ std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allPa
       problems.push_back({"threads", "the thread count must be 0 (all) or positive, not " +
                                          std::to_string(options.threads)});
   }
+  if (allParts || options.algorithm == Algorithm::Ruppert)
+    for (const DelaunayOptionProblem& problem : delaunayOptionProblems(options.delaunay))
+      problems.push_back({"delaunay/" + problem.field, problem.message});
   return problems;
 }
 
@@ -67,7 +68,11 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   plan.validateSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
-  if (!options.keepBoundary) {
+  // The front meshers fill the region to the size field, so their boundary should be at that
+  // size; the Delaunay meshers keep the input's points (cdt) or split segments themselves.
+  const bool frontMesher = options.algorithm == Algorithm::AdvancingFront ||
+                           options.algorithm == Algorithm::DivideAndConquer;
+  if (!options.keepBoundary && frontMesher) {
     BoundaryDiscretisation split;
     try {
       split = discretiseBoundary(*setup.domain, *setup.size);
@@ -97,6 +102,12 @@ std::unique_ptr<Operation> makeMesher(const MeshSetup& setup) {
     case Algorithm::DivideAndConquer:
       return std::make_unique<DivideAndConquer>(*setup.domain, *setup.topology, setup.size,
                                                 options.front, options.partition, options.threads);
+    case Algorithm::ConstrainedDelaunay:
+      return std::make_unique<DelaunayMesher>(setup.domain, setup.topology,
+                                              DelaunayMesher::Mode::Triangulate);
+    case Algorithm::Ruppert:
+      return std::make_unique<DelaunayMesher>(setup.domain, setup.topology,
+                                              DelaunayMesher::Mode::Refine, options.delaunay);
     case Algorithm::AdvancingFront:
       break;
   }

@@ -65,6 +65,9 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
   } else if (auto* af = dynamic_cast<AdvancingFront*>(mesher.get())) {
     result.fallbackSteps = af->fallbackSteps();
     result.mesh = af->takeMesh();
+  } else if (auto* delaunay = dynamic_cast<DelaunayMesher*>(mesher.get())) {
+    result.delaunay = delaunay->report();
+    result.mesh = delaunay->mesh();
   } else {
     result.mesh = mesher->mesh();
   }
@@ -79,7 +82,7 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
     return result;
   }
 
-  if (options.cleanup) {
+  if (options.cleanup && !result.delaunay) {
     result.cleanupReport = lightCleanup(result.mesh);
     result.seconds.cleanup = clock.lap();
   }

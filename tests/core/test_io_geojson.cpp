@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/domain/repair.h"
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
 #include "core/io/geojson_format.h"
@@ -114,6 +115,7 @@ class TestIoGeoJson : public QObject {
       const Domain read = readGeoJson(file.toStdString(), options).domain;
       QString poly = file;
       poly.replace(".geojson", ".poly");
+      if (!QFile::exists(poly)) continue;  // kept as GeoJSON only
       const Domain expected = readFile(poly.toStdString()).domain;
       QVERIFY2(read.vertices.size() == expected.vertices.size(), qPrintable(file));
       for (size_t v = 0; v < read.vertices.size(); ++v) {
@@ -130,10 +132,18 @@ class TestIoGeoJson : public QObject {
     }
   }
 
-  // GeoJSON -> .poly -> mesh -> verifyTopology, for every real outline.
+  // GeoJSON -> .poly -> mesh -> verifyTopology, for every real outline; one that is refused as
+  // it comes is repaired first, in one call, as a user would.
   void realOutlinesRoundTripAndMesh() {
+    int repaired = 0;
     for (const QString& file : realGeoJson()) {
-      const Project read = readFile(file.toStdString());
+      Project read = readFile(file.toStdString());
+      if (hasErrors(validate(read.domain))) {
+        const RepairResult fixed = repairDomain(read.domain);
+        QVERIFY2(!hasErrors(fixed.remaining), qPrintable(file));
+        read.domain = fixed.domain;
+        ++repaired;
+      }
       const std::string poly = (QDir::tempPath() + "/fm_geo_roundtrip.poly").toStdString();
       writeFile(poly, read);
       const Domain back = readFile(poly).domain;
@@ -143,6 +153,7 @@ class TestIoGeoJson : public QObject {
       const TopologyReport report = verifyTopology(result.mesh, back);
       QVERIFY2(report.ok(), qPrintable(file + ": " + QString::fromStdString(report.summary())));
     }
+    QCOMPARE(repaired, 1);  // greece_10m
   }
 
   void commandLineConvertsAndMeshes() {

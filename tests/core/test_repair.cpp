@@ -181,6 +181,24 @@ class TestRepair : public QObject {
     QVERIFY(checked >= 20);
   }
 
+  // Natural Earth's 1:10m Greece, refused as it comes: two vertices coincide and two segments
+  // cross. One repair makes it valid, and it meshes.
+  void realOutlineRepairs() {
+    const Domain d = readFile(FRONTMESH_TEST_DATA "/real/greece_10m.geojson").domain;
+    QVERIFY(hasErrors(validate(d)));
+    const RepairResult r = repairDomain(d);
+    QVERIFY2(!hasErrors(r.remaining), qPrintable(describe(r)));
+    QCOMPARE(r.changes.size(), size_t(2));
+    QCOMPARE(count(r, K::MergedVertices), 1);
+    QCOMPARE(count(r, K::SplitCrossing), 1);
+    QCOMPARE(r.domain.vertices.size(), d.vertices.size());  // one merged, one added
+    MeshOptions options;
+    const MeshResult result = meshDomain(r.domain, options);
+    QVERIFY(result.ok());
+    const TopologyReport report = verifyTopology(result.mesh, r.domain);
+    QVERIFY2(report.ok(), report.summary().c_str());
+  }
+
   // The command prints each change with the file's numbering and writes a valid domain.
   void commandRepairsAFile() {
     const QString in = QDir::tempPath() + "/fm_repair_bowtie.poly";
