@@ -96,6 +96,7 @@ nlohmann::json delaunaySummary(const DelaunayReport& report) {
           {"segment_splits", report.segmentSplits},
           {"circumcentres", report.circumcentres},
           {"rejected_centres", report.rejectedCentres},
+          {"smoothed", report.smoothed},
           {"min_angle_bound", report.minAngleBound},
           {"below_bound", report.belowBound.size()},
           {"below_bound_forced_by_input_angle", forced},
@@ -159,9 +160,13 @@ int runMesh(const Arguments& args) {
     if (!(options.delaunay.maxArea > 0))
       throw UsageError("option --max-area expects a positive area");
   }
-  if (options.algorithm != Algorithm::Ruppert &&
+  if (options.algorithm == Algorithm::ConstrainedDelaunay &&
       (args.has("--min-angle") || args.has("--max-area")))
-    throw UsageError("--min-angle and --max-area apply to --algorithm ruppert only");
+    throw UsageError("cdt adds no points: --min-angle and --max-area need ruppert, af or dc");
+  if ((options.algorithm == Algorithm::AdvancingFront ||
+       options.algorithm == Algorithm::DivideAndConquer) &&
+      (args.has("--min-angle") || args.has("--max-area")))
+    options.minAngleGuarantee = true;
 
   std::ofstream traceFile;
   std::unique_ptr<StepTraceWriter> trace;
@@ -230,8 +235,10 @@ int runMesh(const Arguments& args) {
           {"sizing", s.sizing},
           {"mesh", s.mesh},
           {"cleanup", s.cleanup},
+          {"guarantee", s.guarantee},
           {"write", writeSeconds},
-          {"total", readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + writeSeconds}}},
+          {"total",
+           readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + s.guarantee + writeSeconds}}},
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
@@ -256,9 +263,11 @@ Command meshCommand() {
              "(Delaunay refinement)"},
             {"--min-angle", "D",
              "ruppert: the smallest angle wanted, 0 to " + shortNumber(kMaxRefinementAngle) +
-                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) + ")"},
+                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) +
+                 "); af, dc: refine the triangles below D after the cleanup (off by default)"},
             {"--max-area", "A",
-             "ruppert: the largest triangle area (a .poly region's own applies too)"},
+             "ruppert (af, dc: with the --min-angle pass): the largest triangle area (a .poly "
+             "region's own applies too)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
             {"--leaf-size", "N",

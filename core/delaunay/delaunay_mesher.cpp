@@ -97,6 +97,19 @@ DelaunayMesher::DelaunayMesher(std::shared_ptr<const Domain> domain,
   }
 }
 
+DelaunayMesher::DelaunayMesher(std::shared_ptr<const Domain> domain,
+                               std::shared_ptr<const DomainTopology> topology, const TriMesh& start,
+                               const DelaunayOptions& options)
+    : DelaunayMesher(std::move(domain), std::move(topology), Mode::Refine, options) {
+  local_ = true;
+  std::vector<Vec2> points(tri_.points().begin() + kFirst, tri_.points().end());
+  for (int v = inputCount_; v < start.numPoints(); ++v) {
+    tri_.addPoint(start.point(v));
+    points.push_back(start.point(v));
+  }
+  order_ = brioOrder(points);
+}
+
 std::unique_ptr<Operation> DelaunayMesher::clone() const {
   return std::make_unique<DelaunayMesher>(*this);
 }
@@ -174,6 +187,7 @@ StepEvent DelaunayMesher::insertStep() {
   const int v = order_[nextVertex_++];
   if (nextVertex_ == order_.size()) phase_ = Phase::Recover;
   const int kernel = v + kFirst;
+  if (nextVertex_ == 1) startCount_ = static_cast<int>(order_.size());
   const DelaunayTriangulation::Insertion inserted = tri_.insertVertex(kernel);
   InsertionStep step;
   step.reason = InsertionStep::Reason::InputVertex;
@@ -182,7 +196,7 @@ StepEvent DelaunayMesher::insertStep() {
     return failure("vertex " + std::to_string(v + domain_->idBase) + " could not be inserted",
                    step.position);
   if (inserted.existing) {
-    kernelVertex_[static_cast<size_t>(v)] = inserted.vertex;
+    if (v < inputCount_) kernelVertex_[static_cast<size_t>(v)] = inserted.vertex;
     ++report_.duplicateVertices;
   } else {
     fillInsertion(step);
@@ -259,7 +273,7 @@ StepEvent DelaunayMesher::carveStep() {
   phase_ = mode_ == Mode::Refine ? Phase::Refine : Phase::Done;
   if (mode_ == Mode::Refine) {
     for (int t = 0; t < slots; ++t)
-      if (tri_.alive(t) && inside(t)) checkTriangle(t);
+      if (tri_.alive(t) && inside(t)) checkTriangle(t, !local_);
     vertexSegment_.assign(static_cast<size_t>(tri_.numVertices()), -1);
   }
   if (phase_ == Phase::Done) finish();
@@ -278,9 +292,9 @@ bool DelaunayMesher::encroachedBy(int a, int b, const Vec2& p) const {
   return (tri_.point(a) - p).dot(tri_.point(b) - p) < 0;
 }
 
-void DelaunayMesher::checkTriangle(int slot) {
+void DelaunayMesher::checkTriangle(int slot, bool segments) {
   const auto& c = tri_.corners(slot);
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; segments && i < 3; ++i)
     if (tri_.constrained(slot, i)) {
       const int a = c[(i + 1) % 3], b = c[(i + 2) % 3];
       if (encroachedBy(a, b, tri_.point(c[i]))) encroached_.push_back({a, b});
@@ -483,6 +497,7 @@ StepEvent DelaunayMesher::refineStep() {
 
 void DelaunayMesher::finish() {
   phase_ = Phase::Done;
+  if (local_) smoothSteinerPoints();
   report_.belowBound.clear();
   if (mode_ != Mode::Refine || sin2Bound_ <= 0) return;
   for (int t = 0; t < tri_.numSlots(); ++t) {
@@ -496,6 +511,55 @@ void DelaunayMesher::finish() {
     small.inputVertex = forcingVertex(t, &small.inputAngle);
     report_.belowBound.push_back(small);
   }
+}
+
+void DelaunayMesher::smoothSteinerPoints() {
+  // The fan's worst radius ratio and smallest angle with v at `at`; false if one inverts.
+  auto quality = [&](const std::vector<int>& fan, int v, const Vec2& at, double& minRho,
+                     double& minAngle) {
+    minRho = 1.0;
+    minAngle = 180.0;
+    for (int t : fan) {
+      std::array<Vec2, 3> p;
+      const auto& c = tri_.corners(t);
+      for (int k = 0; k < 3; ++k) p[static_cast<size_t>(k)] = c[k] == v ? at : tri_.point(c[k]);
+      if (!(orient2d(p[0], p[1], p[2]) > 0)) return false;
+      double area = 0;
+      const double s2 = sin2MinAngle(p[0], p[1], p[2], &area);
+      minAngle = std::min(minAngle, degrees(std::asin(std::sqrt(std::min(1.0, s2)))));
+      const double a = (p[1] - p[2]).norm(), b = (p[2] - p[0]).norm(), e = (p[0] - p[1]).norm();
+      minRho = std::min(minRho, 16.0 * area * area / (a * b * e * (a + b + e)));
+    }
+    return true;
+  };
+  const int first = kFirst + startCount_;
+  std::vector<int> fan, ring;
+  for (int sweep = 0; sweep < 3; ++sweep)
+    for (int v = first; v < tri_.numVertices(); ++v) {
+      if (vertexSegment_[static_cast<size_t>(v)] >= 0 || !tri_.inserted(v)) continue;
+      fan.clear();
+      ring.clear();
+      const int start = tri_.triangleOf(v);
+      int t = start;
+      do {
+        const auto& c = tri_.corners(t);
+        const int i = c[0] == v ? 0 : c[1] == v ? 1 : 2;
+        fan.push_back(t);
+        ring.push_back(c[(i + 1) % 3]);
+        t = tri_.neighbour(t, (i + 1) % 3);
+      } while (t != kNone && t != start && fan.size() < 64);
+      if (t != start) continue;
+      Vec2 centre(0, 0);
+      for (int u : ring) centre += tri_.point(u);
+      centre /= static_cast<double>(ring.size());
+      double rho0 = 0, angle0 = 0, rho1 = 0, angle1 = 0;
+      if (!quality(fan, v, tri_.point(v), rho0, angle0)) continue;
+      if (!quality(fan, v, centre, rho1, angle1)) continue;
+      if (rho1 > rho0 && angle1 >= std::min(options_.minAngle, angle0)) {
+        tri_.movePoint(v, centre);
+        ++report_.smoothed;
+      }
+    }
 }
 
 const TriMesh& DelaunayMesher::mesh() const {

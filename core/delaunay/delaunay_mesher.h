@@ -33,6 +33,7 @@ struct DelaunayReport {
   std::int64_t steinerPoints = 0;    // vertices added by refinement
   std::int64_t segmentSplits = 0;    // of them, on segments
   std::int64_t circumcentres = 0;    // of them, at circumcentres
+  std::int64_t smoothed = 0;         // quality pass: Steiner points the final smoothing moved
   std::int64_t rejectedCentres = 0;  // circumcentres refused for the segments they encroach
   double minAngleBound = 0.0;        // the bound asked for (0: none)
   std::vector<SmallAngleTriangle> belowBound;  // every triangle left below it
@@ -59,6 +60,17 @@ class DelaunayMesher : public Operation {
   DelaunayMesher(std::shared_ptr<const Domain> domain,
                  std::shared_ptr<const DomainTopology> topology, Mode mode,
                  const DelaunayOptions& options = {});
+
+  // The quality pass over another mesher's conforming mesh of the domain (its vertices 0..n-1
+  // the domain's): its points are triangulated constrained-Delaunay (what flips would make of
+  // it; where it was Delaunay, its own triangles), then only the triangles below the bound or
+  // above the area bound are refined, with what their points encroach on; the Steiner points
+  // that land off the segments are smoothed at the end, each move kept only if its triangles'
+  // worst radius ratio improves and their smallest angle stays at the bound (or what it was).
+  // Its vertices keep their ids; the Steiner points follow.
+  DelaunayMesher(std::shared_ptr<const Domain> domain,
+                 std::shared_ptr<const DomainTopology> topology, const TriMesh& start,
+                 const DelaunayOptions& options);
 
   StepEvent step() override;
   bool done() const override { return phase_ == Phase::Done; }
@@ -92,7 +104,8 @@ class DelaunayMesher : public Operation {
 
   double areaBound(int slot) const;
   bool encroachedBy(int a, int b, const Vec2& p) const;
-  void checkTriangle(int slot);
+  void checkTriangle(int slot, bool segments = true);
+  void smoothSteinerPoints();
   void checkNewTriangles();
   // The input vertex whose angle forces the small angle of triangle `slot`, or -1.
   int forcingVertex(int slot, double* inputAngle) const;
@@ -111,6 +124,8 @@ class DelaunayMesher : public Operation {
   double sin2Bound_ = 0.0;
   std::int64_t budget_ = 0;
   int inputCount_ = 0;
+  int startCount_ = 0;  // the domain's vertices and the points of the mesh the pass started from
+  bool local_ = false;  // the quality pass: only bad triangles start the refinement
   bool recording_ = false;
 
   DelaunayTriangulation tri_;

@@ -79,6 +79,8 @@ class DelaunayTriangulation {
   int addPoint(const Vec2& p);
   Insertion insertVertex(int v, int start = kNone);
   bool inserted(int v) const { return triangleOf(v) != kNone; }
+  // Moves a vertex without changing the connectivity (the caller keeps its triangles valid).
+  void movePoint(int v, const Vec2& p) { points_[static_cast<size_t>(v)] = p; }
 
   // Inserts p as the split point of the constrained edge (a, b): both pieces keep the edge's
   // label. p should lie on the edge up to rounding. Returns kNone, changing nothing, when the

@@ -277,6 +277,7 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
            {{"min_angle", options.delaunay.minAngle},
             {"max_area", options.delaunay.maxArea},
             {"steiner_budget", options.delaunay.steinerBudget}}},
+          {"min_angle_guarantee", options.minAngleGuarantee},
           {"cleanup", options.cleanup},
           {"threads", options.threads}};
 }
@@ -335,6 +336,7 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
       document.fail(child(at, "steiner_budget"), "expected an integer count");
     options.delaunay.steinerBudget = static_cast<std::int64_t>(budget);
   }
+  document.read(json, pointer, "min_angle_guarantee", options.minAngleGuarantee);
   document.read(json, pointer, "cleanup", options.cleanup);
   document.read(json, pointer, "threads", options.threads);
   const std::vector<OptionProblem> problems = optionProblems(options, true);

@@ -22,9 +22,13 @@ struct MeshOptions {
   SizeOptions size;
   FrontOptions front;
   PartitionOptions partition;
-  DelaunayOptions delaunay;  // ruppert
-  bool cleanup = true;       // the light smoothing-and-flips pass after af and dc
-  int threads = 0;           // 0: all hardware threads (divide and conquer)
+  DelaunayOptions delaunay;  // ruppert, and af and dc with minAngleGuarantee
+  // af and dc: after the light cleanup, refine locally (Delaunay refinement of the triangles
+  // below delaunay.minAngle or above delaunay.maxArea only) until every triangle meets the bound,
+  // input angles below it aside.
+  bool minAngleGuarantee = false;
+  bool cleanup = true;  // the light smoothing-and-flips pass after af and dc
+  int threads = 0;      // 0: all hardware threads (divide and conquer)
 };
 
 }  // namespace fm

@@ -78,6 +78,19 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     result.cleanupReport = lightCleanup(result.mesh);
     result.seconds.cleanup = clock.lap();
   }
+  if (options.minAngleGuarantee && !result.delaunay) {
+    DelaunayMesher pass(plan.setup->domain, plan.setup->topology, result.mesh, options.delaunay);
+    const RunOutcome guarantee = runToEnd(pass, cancel);
+    result.delaunay = pass.report();
+    result.mesh = pass.mesh();
+    result.seconds.guarantee = clock.lap();
+    if (guarantee.status == RunOutcome::Status::Cancelled) {
+      result.status = MeshResult::Status::Cancelled;
+    } else if (guarantee.status == RunOutcome::Status::Failed) {
+      result.status = MeshResult::Status::Failed;
+      result.error = guarantee.error;
+    }
+  }
   return result;
 }
 

@@ -20,6 +20,7 @@ struct PhaseTimes {
   double sizing = 0.0;
   double mesh = 0.0;
   double cleanup = 0.0;
+  double guarantee = 0.0;  // af and dc with the minimum-angle guarantee
 };
 
 struct MeshResult {
@@ -33,7 +34,8 @@ struct MeshResult {
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
   std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
   std::optional<PartitionTree> partition;      // divide and conquer: the cut tree (triangle tags)
-  std::optional<DelaunayReport> delaunay;  // cdt and ruppert: counts, what is left below the bound
+  // cdt, ruppert, and the guarantee pass of af and dc: counts, what is left below the bound
+  std::optional<DelaunayReport> delaunay;
   bool ok() const { return status == Status::Ok; }
 };
 
