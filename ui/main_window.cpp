@@ -73,6 +73,7 @@ constexpr int kValidationDelayMs = 60;
 constexpr QSize kDefaultWindowSize(1480, 920);
 // The default layout keeps at least this share of the window's width for the view.
 constexpr double kLeastViewShare = 0.4;
+constexpr double kEditorMinAngle = 28.0;
 
 QString formatCoordinate(double value, double worldPerPixel) {
   // Enough decimals to tell neighbouring pixels apart.
@@ -90,6 +91,10 @@ MeshOptions readOptions(QSettings& settings) {
   options.size.h = settings.value("h", options.size.h).toDouble();
   options.cleanup = settings.value("cleanup", options.cleanup).toBool();
   options.threads = settings.value("threads", options.threads).toInt();
+  // The editor's angle bound starts at 28 degrees, for Ruppert and the front's guarantee alike.
+  options.delaunay.minAngle = settings.value("minAngle", kEditorMinAngle).toDouble();
+  options.delaunay.maxArea = settings.value("maxArea", 0.0).toDouble();
+  options.minAngleGuarantee = settings.value("guarantee", false).toBool();
   settings.endGroup();
   return options;
 }
@@ -672,6 +677,9 @@ void MainWindow::saveLastOptions() {
   settings.setValue("h", o.size.h);
   settings.setValue("cleanup", o.cleanup);
   settings.setValue("threads", o.threads);
+  settings.setValue("minAngle", o.delaunay.minAngle);
+  settings.setValue("maxArea", o.delaunay.maxArea);
+  settings.setValue("guarantee", o.minAngleGuarantee);
   settings.endGroup();
 }
 

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/delaunay/delaunay_options.h"
 #include "core/quality/triangle_quality.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
@@ -37,6 +38,10 @@ QString algorithmTitle(Algorithm a) {
       return MesherPanel::tr("Advancing front");
     case Algorithm::DivideAndConquer:
       return MesherPanel::tr("Divide and conquer");
+    case Algorithm::ConstrainedDelaunay:
+      return MesherPanel::tr("Constrained Delaunay");
+    case Algorithm::Ruppert:
+      return MesherPanel::tr("Ruppert refinement");
   }
   return {};
 }
@@ -64,9 +69,16 @@ double longestSegment(const Domain& domain) {
 MesherPanel::MesherPanel(Document& document, QWidget* parent)
     : QWidget(parent), document_(document), job_(new MeshJob(this)) {
   algorithm_ = new QComboBox;
-  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
+                      Algorithm::ConstrainedDelaunay, Algorithm::Ruppert})
     algorithm_->addItem(algorithmTitle(a), QString::fromUtf8(algorithmName(a).data()));
-  algorithm_->setToolTip(tr("The meshing algorithm"));
+  algorithm_->setToolTip(
+      tr("The meshing algorithm: the advancing front, divide and conquer (the front in "
+         "parallel parts), constrained Delaunay (the input's points only) or Ruppert's Delaunay "
+         "refinement (to an angle bound)"));
+  // The dock's width follows its other rows, not the longest algorithm's name.
+  algorithm_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  algorithm_->setMinimumContentsLength(12);
 
   automaticSize_ = new QRadioButton(tr("Automatic"));
   automaticSize_->setToolTip(
@@ -101,6 +113,28 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
       tr("Divide and conquer: cut the domain until a part should hold at most this many "
          "triangles"));
   leafSizeLabel_ = new QLabel(tr("Leaf size"));
+  minAngle_ = new QDoubleSpinBox;
+  minAngle_->setObjectName("minAngleBox");
+  minAngle_->setRange(0.0, kMaxRefinementAngle - 0.2);
+  minAngle_->setDecimals(1);
+  minAngle_->setSuffix(QStringLiteral("\u00b0"));
+  minAngle_->setToolTip(
+      tr("Ruppert: refine until no triangle has an angle below this (0: no angle bound); "
+         "an input angle below it forces smaller ones next to it"));
+  minAngleLabel_ = new QLabel(tr("Min angle"));
+  guarantee_ = new QCheckBox(tr("Guarantee the min angle"));
+  guarantee_->setObjectName("guaranteeBox");
+  guarantee_->setToolTip(
+      tr("After the front, refine the triangles below the min angle by Delaunay refinement "
+         "until every triangle meets it (an input angle below it aside); the rest of the mesh "
+         "stays as the front made it"));
+  maxArea_ = new QDoubleSpinBox;
+  maxArea_->setObjectName("maxAreaBox");
+  maxArea_->setDecimals(6);
+  maxArea_->setRange(0.0, 1e12);
+  maxArea_->setSpecialValueText(tr("None"));
+  maxArea_->setToolTip(tr("Ruppert: the largest triangle area wanted (None: no bound)"));
+  maxAreaLabel_ = new QLabel(tr("Max area"));
 
   meshButton_ = new QPushButton(tr("Mesh"));
   meshButton_->setObjectName("primaryButton");
@@ -135,11 +169,15 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   form->addRow(tr("Algorithm"), algorithm_);
-  form->addRow(tr("Size"), automaticSize_);
+  sizeLabel_ = new QLabel(tr("Size"));
+  form->addRow(sizeLabel_, automaticSize_);
   form->addRow(QString(), sizeRow);
   form->addRow(QString(), cleanup_);
+  form->addRow(QString(), guarantee_);
   form->addRow(leafSizeLabel_, leafSize_);
   form->addRow(threadsLabel_, threads_);
+  form->addRow(minAngleLabel_, minAngle_);
+  form->addRow(maxAreaLabel_, maxArea_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(meshButton_, 1);
   buttons->addWidget(animateButton_);
@@ -158,6 +196,9 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   connect(cleanup_, &QCheckBox::toggled, this, [this] { readOptions(); });
   connect(threads_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(leafSize_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(minAngle_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(guarantee_, &QCheckBox::toggled, this, [this] { readOptions(); });
+  connect(maxArea_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(animateButton_, &QPushButton::clicked, this, [this] {
     readOptions();
     emit animateRequested();
@@ -192,6 +233,9 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   threads_->setValue(options.threads);
   leafSize_->setValue(
       static_cast<int>(std::clamp(std::lround(options.partition.leafTriangles), 1L, 100000000L)));
+  minAngle_->setValue(options.delaunay.minAngle);
+  guarantee_->setChecked(options.minAngleGuarantee);
+  maxArea_->setValue(std::max(0.0, options.delaunay.maxArea));
   updating_ = false;
   updateEnabled();
 }
@@ -208,6 +252,9 @@ void MesherPanel::readOptions() {
   // The box holds whole triangles; a fractional leaf size from a file is kept until edited.
   if (std::lround(options.partition.leafTriangles) != leafSize_->value())
     options.partition.leafTriangles = leafSize_->value();
+  options.delaunay.minAngle = minAngle_->value();
+  options.delaunay.maxArea = maxArea_->value();
+  options.minAngleGuarantee = guarantee_->isChecked();
   document_.setOptions(options);
   updateEnabled();
 }
@@ -217,19 +264,37 @@ void MesherPanel::updateEnabled() {
   meshButton_->setEnabled(!running);
   cancelButton_->setEnabled(running);
   for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
-                                                    cleanup_, threads_, leafSize_, animateButton_})
+                                                    cleanup_, guarantee_, threads_, leafSize_,
+                                                    minAngle_, maxArea_, animateButton_})
     w->setEnabled(!running);
   sizeH_->setEnabled(!running && uniformSize_->isChecked());
-  const bool dc = algorithm_->currentData().toString() ==
-                  QString::fromUtf8(algorithmName(Algorithm::DivideAndConquer).data());
+  const Algorithm algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
+                                  .value_or(Algorithm::AdvancingFront);
+  const bool dc = algorithm == Algorithm::DivideAndConquer;
+  const bool ruppert = algorithm == Algorithm::Ruppert;
+  // The Delaunay meshers take no size field and no cleanup: their points are the input's and
+  // the refinement's own.
+  const bool front = algorithm == Algorithm::AdvancingFront || dc;
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{automaticSize_, uniformSize_, sizeH_, cleanup_, guarantee_})
+    w->setVisible(front);
+  sizeLabel_->setVisible(front);
   threads_->setVisible(dc);
   threadsLabel_->setVisible(dc);
   leafSize_->setVisible(dc);
   leafSizeLabel_->setVisible(dc);
+  // The bounds are Ruppert's, and the front's when it guarantees them.
+  const bool bounded = ruppert || (front && guarantee_->isChecked());
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{minAngle_, minAngleLabel_, maxArea_, maxAreaLabel_})
+    w->setVisible(bounded);
   animateButton_->setToolTip(
-      dc ? tr("Play the divide and conquer one event at a time: the cuts in order, each leaf "
-              "filling in its colour, the merge zones last (the Step controls)")
-         : tr("Play the advancing front one triangle at a time (the Step controls)"));
+      dc      ? tr("Play the divide and conquer one event at a time: the cuts in order, each leaf "
+                        "filling in its colour, the merge zones last (the Step controls)")
+      : front ? tr("Play the advancing front one triangle at a time (the Step controls)")
+              : tr("Play the Delaunay mesher one point at a time: the input vertices, the "
+                   "segments, the carving and each refinement point, with why it went in (the "
+                   "Step controls)"));
   progress_->setVisible(running);
   updateSizeAdvice();
 }

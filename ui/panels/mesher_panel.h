@@ -61,11 +61,17 @@ class MesherPanel : public QWidget {
   QRadioButton* automaticSize_;
   QRadioButton* uniformSize_;
   QDoubleSpinBox* sizeH_;
+  QLabel* sizeLabel_;
   QCheckBox* cleanup_;
   QSpinBox* threads_;
   QLabel* threadsLabel_;
   QSpinBox* leafSize_;
   QLabel* leafSizeLabel_;
+  QCheckBox* guarantee_;      // af and dc: refine to the angle bound after the front
+  QDoubleSpinBox* minAngle_;  // Ruppert's angle bound, degrees
+  QLabel* minAngleLabel_;
+  QDoubleSpinBox* maxArea_;  // Ruppert's area bound; 0: none
+  QLabel* maxAreaLabel_;
   QPushButton* animateButton_;
   QPushButton* meshButton_;
   QPushButton* cancelButton_;

@@ -34,6 +34,8 @@
 #include "ui/layers/partition_layer.h"
 #include "ui/panels/panel_dock.h"
 #include "ui/stepper/debugger_panel.h"
+#include "ui/stepper/delaunay_explanation.h"
+#include "ui/stepper/insertion_overlay_layer.h"
 #include "ui/stepper/inspector_panel.h"
 #include "ui/stepper/partition_explanation.h"
 #include "ui/stepper/step_controller.h"
@@ -90,8 +92,10 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
       hooks_(std::move(hooks)),
       controller_(new StepController(this)),
       overlay_(new StepOverlayLayer(this)),
+      insertionOverlay_(new InsertionOverlayLayer(this)),
       legend_(new StepLegendWidget(&view)) {
   view_.addLayer(overlay_);
+  view_.addLayer(insertionOverlay_);
   view_.installEventFilter(this);
   legend_->move(kLegendMargin, kLegendMargin);
   legend_->hide();
@@ -116,6 +120,15 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
       if (hooks_.showStatus)
         hooks_.showStatus(
             tr("Divide and conquer is done after %1 events: %2 triangles. Keep the mesh with "
+               "Step \u203a Keep Stepped Mesh.")
+                .arg(QLocale().toString(static_cast<qlonglong>(controller_->position())))
+                .arg(QLocale().toString(controller_->operation().mesh().numTriangles())));
+      return;
+    }
+    if (source_ == Source::Delaunay) {
+      if (hooks_.showStatus)
+        hooks_.showStatus(
+            tr("The Delaunay mesher is done after %1 steps: %2 triangles. Keep the mesh with "
                "Step \u203a Keep Stepped Mesh.")
                 .arg(QLocale().toString(static_cast<qlonglong>(controller_->position())))
                 .arg(QLocale().toString(controller_->operation().mesh().numTriangles())));
@@ -344,7 +357,12 @@ bool Stepper::startFromDocument() {
     startPartition(std::move(factory), setup.domain->bounds());
     return true;
   }
-  start(std::move(factory), Source::Document, document_.displayName());
+  const bool delaunay = setup.options.algorithm == Algorithm::ConstrainedDelaunay ||
+                        setup.options.algorithm == Algorithm::Ruppert;
+  delaunayMinAngle_ =
+      setup.options.algorithm == Algorithm::Ruppert ? setup.options.delaunay.minAngle : 0.0;
+  start(std::move(factory), delaunay ? Source::Delaunay : Source::Document,
+        document_.displayName());
   return true;
 }
 
@@ -441,7 +459,10 @@ void Stepper::start(StepTimeline::Factory factory, Source source, const QString&
   if (const Front* front = currentFront())
     problems_ = checkFront(controller_->operation().mesh().points, front->edges());
   // A partition's events are explained in the Teaching dock; the Inspector has front steps.
-  const char* explained = source == Source::Partition ? "teachingDock" : "inspectorDock";
+  // A partition's and a Delaunay run's steps are explained in the Teaching dock; the Inspector
+  // has front steps.
+  const char* explained =
+      source == Source::Partition || source == Source::Delaunay ? "teachingDock" : "inspectorDock";
   for (QDockWidget* dock : docks_)
     if (dock->objectName() == "stepDock" || dock->objectName() == explained) dock->raise();
   refresh();
@@ -469,6 +490,7 @@ void Stepper::endSession() {
   problems_.clear();
   checkedUpTo_ = 0;
   overlay_->clearAll();
+  insertionOverlay_->clear();
   inspector_->clear();
   teaching_->showStep(nullptr, nullptr);
   debugger_->showProblems({}, 0);
@@ -590,6 +612,11 @@ void Stepper::refresh() {
   if (active) {
     if (!seeking_) recheckAfterSeek();
     const Operation& op = controller_->operation();
+    if (source_ == Source::Delaunay) {
+      refreshDelaunay();
+      updateActions();
+      return;
+    }
     meshLayer_.appendFrom(op.mesh());
     if (source_ == Source::Partition) {
       refreshPartition();
@@ -674,6 +701,25 @@ void Stepper::refreshPartition() {
         tr("Divide and conquer failed: %1").arg(QString::fromStdString(error->message)));
 }
 
+void Stepper::refreshDelaunay() {
+  const TriMesh& mesh = controller_->operation().mesh();
+  // Insertions replace triangles: the mesh layer is redrawn whole (Delaunay runs are stepped at
+  // teaching sizes).
+  meshLayer_.rebuildFrom(mesh);
+  const StepEvent& event = controller_->lastEvent();
+  insertionOverlay_->show(event, mesh);
+  const std::int64_t position = controller_->position();
+  if (teachingStep_ != position) {
+    teachingStep_ = position;
+    const QString caption = stepCaptionText();
+    teaching_->showDelaunayStep(event, position > 0, caption);
+    if (hooks_.showStatus && position > 0) hooks_.showStatus(caption);
+  }
+  if (const auto* error = std::get_if<OperationError>(&event); error && hooks_.showStatus)
+    hooks_.showStatus(
+        tr("The Delaunay mesher failed: %1").arg(QString::fromStdString(error->message)));
+}
+
 QString Stepper::stepCaptionText() const {
   if (!controller_->active()) return {};
   const StepEvent& last = controller_->lastEvent();
@@ -681,6 +727,11 @@ QString Stepper::stepCaptionText() const {
     return tr("Step %1: %2")
         .arg(controller_->position())
         .arg(QString::fromStdString(error->message));
+  if (source_ == Source::Delaunay)
+    return tr("Step %1. %2")
+        .arg(controller_->position())
+        .arg(explainDelaunayStep(last, controller_->position() > 0, controller_->operation().mesh(),
+                                 delaunayMinAngle_, document_.domain().idBase));
   if (source_ == Source::Partition) {
     const std::int64_t events = controller_->operation().plannedSteps();
     const auto* event = std::get_if<PartitionEvent>(&last);
@@ -700,8 +751,7 @@ QString Stepper::stepCaptionText() const {
 
 void Stepper::updateLegend() {
   // The front's legend; a partition is explained by the mesh layer's own.
-  const bool show =
-      controller_->active() && source_ != Source::Partition && actions_.showLegend->isChecked();
+  const bool show = controller_->active() && showsFront() && actions_.showLegend->isChecked();
   legend_->setVisible(show);
   if (show == !overlay_->legendRoom().isNull()) return;
   QMargins room;
@@ -725,7 +775,7 @@ void Stepper::updateLegend() {
 }
 
 void Stepper::followStep(bool zoom) {
-  if (!actions_.followStep->isChecked() || source_ == Source::Partition) return;
+  if (!actions_.followStep->isChecked() || !showsFront()) return;
   // Play that batches steps into frames would pan the view every frame.
   if (controller_->running() && controller_->lastFrameSteps() > 1) return;
   const TriMesh& mesh = controller_->operation().mesh();
@@ -789,7 +839,7 @@ void Stepper::updateActions() {
   a.back->setEnabled(active && !atStart);
   a.reset->setEnabled(active && !atStart);
   a.saveFront->setEnabled(active && currentFront() != nullptr);
-  a.showLabels->setEnabled(source_ != Source::Partition);
+  a.showLabels->setEnabled(showsFront());
   a.exportStepImage->setEnabled(active);
   a.keepMesh->setEnabled(active && controller_->operation().mesh().numTriangles() > 0);
   a.endStepping->setEnabled(active);
@@ -822,7 +872,7 @@ QImage Stepper::stepImage() {
   if (image.isNull() || !controller_->active()) return image;
   QPainter painter(&image);
   const QSize logical = image.deviceIndependentSize().toSize();
-  if (actions_.showLegend->isChecked() && source_ != Source::Partition)
+  if (actions_.showLegend->isChecked() && showsFront())
     paintStepLegend(painter, QPoint(kLegendMargin, kLegendMargin), legend_->font(),
                     legend_->content());
   paintCaption(painter, logical, stepCaptionText());

@@ -28,6 +28,7 @@ namespace fm::ui {
 
 class DebuggerPanel;
 class Document;
+class InsertionOverlayLayer;
 class InspectorPanel;
 class MeshLayer;
 class PartitionLayer;
@@ -56,7 +57,9 @@ class Stepper : public QObject {
     std::function<bool()> maySave;  // false: the user kept the document (Cancel)
   };
   // Partition: the document's domain meshed by divide and conquer, one PartitionEvent a step.
-  enum class Source { None, Document, Trace, FrontState, Partition };
+  // Delaunay: the document's domain by constrained Delaunay or Ruppert, one point, segment or
+  // the carving a step.
+  enum class Source { None, Document, Trace, FrontState, Partition, Delaunay };
 
   Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLayer& meshLayer,
           PartitionLayer& partitionLayer, Hooks hooks);
@@ -64,6 +67,7 @@ class Stepper : public QObject {
 
   StepController& controller() { return *controller_; }
   StepOverlayLayer& overlay() { return *overlay_; }
+  InsertionOverlayLayer& insertionOverlay() { return *insertionOverlay_; }
   StepLegendWidget& legend() { return *legend_; }
   InspectorPanel& inspector() { return *inspector_; }
   TeachingPanel& teaching() { return *teaching_; }
@@ -137,6 +141,9 @@ class Stepper : public QObject {
   // A divide-and-conquer run of the document's domain (within bounds), animated event by event.
   void startPartition(StepTimeline::Factory factory, const BBox& bounds);
   void refreshPartition();
+  void refreshDelaunay();
+  // True when the session advances a front (the step overlay, its legend and labels).
+  bool showsFront() const { return source_ != Source::Partition && source_ != Source::Delaunay; }
   // The mesh and cut layers back on the document's mesh and cut tree.
   void restorePartitionLayers();
   bool ensureSession();
@@ -166,6 +173,8 @@ class Stepper : public QObject {
   Hooks hooks_;
   StepController* controller_;
   StepOverlayLayer* overlay_;
+  InsertionOverlayLayer* insertionOverlay_;
+  double delaunayMinAngle_ = 0.0;  // the angle bound of a Ruppert session (its explanations)
   StepLegendWidget* legend_;
   StepPanel* panel_ = nullptr;
   InspectorPanel* inspector_ = nullptr;

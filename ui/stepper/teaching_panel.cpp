@@ -57,6 +57,22 @@ const char* tagOf(PartitionEvent::Kind kind) {
   return "";
 }
 
+const char* tagOf(InsertionStep::Reason reason) {
+  switch (reason) {
+    case InsertionStep::Reason::InputVertex:
+      return "input";
+    case InsertionStep::Reason::EncroachedSegment:
+      return "encroached";
+    case InsertionStep::Reason::RejectedCentre:
+      return "rejected";
+    case InsertionStep::Reason::BadAngle:
+      return "badangle";
+    case InsertionStep::Reason::TooLarge:
+      return "toolarge";
+  }
+  return "";
+}
+
 }  // namespace
 
 TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
@@ -71,6 +87,7 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   code_->setFont(mono);
   frontCode_ = load(QStringLiteral(":/teaching/advancing_front.txt"));
   partitionCode_ = load(QStringLiteral(":/teaching/divide_and_conquer.txt"));
+  delaunayCode_ = load(QStringLiteral(":/teaching/delaunay.txt"));
 
   explanation_ = new QLabel;
   explanation_->setObjectName("stepExplanation");
@@ -134,8 +151,23 @@ void TeachingPanel::showStep(const FrontStep* step, const TriMesh* mesh) {
 }
 
 void TeachingPanel::showPartitionEvent(const PartitionEvent* event, const QString& text) {
-  showListing(partitionCode_);
-  partitionTag_ = event ? QString::fromLatin1(tagOf(event->kind)) : QString();
+  showEvent(partitionCode_, event ? QString::fromLatin1(tagOf(event->kind)) : QString(), text);
+}
+
+void TeachingPanel::showDelaunayStep(const StepEvent& event, bool started, const QString& text) {
+  QString tag;
+  if (const auto* insertion = std::get_if<InsertionStep>(&event))
+    tag = QString::fromLatin1(tagOf(insertion->reason));
+  else if (std::holds_alternative<SegmentRecovery>(event))
+    tag = QStringLiteral("recover");
+  else if (started && std::holds_alternative<std::monostate>(event))
+    tag = QStringLiteral("carve");
+  showEvent(delaunayCode_, tag, text);
+}
+
+void TeachingPanel::showEvent(const Listing& listing, const QString& tag, const QString& text) {
+  showListing(listing);
+  eventTag_ = tag;
   step_.reset();
   mesh_ = nullptr;
   phase_ = StepPhase::UpdateFront;
@@ -197,9 +229,9 @@ void TeachingPanel::setPhase(StepPhase phase, bool whole) {
 }
 
 std::vector<int> TeachingPanel::litLines() const {
-  const QString lit = shown_ == &partitionCode_ ? partitionTag_
-                      : step_                   ? QString::fromLatin1(tagOf(phase_))
-                                                : QString();
+  const QString lit = shown_ != &frontCode_ ? eventTag_
+                      : step_               ? QString::fromLatin1(tagOf(phase_))
+                                            : QString();
   std::vector<int> lines;
   if (lit.isEmpty() || !shown_) return lines;
   for (int row = 0; row < shown_->tags.size(); ++row)

@@ -18,7 +18,8 @@ namespace fm::ui {
 // with the line of the current phase lit and the other phases the step went through tinted, and
 // the step in plain words. "Previous/Next phase" walks through the current step one phase at a
 // time; the view follows (phaseChanged). A divide-and-conquer run shows its own pseudo-code
-// (divide_and_conquer.txt) with the lines of the current event's kind lit.
+// (divide_and_conquer.txt) with the lines of the current event's kind lit, and a Delaunay run
+// its own (delaunay.txt) with the lines of the step's kind lit.
 class TeachingPanel : public QWidget {
   Q_OBJECT
 
@@ -30,6 +31,9 @@ class TeachingPanel : public QWidget {
   // A divide-and-conquer event (nullptr before the first): its lines of the partition's code
   // lit, the explanation the given plain text.
   void showPartitionEvent(const PartitionEvent* event, const QString& text);
+  // A constrained Delaunay or Ruppert step (an InsertionStep, a SegmentRecovery, the carving
+  // step; monostate before the first): the lines of its kind lit (delaunay.txt).
+  void showDelaunayStep(const StepEvent& event, bool started, const QString& text);
   StepPhase phase() const { return phase_; }
   QString explanation() const;
   // The lines lit for the current phase (0-based rows of the pseudo-code list).
@@ -50,13 +54,16 @@ class TeachingPanel : public QWidget {
   };
   static Listing load(const QString& resource);
   void showListing(const Listing& listing);
+  // An event-driven listing (partition, Delaunay): the lines tagged `tag` lit, no phases.
+  void showEvent(const Listing& listing, const QString& tag, const QString& text);
   void setPhase(StepPhase phase, bool whole);
   void paint();
 
   Listing frontCode_;
   Listing partitionCode_;
+  Listing delaunayCode_;
   const Listing* shown_ = nullptr;
-  QString partitionTag_;  // the current event's tag, while the partition's code is shown
+  QString eventTag_;  // the current event's tag, while an event-driven listing is shown
   QListWidget* code_;
   QLabel* explanation_;
   QPushButton* previous_;
