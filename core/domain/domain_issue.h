@@ -24,6 +24,10 @@ struct DomainIssue {
     EmptyDomain,          // nothing to mesh
     IsolatedVertex,       // a vertex on no segment (a warning: it is ignored or embedded)
     RegionOutsideDomain,  // a region point in no meshed face (a warning: it has no effect)
+    // Warnings about input that bounds the mesh's quality (inputWarnings):
+    SmallAngle,         // two segments meet at a very sharp corner of the meshed region
+    VertexNearSegment,  // a vertex very close to a segment it is not part of
+    SegmentLengthJump,  // segments of very different lengths meet at a vertex
   };
   enum class Severity { Error, Warning };
 
@@ -50,5 +54,7 @@ const char* severityName(DomainIssue::Severity severity);  // "error" or "warnin
 // Shortest text that reads back as the same double ("0.1", "1e-300", "nan").
 std::string formatNumber(double value);
 std::string formatPoint(const Vec2& p);  // "(0.5, 0.25)"
+// "3", "3 and 7", "3, 7 and 9" (ids plus base); long lists end with "and N more".
+std::string formatIdList(const std::vector<int>& ids, int base = 0);
 
 }  // namespace fm

@@ -279,6 +279,7 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
             {"steiner_budget", options.delaunay.steinerBudget}}},
           {"min_angle_guarantee", options.minAngleGuarantee},
           {"cleanup", options.cleanup},
+          {"keep_boundary", options.keepBoundary},
           {"threads", options.threads}};
 }
 
@@ -338,6 +339,7 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
   }
   document.read(json, pointer, "min_angle_guarantee", options.minAngleGuarantee);
   document.read(json, pointer, "cleanup", options.cleanup);
+  document.read(json, pointer, "keep_boundary", options.keepBoundary);
   document.read(json, pointer, "threads", options.threads);
   const std::vector<OptionProblem> problems = optionProblems(options, true);
   if (!problems.empty())

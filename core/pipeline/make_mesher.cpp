@@ -9,6 +9,7 @@
 #include "core/front/advancing_front.h"
 #include "core/operation/stopwatch.h"
 #include "core/partition/divide_and_conquer.h"
+#include "core/sizing/boundary_discretisation.h"
 #include "core/sizing/domain_size_field.h"
 
 namespace fm {
@@ -67,6 +68,29 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   plan.validateSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+  // The front meshers fill the region to the size field, so their boundary should be at that
+  // size; the Delaunay meshers keep the input's points (cdt) or split segments themselves.
+  const bool frontMesher = options.algorithm == Algorithm::AdvancingFront ||
+                           options.algorithm == Algorithm::DivideAndConquer;
+  if (!options.keepBoundary && frontMesher) {
+    BoundaryDiscretisation split;
+    try {
+      split = discretiseBoundary(*setup.domain, *setup.size);
+    } catch (const std::invalid_argument& e) {
+      plan.optionProblems.push_back(
+          {"size/h", std::string("the boundary cannot be split to the size: ") + e.what()});
+      plan.sizingSeconds = secondsSince(start);
+      return plan;
+    }
+    if (split.splitSegments > 0) {
+      plan.splitSegments = split.splitSegments;
+      plan.addedBoundaryVertices = split.addedVertices;
+      setup.domain = std::make_shared<const Domain>(std::move(split.domain));
+      setup.topology = std::make_shared<const DomainTopology>(analyseTopology(*setup.domain));
+      // The field again, from the new boundary: the automatic one follows its spacing.
+      setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+    }
+  }
   plan.sizingSeconds = secondsSince(start);
   plan.setup = std::move(setup);
   return plan;

@@ -28,7 +28,10 @@ struct MeshOptions {
   // input angles below it aside.
   bool minAngleGuarantee = false;
   bool cleanup = true;  // the light smoothing-and-flips pass after af and dc
-  int threads = 0;      // 0: all hardware threads (divide and conquer)
+  // Keep every boundary segment whole; by default af and dc split segments longer than the local
+  // size into equal pieces before meshing (discretiseBoundary). cdt and ruppert keep the input's.
+  bool keepBoundary = false;
+  int threads = 0;  // 0: all hardware threads (divide and conquer)
 };
 
 }  // namespace fm
