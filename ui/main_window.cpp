@@ -18,12 +18,15 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabBar>
 #include <QToolBar>
 #include <QUndoView>
 #include <QVBoxLayout>
+#include <QWindow>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -38,6 +41,7 @@
 #include "ui/document/mesh_failure.h"
 #include "ui/editor/boundary_editor.h"
 #include "ui/editor/domain_edits.h"
+#include "ui/help/help_dialogs.h"
 #include "ui/layers/boundary_layer.h"
 #include "ui/layers/grid_layer.h"
 #include "ui/layers/marker_layer.h"
@@ -56,6 +60,7 @@
 #include "ui/stepper/stepper.h"
 #include "ui/style/actions.h"
 #include "ui/style/quality_colours.h"
+#include "ui/view/coordinate_text.h"
 #include "ui/view/vtk_view.h"
 
 // The icons live in the static frontmesh_ui library, whose resource initialiser the linker
@@ -73,13 +78,6 @@ constexpr int kValidationDelayMs = 60;
 constexpr QSize kDefaultWindowSize(1480, 920);
 // The default layout keeps at least this share of the window's width for the view.
 constexpr double kLeastViewShare = 0.4;
-
-QString formatCoordinate(double value, double worldPerPixel) {
-  // Enough decimals to tell neighbouring pixels apart.
-  const int decimals =
-      std::clamp(static_cast<int>(std::ceil(-std::log10(std::max(worldPerPixel, 1e-300)))), 0, 12);
-  return QString::number(value, 'f', decimals);
-}
 
 MeshOptions readOptions(QSettings& settings) {
   MeshOptions options;
@@ -116,9 +114,10 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   createDocks();
   stepper_ = new Stepper(
       *this, *document_, *view_, *meshLayer_, *partitionLayer_,
-      {[this](const QString& title, const QString& message) { reportError(title, message); },
+      {[this](const QString& title, const QString& message) { reportDomainError(title, message); },
        [this](const QString& message) { messageLabel_->setFullText(message); },
-       [this] { return maybeSave(); }});
+       [this] { return maybeSave(); },
+       [this](const QString& title, const QString& question) { return askKeep(title, question); }});
   stepper_->tabifyDocks(docks_.mesher, docks_.quality);
   createMenus();
   createToolBars();
@@ -126,11 +125,18 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   connectDocument();
   connectStepper();
 
+  // After a modal dialog (a message, a file dialog, help), the keys go to the view again.
+  connect(qApp, &QGuiApplication::focusWindowChanged, this, [this](QWindow* window) {
+    if (window && window == windowHandle() && modalWasActive_) focusView();
+    modalWasActive_ = window && window != windowHandle() && QApplication::activeModalWidget();
+  });
   validationTimer_.setSingleShot(true);
   validationTimer_.setInterval(kValidationDelayMs);
   connect(&validationTimer_, &QTimer::timeout, this, &MainWindow::validateNow);
 
   resize(kDefaultWindowSize);
+  // The layout to fall back on when a restored one leaves the view too little room.
+  defaultState_ = saveState();
   readSettings(restoreSettings);
   updateTitle();
   updateDomainStatus();
@@ -397,8 +403,9 @@ void MainWindow::createDocks() {
   connect(mesherPanel_, &MesherPanel::status, this,
           [this](const QString& text) { messageLabel_->setFullText(text); });
   connect(mesherPanel_, &MesherPanel::meshingChanged, this, [this] { updateActions(); });
-  connect(mesherPanel_, &MesherPanel::failed, this,
-          [this](const MeshFailure& failure) { reportError(failure.title, failure.message); });
+  connect(mesherPanel_, &MesherPanel::failed, this, [this](const MeshFailure& failure) {
+    reportDomainError(failure.title, failure.message);
+  });
   connect(mesherPanel_, &MesherPanel::resampleBoundaryRequested, this,
           &MainWindow::resampleWholeBoundary);
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
@@ -482,6 +489,21 @@ void MainWindow::createMenus() {
   stepper_->fillMenu(menuBar()->addMenu(tr("&Step")));
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  auto* shortcuts = help->addAction(tr("&Keyboard Shortcuts"));
+  shortcuts->setObjectName("actionShortcuts");
+  shortcuts->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Slash));
+  connect(shortcuts, &QAction::triggered, this, [this] {
+    showShortcutsDialog(this);
+    focusView();
+  });
+  auto* guide = help->addAction(tr("&User Guide"));
+  guide->setObjectName("actionUserGuide");
+  guide->setShortcut(QKeySequence::HelpContents);
+  connect(guide, &QAction::triggered, this, [this] {
+    showUserGuide(this);
+    focusView();
+  });
+  help->addSeparator();
   auto* about = help->addAction(tr("&About FrontMesh"));
   connect(about, &QAction::triggered, this, [this] {
     QMessageBox::about(this, tr("About FrontMesh"),
@@ -489,6 +511,7 @@ void MainWindow::createMenus() {
                           "or open a boundary, mesh it with the advancing front and read its "
                           "quality.</p><p>Pan: middle or right drag, or Space+drag. Zoom: wheel "
                           "(about the cursor). Fit: F.</p>"));
+    focusView();
   });
 }
 
@@ -525,6 +548,7 @@ void MainWindow::createToolBars() {
 
 void MainWindow::createStatusBar() {
   messageLabel_ = new ElidedLabel;
+  messageLabel_->setObjectName("messageLabel");
   messageLabel_->setTextFormat(Qt::PlainText);
   problemLabel_ = new ElidedLabel;
   problemLabel_->setObjectName("problemLabel");
@@ -631,6 +655,8 @@ void MainWindow::readSettings(bool restoreLayout) {
   qualityPanel_->setRange(settings.value("fullRange", false).toBool() ? QualityPanel::Range::Full
                                                                       : QualityPanel::Range::Data);
   qualityPanel_->setWorstCount(settings.value("worst", qualityPanel_->worstCount()).toInt());
+  if (auto scale = parseCountScale(settings.value("scale").toString()))
+    qualityPanel_->setScale(*scale);
   settings.endGroup();
   improvePanel_->readSettings(settings);
   document_->reset({}, nullptr, readOptions(settings), QString());
@@ -658,6 +684,7 @@ void MainWindow::writeSettings() {
   settings.setValue("bins", qualityPanel_->bins());
   settings.setValue("fullRange", qualityPanel_->range() == QualityPanel::Range::Full);
   settings.setValue("worst", qualityPanel_->worstCount());
+  settings.setValue("scale", countScaleName(qualityPanel_->scale()));
   settings.endGroup();
   saveLastOptions();
 }
@@ -677,12 +704,40 @@ void MainWindow::saveLastOptions() {
 
 // --- files -----------------------------------------------------------------------------------
 
+void MainWindow::focusView() {
+  view_->setFocus(Qt::OtherFocusReason);
+}
+
 void MainWindow::reportError(const QString& title, const QString& message) {
-  if (interactive_)
-    QMessageBox::critical(this, title, message);
-  else
+  if (interactive_) {
+    QMessageBox::critical(this, title, roundCoordinates(message, view_->worldPerPixel()));
+    focusView();
+  } else {
     std::fprintf(stderr, "frontmesh: %s\n", message.toLocal8Bit().constData());
-  messageLabel_->setFullText(message);
+  }
+  messageLabel_->setFullText(roundCoordinates(message, view_->worldPerPixel()));
+}
+
+void MainWindow::reportDomainError(const QString& title, const QString& message) {
+  reportError(title, message);
+  if (validationTimer_.isActive()) validateNow();
+  if (hasErrors(issues_)) problemMessage_ = messageLabel_->text();
+}
+
+Stepper::Hooks::Answer MainWindow::askKeep(const QString& title, const QString& question) {
+  using Answer = Stepper::Hooks::Answer;
+  // Without a user (the command line, tests) nothing waits for an answer.
+  if (!interactive_) return Answer::Discard;
+  QMessageBox box(QMessageBox::Question, title, question, QMessageBox::NoButton, this);
+  QPushButton* keep = box.addButton(tr("Keep"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+  box.addButton(QMessageBox::Cancel);
+  box.setDefaultButton(keep);
+  box.exec();
+  focusView();
+  if (box.clickedButton() == keep) return Answer::Keep;
+  if (box.clickedButton() == discard) return Answer::Discard;
+  return Answer::Cancel;
 }
 
 bool MainWindow::maybeSave() {
@@ -694,6 +749,7 @@ bool MainWindow::maybeSave() {
       this, tr("Unsaved changes"),
       tr("\"%1\" has unsaved changes. Save them first?").arg(document_->displayName()),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  focusView();
   if (answer == QMessageBox::Save) return save();
   return answer == QMessageBox::Discard;
 }
@@ -711,6 +767,7 @@ void MainWindow::openDialog() {
   const QString dir =
       document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).path();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open"), dir, openFilter());
+  focusView();
   if (!path.isEmpty()) openFile(path);
 }
 
@@ -751,6 +808,7 @@ bool MainWindow::saveAsDialog() {
           : QFileInfo(current).dir().filePath(QFileInfo(current).completeBaseName() + ".fmproj");
   QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggestion,
                                               tr("FrontMesh projects (*.fmproj)"));
+  focusView();
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().toLower() != "fmproj") path += ".fmproj";
   return saveTo(path);
@@ -779,6 +837,7 @@ void MainWindow::exportDialog() {
   QString selected;
   QString path =
       QFileDialog::getSaveFileName(this, tr("Export"), base + ".vtu", exportFilter(), &selected);
+  focusView();
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) {
     // Take the extension from the chosen filter, e.g. "Gmsh mesh (*.msh)".
@@ -861,17 +920,44 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
-  // Dock sizes apply once the window has its size; a restored state already has them.
-  if (layoutRestored_) return;
-  layoutRestored_ = true;
+  // Dock sizes apply once the window has its size. A layout restored from an earlier run (maybe
+  // of a larger window) stays while it leaves the view its share; else this size's default.
+  if (layoutApplied_) return;
+  layoutApplied_ = true;
+  if (layoutRestored_) {
+    layout()->activate();
+    if (view_->width() >= kLeastViewShare * width()) return;
+    restoreState(defaultState_);
+  }
+  applyDefaultLayout();
+}
+
+int MainWindow::tabBarWidth(Qt::DockWidgetArea area) const {
+  // The widest bar of tabbed docks in the area, at its tabs' full width (no title elided).
+  int widest = 0;
+  for (const QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {
+    if (!bar->isVisible() || bar->count() == 0) continue;
+    const QRect r = bar->geometry();
+    const bool inArea = area == Qt::LeftDockWidgetArea ? r.right() <= view_->geometry().left()
+                                                       : r.left() >= view_->geometry().right();
+    if (inArea) widest = std::max(widest, bar->sizeHint().width());
+  }
+  return widest;
+}
+
+void MainWindow::applyDefaultLayout() {
   QDockWidget* boundary = docks_.boundary;
   QDockWidget* display = docks_.display;
   QDockWidget* mesher = docks_.mesher;
   QDockWidget* quality = docks_.quality;
-  // Wide enough for the panels' contents, so they do not scroll sideways.
+  layout()->activate();
+  // Wide enough for the panels' contents, so they do not scroll sideways, and for the tabs'
+  // titles, so none is cut short.
   const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
-  const int left = std::max(300, boundaryPanel_->minimumSizeHint().width() + scrollBar);
-  const int right = std::max(340, qualityPanel_->minimumSizeHint().width() + scrollBar);
+  const int left = std::max({300, boundaryPanel_->minimumSizeHint().width() + scrollBar,
+                             tabBarWidth(Qt::LeftDockWidgetArea)});
+  const int right = std::max({340, qualityPanel_->minimumSizeHint().width() + scrollBar,
+                              tabBarWidth(Qt::RightDockWidgetArea)});
   resizeDocks({boundary, mesher}, {left, right}, Qt::Horizontal);
   resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
   // The docks' widths as laid out (their tab bars and contents may want more than asked for).
@@ -882,8 +968,10 @@ void MainWindow::showEvent(QShowEvent* event) {
     for (QDockWidget* dock : {docks_.boundary, docks_.display, docks_.history, docks_.problems})
       tabifyDockWidget(mesher, dock);
     mesher->raise();
+    layout()->activate();
+    const int wanted = std::max(right, tabBarWidth(Qt::RightDockWidgetArea));
     const int column =
-        std::min(right, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));
+        std::min(wanted, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));
     resizeDocks({mesher}, {column}, Qt::Horizontal);
   }
   // Room for the dock's title and for the coarse-boundary advice that may appear under Mesh.
@@ -1000,18 +1088,23 @@ void MainWindow::validateNow() {
   issues_ =
       document_->domain().empty() ? std::vector<DomainIssue>{} : validate(document_->domain());
   boundaryLayer_->setIssues(issues_);
-  problemsPanel_->setIssues(issues_, document_->domain().idBase);
+  problemsPanel_->setIssues(issues_, document_->domain().idBase, view_->worldPerPixel());
   int errors = 0;
   const DomainIssue* first = nullptr;
   for (const DomainIssue& issue : issues_)
     if (issue.severity == DomainIssue::Severity::Error && errors++ == 0) first = &issue;
   if (first) {
-    const QString message = QString::fromStdString(first->message(document_->domain().idBase));
+    const QString message = roundCoordinates(
+        QString::fromStdString(first->message(document_->domain().idBase)), view_->worldPerPixel());
     problemLabel_->setFullText(errors == 1
                                    ? tr("\u26a0 %1").arg(message)
                                    : tr("\u26a0 %1 (+%2 more)").arg(message).arg(errors - 1));
   } else {
     problemLabel_->setFullText(QString());
+    // A message about errors that are gone now (an edit or an undo fixed them) goes with them.
+    if (!problemMessage_.isEmpty() && messageLabel_->text() == problemMessage_)
+      messageLabel_->setFullText(tr("The domain is valid."));
+    problemMessage_.clear();
   }
 }
 
@@ -1032,10 +1125,24 @@ void MainWindow::showIssue(const DomainIssue& issue) {
       box.extend(d.point(v));
     }
   if (issue.point.allFinite()) box.extend(issue.point);
-  if (!box.empty())
-    view_->fitTo(box.inflated(std::max(box.diagonal(), 0.05 * d.bounds().diagonal())));
+  if (!box.empty()) {
+    // The problem's box a third of the view each way, however small it is (a lone point gets a
+    // small share of the domain around it). A problem already in view with more room than that
+    // is only centred: the view never zooms out to show it.
+    const Vec2 size = box.size();
+    const double extent = std::max(size.x(), size.y());
+    const double margin = extent > 0 ? extent : std::max(0.02 * d.bounds().diagonal(), 1e-12);
+    const double before = view_->worldPerPixel();
+    const BBox visible = view_->visibleBox();
+    const bool inView = visible.contains(box.min) && visible.contains(box.max);
+    view_->fitTo(box.inflated(margin));
+    if (inView && before > 0 && view_->worldPerPixel() > before)
+      view_->setView(box.center(), before);
+  }
   editor_->setSelection(selection);
-  messageLabel_->setFullText(QString::fromStdString(issue.message(document_->domain().idBase)));
+  messageLabel_->setFullText(roundCoordinates(
+      QString::fromStdString(issue.message(document_->domain().idBase)), view_->worldPerPixel()));
+  if (issue.severity == DomainIssue::Severity::Error) problemMessage_ = messageLabel_->text();
 }
 
 void MainWindow::zoomToTriangle(int triangle) {

@@ -7,6 +7,7 @@
 
 #include "core/domain/domain_issue.h"
 #include "ui/layers/mesh_layer.h"
+#include "ui/stepper/stepper.h"
 
 class QAction;
 class QActionGroup;
@@ -99,11 +100,17 @@ class MainWindow : public QMainWindow {
   void createStatusBar();
   void connectDocument();
   void connectStepper();
+  // The docks at the default places and sizes for the window's size.
+  void applyDefaultLayout();
+  // The widest tab bar of the docks in `area` at its full width, 0 if none.
+  int tabBarWidth(Qt::DockWidgetArea area) const;
   void readSettings(bool restoreLayout);
   void writeSettings();
   void saveLastOptions();
 
   bool maybeSave();
+  // Keep / Discard / Cancel for a stepped mesh that ending the session would throw away.
+  Stepper::Hooks::Answer askKeep(const QString& title, const QString& question);
   void newDocument();
   void openDialog();
   bool save();
@@ -112,6 +119,11 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void reportError(const QString& title, const QString& message);
+  // After a modal dialog: the keys go to the view again.
+  void focusView();
+  // An error reported while the domain is not valid: its status line goes when the domain's
+  // errors do.
+  void reportDomainError(const QString& title, const QString& message);
 
   void updateTitle();
   void updateDomainStatus();
@@ -163,9 +175,14 @@ class MainWindow : public QMainWindow {
 
   QTimer validationTimer_;
   std::vector<DomainIssue> issues_;
+  // The status line's text when it names the domain's errors (empty otherwise).
+  QString problemMessage_;
   bool interactive_ = true;
+  bool modalWasActive_ = false;  // the focus was last in a modal dialog
   bool restoreSettings_ = true;
-  bool layoutRestored_ = false;
+  bool layoutRestored_ = false;  // a saved layout was restored
+  bool layoutApplied_ = false;   // the first show has laid the docks out
+  QByteArray defaultState_;
   // The colouring to return to when a partition animation ends.
   std::optional<MeshLayer::Colouring> colouringBeforePartition_;
 };

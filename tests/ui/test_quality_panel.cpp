@@ -171,6 +171,54 @@ class TestQualityPanel : public QObject {
     QVERIFY(visible.size().maxCoeff() < 0.5);  // zoomed in on a mesh of size 1
   }
 
+  void histogramScaleIsSquareRootByDefault() {
+    window_->document().reset({}, mesh_, {}, {});
+    QCOMPARE(panel().scale(), CountScale::SquareRoot);
+    const QualityHistogram& h = panel().histogram();
+    int top = 0;
+    int smallest = 0;  // the smallest non-zero count
+    for (int c : h.counts) {
+      top = std::max(top, c);
+      if (c > 0 && (smallest == 0 || c < smallest)) smallest = c;
+    }
+    QVERIFY(top > 20 * smallest);  // a histogram where a linear scale hides the small bins
+    for (CountScale scale : {CountScale::Linear, CountScale::SquareRoot, CountScale::Log}) {
+      panel().setScale(scale);
+      QCOMPARE(panel().scale(), scale);
+      for (int b = 0; b < h.bins(); ++b) {
+        const double count = h.counts[static_cast<size_t>(b)];
+        const double expected = scale == CountScale::Linear       ? count
+                                : scale == CountScale::SquareRoot ? std::sqrt(count)
+                                                                  : std::log10(1.0 + count);
+        QCOMPARE(panel().barHeight(b), expected);
+      }
+    }
+    // The smallest bar's share of the tallest: under 5 % linear, more under the root, more
+    // again under the logarithm.
+    auto share = [&](CountScale scale) { return countShare(smallest, top, scale); };
+    QVERIFY(share(CountScale::Linear) < 0.05);
+    QVERIFY(share(CountScale::SquareRoot) > 2 * share(CountScale::Linear));
+    QVERIFY(share(CountScale::Log) > share(CountScale::SquareRoot));
+    // The axis is labelled with counts at round values, up to the tallest.
+    const std::vector<double> ticks = countTicks(top, CountScale::SquareRoot);
+    QVERIFY(ticks.size() >= 3);
+    QCOMPARE(ticks.front(), 0.0);
+    QVERIFY(ticks.back() <= top && ticks.back() >= 0.5 * top);
+    panel().setScale(CountScale::SquareRoot);
+  }
+
+  void aTriangleRowReplacesTheBarSelection() {
+    window_->document().reset({}, mesh_, {}, {});
+    panel().selectBin(panel().histogram().bins() - 1);
+    QVERIFY(window_->meshLayer().highlight().size() > 1);
+    QTableWidget& table = panel().worstTable();
+    QTest::mouseClick(table.viewport(), Qt::LeftButton, {},
+                      table.visualItemRect(table.item(0, 0)).center());
+    QCOMPARE(panel().selectedBin(), -1);
+    QCOMPARE(window_->meshLayer().highlight(),
+             std::vector<int>{table.item(0, 0)->data(Qt::UserRole).toInt()});
+  }
+
   void worstListZoomsInOnALongSliver() {
     // A sliver as long as the mesh is wide: the view frames it with a modest margin instead of
     // zooming out to a box several times its length (4 wide, before).

@@ -1,12 +1,14 @@
 // The view in small and normal windows: the default dock layout leaves the view most of a small
-// window (a saved layout is kept as it was), the colour bar and the partition legend sit in the
-// view's top right corner on a backing that just holds them, the bar's length follows the view's
-// height within bounds, the fitted mesh stays clear of them, and a view too small for both does
-// not show them.
+// window (a saved layout is kept while it leaves the view 40 % of the window, else it gives way
+// to the default), the dock tabs' titles are whole at the default size, the colour bar and the
+// partition legend sit in the view's top right corner on a backing that just holds them, the bar's
+// length follows the view's height within bounds, the fitted mesh stays clear of them, and a view
+// too small for both does not show them.
 #include <QApplication>
 #include <QDockWidget>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTabBar>
 #include <QtTest>
 #include <algorithm>
 #include <memory>
@@ -226,34 +228,95 @@ class TestViewLayout : public QObject {
   void savedLayoutIsKept() {
     QSettings().clear();
     {
+      // The History dock moved under the view: a layout of the user's own.
       MainWindow first(true);
       first.setInteractive(false);
       first.resize(1400, 900);
       first.show();
       QVERIFY(QTest::qWaitForWindowExposed(&first));
+      first.addDockWidget(Qt::BottomDockWidgetArea, first.findChild<QDockWidget*>("historyDock"));
       first.close();
     }
     MainWindow second(true);
     second.setInteractive(false);
-    second.resize(800, 600);
+    second.resize(1400, 900);
     second.show();
     QVERIFY(QTest::qWaitForWindowExposed(&second));
-    auto* boundary = second.findChild<QDockWidget*>("boundaryDock");
-    auto* mesher = second.findChild<QDockWidget*>("mesherDock");
-    // The saved two columns, not the small window's one.
-    QCOMPARE(second.dockWidgetArea(boundary), Qt::LeftDockWidgetArea);
-    QVERIFY(!second.tabifiedDockWidgets(mesher).contains(boundary));
+    QCOMPARE(second.dockWidgetArea(second.findChild<QDockWidget*>("historyDock")),
+             Qt::BottomDockWidgetArea);
     second.close();
     QSettings().clear();
-    // Without a saved layout, a window that small has one column.
-    MainWindow fresh(false);
-    fresh.resize(800, 600);
-    fresh.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&fresh));
-    auto* freshBoundary = fresh.findChild<QDockWidget*>("boundaryDock");
-    QCOMPARE(fresh.dockWidgetArea(freshBoundary), Qt::RightDockWidgetArea);
-    QVERIFY(fresh.tabifiedDockWidgets(fresh.findChild<QDockWidget*>("mesherDock"))
-                .contains(freshBoundary));
+  }
+
+  // A layout saved in a large window, restored in a small one where it would leave the view a
+  // strip, gives way to the small window's default layout; the view is fitted to its new size.
+  void restoredLayoutThatCrampsTheViewFallsBack() {
+    QSettings().clear();
+    {
+      MainWindow first(true);
+      first.setInteractive(false);
+      first.resize(1900, 1050);
+      first.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&first));
+      first.resizeDocks({first.findChild<QDockWidget*>("boundaryDock"),
+                         first.findChild<QDockWidget*>("mesherDock")},
+                        {560, 560}, Qt::Horizontal);
+      first.addDockWidget(Qt::BottomDockWidgetArea, first.findChild<QDockWidget*>("historyDock"));
+      first.close();
+    }
+    MainWindow second(true);
+    second.setInteractive(false);
+    second.resize(1024, 700);
+    second.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&second));
+    QVERIFY(second.openFile(FRONTMESH_SAMPLES "/plate_with_holes.poly"));
+    QVERIFY2(second.view().width() >= 0.4 * second.width(),
+             qPrintable(QString("the view is %1 of %2 pixels wide")
+                            .arg(second.view().width())
+                            .arg(second.width())));
+    // The default layout's places, not the saved ones.
+    QVERIFY(second.dockWidgetArea(second.findChild<QDockWidget*>("historyDock")) !=
+            Qt::BottomDockWidgetArea);
+    // Resizing keeps the fitted view fitted: the domain fills the new view.
+    second.resize(1000, 680);
+    QTest::qWait(50);
+    QVERIFY(second.view().isFitted());
+    const QRectF domain = meshOnScreen(second.view(), second.document().domain().bounds());
+    QVERIFY(QRectF(0, 0, second.view().width(), second.view().height()).contains(domain));
+    QVERIFY2(domain.width() > 0.6 * second.view().width(), qPrintable(rectText(domain)));
+    second.close();
+    QSettings().clear();
+  }
+
+  // The docks' tab titles are whole in the default window (and in a 1600x1000 one).
+  void dockTabsAreNotElided_data() {
+    QTest::addColumn<QSize>("size");
+    QTest::newRow("default") << QSize();
+    QTest::newRow("1600x1000") << QSize(1600, 1000);
+  }
+
+  void dockTabsAreNotElided() {
+    QFETCH(QSize, size);
+    MainWindow window(false);
+    window.setInteractive(false);
+    if (size.isValid()) window.resize(size);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTest::qWait(20);
+    int bars = 0;
+    for (QTabBar* bar : window.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {
+      if (!bar->isVisible()) continue;
+      ++bars;
+      QStringList titles;
+      for (int i = 0; i < bar->count(); ++i) titles << bar->tabText(i);
+      QVERIFY2(bar->width() >= bar->sizeHint().width(),
+               qPrintable(QString("%1 px for %2 px of tabs: %3")
+                              .arg(bar->width())
+                              .arg(bar->sizeHint().width())
+                              .arg(titles.join(", "))));
+    }
+    QVERIFY(bars >= 3);  // the left column's, and the right column's two
+    QVERIFY(window.view().width() >= 0.4 * window.width());
   }
 };
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/panels/count_scale.h"
 #include "ui/style/colours.h"
 
 namespace fm::ui {
@@ -62,7 +63,7 @@ void BeforeAfterHistogram::paintEvent(QPaintEvent*) {
   // Heights go with the square root of the count, so a few poor triangles still show beside
   // thousands of good ones.
   auto yOf = [&](int count) {
-    return plot.bottom() - plot.height() * std::sqrt(static_cast<double>(count) / top);
+    return plot.bottom() - plot.height() * countShare(count, top, CountScale::SquareRoot);
   };
   auto barsOf = [&](const QualityHistogram& h) {
     QPainterPath path;

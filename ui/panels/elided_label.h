@@ -5,14 +5,14 @@
 
 namespace fm::ui {
 
-// A one-line label that shortens its text with "…" instead of pushing its neighbours away; the
-// whole text stays in the tooltip.
+// A one-line label that shortens its text with "…" instead of pushing its neighbours away (a
+// message of several lines is shown on one); the whole text stays in the tooltip.
 class ElidedLabel : public QLabel {
  public:
   using QLabel::QLabel;
 
   void setFullText(const QString& text) {
-    setText(text);
+    setText(text.simplified());
     setToolTip(text);
     update();
   }

@@ -127,10 +127,12 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   resample->setToolTip(tr("Resample every boundary loop and constraint to spacing h (undoable)"));
   connect(resample, &QPushButton::clicked, this,
           [this] { emit resampleBoundaryRequested(sizeH_->value()); });
-  auto* adviceLayout = new QHBoxLayout(sizeAdvice_);
+  // The text above its button: a wrapped label beside a button is given one line's height and
+  // is cut off in a narrow dock.
+  auto* adviceLayout = new QVBoxLayout(sizeAdvice_);
   adviceLayout->setContentsMargins(0, 0, 0, 0);
-  adviceLayout->addWidget(sizeAdviceText_, 1);
-  adviceLayout->addWidget(resample, 0, Qt::AlignVCenter);
+  adviceLayout->addWidget(sizeAdviceText_);
+  adviceLayout->addWidget(resample, 0, Qt::AlignLeft);
 
   auto* form = new QFormLayout;
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -168,12 +170,21 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
           [this] { showOptions(document_.options()); });
   connect(&document_, &Document::domainChanged, this, &MesherPanel::updateSizeAdvice);
   connect(&document_, &Document::verticesMoved, this, &MesherPanel::updateSizeAdvice);
+  auto domainEdited = [this] {
+    if (!resultIsMesh_) showResult({});
+  };
+  connect(&document_, &Document::domainChanged, this, domainEdited);
+  connect(&document_, &Document::verticesMoved, this, domainEdited);
+  connect(&document_, &Document::targetSizesChanged, this, domainEdited);
+  connect(&document_, &Document::meshChanged, this, &MesherPanel::refreshResult);
+  connect(&document_, &Document::meshStaleChanged, this, &MesherPanel::refreshResult);
   connect(job_, &MeshJob::progressChanged, this,
           [this](double p) { progress_->setValue(static_cast<int>(std::lround(1000 * p))); });
   connect(job_, &MeshJob::finished, this, &MesherPanel::onFinished);
 
   showOptions(document_.options());
   updateEnabled();
+  refreshResult();
 }
 
 bool MesherPanel::isMeshing() const {
@@ -246,6 +257,25 @@ void MesherPanel::updateSizeAdvice() {
   sizeAdvice_->setVisible(coarse);
 }
 
+void MesherPanel::showResult(const QString& text, const std::shared_ptr<const TriMesh>& mesh) {
+  resultText_ = text;
+  resultMesh_ = mesh;
+  resultIsMesh_ = mesh != nullptr;
+  refreshResult();
+}
+
+void MesherPanel::refreshResult() {
+  if (job_->isRunning()) return;  // "Meshing…" until the run ends
+  if (resultIsMesh_ && resultMesh_.lock() != document_.mesh()) {
+    resultText_.clear();
+    resultIsMesh_ = false;
+  }
+  result_->setText(resultIsMesh_ && document_.meshIsStale()
+                       ? tr("%1 (out of date: the domain has changed)").arg(resultText_)
+                       : resultText_);
+  result_->setVisible(!result_->text().isEmpty());
+}
+
 void MesherPanel::startMeshing() {
   if (job_->isRunning()) return;
   if (document_.domain().empty()) {
@@ -255,6 +285,7 @@ void MesherPanel::startMeshing() {
   readOptions();
   job_->start(document_.domain(), document_.options());
   result_->setText(tr("Meshing\u2026"));
+  result_->setVisible(true);
   updateEnabled();
   emit meshingChanged(true);
   emit status(tr("Meshing\u2026"));
@@ -278,25 +309,25 @@ void MesherPanel::onFinished() {
           tr("%1 triangles, %2 points in %3 s")
               .arg(locale.toString(mesh->numTriangles()), locale.toString(mesh->numPoints()),
                    QString::number(job_->seconds(), 'f', 2));
-      result_->setText(text);
+      showResult(text, mesh);
       document_.undoStack()->push(new SetMeshCommand(document_, tr("Mesh"), std::move(mesh),
                                                      job_->source(), partitionOf(r)));
       emit status(tr("Meshed: %1").arg(text));
       return;
     }
     case MeshResult::Status::Cancelled:
-      result_->setText(tr("Cancelled."));
+      showResult(tr("Cancelled."));
       emit status(tr("Meshing cancelled."));
       return;
     case MeshResult::Status::InvalidDomain:
-      result_->setText(tr("The domain is not valid."));
+      showResult(tr("The domain is not valid."));
       emit status(tr("Meshing refused: the domain is not valid (see Problems)."));
       emit failed(MeshFailure::describe(r, document_.domain().idBase));
       return;
     case MeshResult::Status::Failed: {
       const QString message =
           r.error ? QString::fromStdString(r.error->message) : tr("unknown error");
-      result_->setText(tr("Failed: %1").arg(message));
+      showResult(tr("Failed: %1").arg(message));
       emit status(tr("Meshing failed: %1").arg(message));
       emit failed(MeshFailure::describe(r, document_.domain().idBase));
       return;

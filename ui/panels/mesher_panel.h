@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QWidget>
+#include <memory>
 
 #include "core/pipeline/mesh_options.h"
 #include "ui/document/mesh_failure.h"
@@ -54,6 +55,11 @@ class MesherPanel : public QWidget {
   void onFinished();
   void updateEnabled();
   void updateSizeAdvice();
+  // The result line belongs to what it describes: a made mesh while the document shows it
+  // (marked out of date when the domain has changed since), a refusal or failure while the
+  // domain is the one it was about.
+  void showResult(const QString& text, const std::shared_ptr<const TriMesh>& mesh = nullptr);
+  void refreshResult();
 
   Document& document_;
   MeshJob* job_;
@@ -71,6 +77,9 @@ class MesherPanel : public QWidget {
   QPushButton* cancelButton_;
   QProgressBar* progress_;
   QLabel* result_;
+  QString resultText_;
+  std::weak_ptr<const TriMesh> resultMesh_;
+  bool resultIsMesh_ = false;
   QWidget* sizeAdvice_;
   QLabel* sizeAdviceText_;
   bool updating_ = false;

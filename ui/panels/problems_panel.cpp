@@ -5,6 +5,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "ui/view/coordinate_text.h"
+
 namespace fm::ui {
 
 ProblemsPanel::ProblemsPanel(QWidget* parent) : QWidget(parent) {
@@ -28,19 +30,24 @@ int ProblemsPanel::count() const {
   return static_cast<int>(issues_.size());
 }
 
-void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues, int idBase) {
+void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues, int idBase,
+                              double worldPerPixel) {
   issues_ = issues;
   std::stable_sort(issues_.begin(), issues_.end(), [](const DomainIssue& a, const DomainIssue& b) {
     return a.severity == DomainIssue::Severity::Error && b.severity != DomainIssue::Severity::Error;
   });
   list_->clear();
+  auto describe = [&](const DomainIssue& issue) {
+    const QString text = QString::fromStdString(issue.message(idBase));
+    return worldPerPixel > 0 ? roundCoordinates(text, worldPerPixel) : text;
+  };
   int errors = 0;
   for (size_t i = 0; i < issues_.size(); ++i) {
     const DomainIssue& issue = issues_[i];
     const bool error = issue.severity == DomainIssue::Severity::Error;
     errors += error;
     auto* item = new QListWidgetItem(QIcon(error ? ":/icons/problems.svg" : ":/icons/marker.svg"),
-                                     QString::fromStdString(issue.message(idBase)));
+                                     describe(issue));
     item->setData(Qt::UserRole, static_cast<int>(i));
     if (!error) item->setForeground(QColor(0x8a, 0x5a, 0x00));
     list_->addItem(item);

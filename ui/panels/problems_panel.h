@@ -18,7 +18,9 @@ class ProblemsPanel : public QWidget {
   explicit ProblemsPanel(QWidget* parent = nullptr);
 
   // idBase: the domain's, so that ids read as in its file.
-  void setIssues(const std::vector<DomainIssue>& issues, int idBase = 0);
+  // worldPerPixel: the view's scale, to which the messages' coordinates are rounded (0: exact).
+  void setIssues(const std::vector<DomainIssue>& issues, int idBase = 0,
+                 double worldPerPixel = 0.0);
   int count() const;
 
  signals:

@@ -6,11 +6,11 @@
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
-#include <vtkIntArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPen.h>
 #include <vtkPlotBar.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QToolTip>
@@ -94,6 +95,14 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   rangeBox_->addItem(tr("Data"));
   rangeBox_->addItem(tr("Full"));
   rangeBox_->setToolTip(tr("Bins over the values found, or over the metric's whole scale"));
+  scaleBox_ = new QComboBox;
+  scaleBox_->setObjectName("histogramScaleBox");
+  for (CountScale c : {CountScale::Linear, CountScale::SquareRoot, CountScale::Log})
+    scaleBox_->addItem(countScaleLabel(c), static_cast<int>(c));
+  scaleBox_->setCurrentIndex(scaleBox_->findData(static_cast<int>(scale_)));
+  scaleBox_->setToolTip(
+      tr("The bars' heights: the counts, their square roots or their logarithms (a few poor "
+         "triangles stay in sight beside thousands of good ones)"));
 
   summaryLabel_ = new QLabel;
   summaryLabel_->setObjectName("summaryLabel");
@@ -125,6 +134,8 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   worstTable_->setHorizontalHeaderLabels({tr("Triangle"), metricLabel(metric_)});
   worstTable_->horizontalHeader()->setStretchLastSection(true);
   worstTable_->verticalHeader()->setVisible(false);
+  // Compact rows, so a dock of ordinary height lists a dozen of them.
+  worstTable_->verticalHeader()->setDefaultSectionSize(worstTable_->fontMetrics().height() + 4);
   worstTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
   worstTable_->setSelectionMode(QAbstractItemView::SingleSelection);
   worstTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -136,6 +147,7 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   controls->addWidget(new QLabel(tr("Bins")));
   controls->addWidget(binsBox_);
   controls->addWidget(rangeBox_);
+  controls->addWidget(scaleBox_);
   auto* selectionRow = new QHBoxLayout;
   selectionRow->addWidget(selectionLabel_, 1);
   selectionRow->addWidget(clearSelection_);
@@ -183,11 +195,16 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   connect(binsBox_, &QSpinBox::valueChanged, this, [this] { refresh(); });
   connect(rangeBox_, &QComboBox::currentIndexChanged, this,
           [this](int i) { setRange(i == 0 ? Range::Data : Range::Full); });
+  connect(scaleBox_, &QComboBox::currentIndexChanged, this,
+          [this] { setScale(static_cast<CountScale>(scaleBox_->currentData().toInt())); });
   connect(worstBox_, &QSpinBox::valueChanged, this, [this] { updateWorstList(); });
   connect(clearSelection_, &QPushButton::clicked, this, [this] { selectBin(-1); });
   connect(worstTable_, &QTableWidget::cellClicked, this, [this](int row, int) {
-    if (QTableWidgetItem* item = worstTable_->item(row, 0))
-      emit zoomToTriangleRequested(item->data(Qt::UserRole).toInt());
+    QTableWidgetItem* item = worstTable_->item(row, 0);
+    if (!item) return;
+    // One selection at a time: the triangle's highlight replaces the bar's.
+    if (selectedBin_ >= 0) selectBin(-1);
+    emit zoomToTriangleRequested(item->data(Qt::UserRole).toInt());
   });
   connect(&document_, &Document::meshChanged, this, &QualityPanel::refresh);
   refresh();
@@ -256,6 +273,18 @@ void QualityPanel::recompute() {
   histogram_ = qualityHistogram(values_, metric_, bins(), range);
 }
 
+void QualityPanel::setScale(CountScale scale) {
+  const QSignalBlocker block(scaleBox_);
+  scaleBox_->setCurrentIndex(scaleBox_->findData(static_cast<int>(scale)));
+  if (scale == scale_) return;
+  scale_ = scale;
+  updateChart();
+}
+
+double QualityPanel::barHeight(int bin) const {
+  return bin >= 0 && bin < counts_->GetNumberOfValues() ? counts_->GetValue(bin) : 0.0;
+}
+
 const std::vector<int>& QualityPanel::trianglesInBin(int bin) const {
   static const std::vector<int> none;
   if (bin < 0 || bin >= histogram_.bins()) return none;
@@ -271,7 +300,7 @@ void QualityPanel::updateChart() {
   for (int b = 0; b < n; ++b) {
     const double centre = histogram_.binStart(b) + 0.5 * histogram_.binWidth();
     binCentres_->SetValue(b, centre);
-    counts_->SetValue(b, histogram_.counts[static_cast<size_t>(b)]);
+    counts_->SetValue(b, scaledCount(histogram_.counts[static_cast<size_t>(b)], scale_));
     barColours_->SetValue(b, b == selectedBin_ ? std::numeric_limits<double>::quiet_NaN() : centre);
     maxCount = std::max(maxCount, histogram_.counts[static_cast<size_t>(b)]);
   }
@@ -284,7 +313,25 @@ void QualityPanel::updateChart() {
   vtkAxis* x = chart_->GetAxis(vtkAxis::BOTTOM);
   x->SetRange(histogram_.lo, histogram_.hi);
   vtkAxis* y = chart_->GetAxis(vtkAxis::LEFT);
-  y->SetRange(0, std::max(5.0, maxCount * 1.08));
+  const double top = std::max(5, maxCount);
+  y->SetRange(0, 1.08 * scaledCount(top, scale_));
+  // A scaled axis is labelled with the counts at round values.
+  vtkNew<vtkDoubleArray> ticks;
+  vtkNew<vtkStringArray> labels;
+  if (scale_ != CountScale::Linear)
+    for (double count : countTicks(top, scale_)) {
+      ticks->InsertNextValue(scaledCount(count, scale_));
+      labels->InsertNextValue(QLocale().toString(count, 'f', 0).toStdString());
+    }
+  if (scale_ == CountScale::Linear)
+    y->SetCustomTickPositions(nullptr);
+  else
+    y->SetCustomTickPositions(ticks, labels);
+  y->SetTitle((scale_ == CountScale::Linear       ? tr("Triangles")
+               : scale_ == CountScale::SquareRoot ? tr("Triangles (\u221a scale)")
+                                                  : tr("Triangles (log scale)"))
+                  .toUtf8()
+                  .constData());
   chart_->RecalculateBounds();
   chartView_->requestRender();
 }

@@ -7,6 +7,7 @@
 
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
+#include "ui/panels/count_scale.h"
 #include "ui/view/view_tool.h"
 
 class QComboBox;
@@ -17,7 +18,6 @@ class QTableWidget;
 class vtkChartXY;
 class vtkContextActor;
 class vtkDoubleArray;
-class vtkIntArray;
 class vtkLookupTable;
 class vtkPlotBar;
 class vtkTable;
@@ -48,6 +48,11 @@ class QualityPanel : public QWidget, private ViewTool {
   void setRange(Range range);
   int worstCount() const;
   void setWorstCount(int n);
+  // The y axis: counts, their square roots (the default) or their logarithms.
+  CountScale scale() const { return scale_; }
+  void setScale(CountScale scale);
+  // The height bin `bin`'s bar is drawn at, in the y axis's units.
+  double barHeight(int bin) const;
 
   const QualityHistogram& histogram() const { return histogram_; }
   const QualitySummary& summary() const { return summary_; }
@@ -86,6 +91,7 @@ class QualityPanel : public QWidget, private ViewTool {
   const Document& document_;
   Metric metric_ = Metric::RadiusRatio;
   Range range_ = Range::Data;
+  CountScale scale_ = CountScale::SquareRoot;
   std::vector<double> values_;
   QualityHistogram histogram_;
   QualitySummary summary_;
@@ -94,6 +100,7 @@ class QualityPanel : public QWidget, private ViewTool {
   QComboBox* metricBox_;
   QSpinBox* binsBox_;
   QComboBox* rangeBox_;
+  QComboBox* scaleBox_;
   QLabel* summaryLabel_;
   VtkView* chartView_;
   QLabel* selectionLabel_;
@@ -105,7 +112,7 @@ class QualityPanel : public QWidget, private ViewTool {
   vtkNew<vtkChartXY> chart_;
   vtkNew<vtkTable> table_;
   vtkNew<vtkDoubleArray> binCentres_;
-  vtkNew<vtkIntArray> counts_;
+  vtkNew<vtkDoubleArray> counts_;  // the bars' heights: the counts in the y scale
   vtkNew<vtkDoubleArray> barColours_;
   vtkNew<vtkLookupTable> lookupTable_;
   vtkPlotBar* bars_ = nullptr;

@@ -145,7 +145,21 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
   connect(&document_, &Document::meshChanged, this, [this] {
     if (controller_->active() && !closing_) endSession();
   });
+  connect(&document_, &Document::optionsChanged, this, [this] {
+    if (!controller_->active()) showIdleTeaching();
+  });
+  showIdleTeaching();
   updateActions();
+}
+
+void Stepper::showIdleTeaching() {
+  if (document_.options().algorithm == Algorithm::DivideAndConquer)
+    teaching_->showPartitionEvent(
+        nullptr, tr("Step (or Animate in the Mesher dock) plays divide and conquer one event at "
+                    "a time: the cuts in order, each leaf filling in, the merge zones last. The "
+                    "lines of each event light up here."));
+  else
+    teaching_->showStep(nullptr, nullptr);
 }
 
 Stepper::~Stepper() = default;
@@ -231,7 +245,7 @@ void Stepper::createActions() {
   auto* stop = actions_.endStepping =
       add(makeAction(this, "actionEndStepping", tr("End Stepping"), nullptr, {},
                      tr("Leave the stepping session and show the document's mesh")));
-  connect(stop, &QAction::triggered, this, &Stepper::endSession);
+  connect(stop, &QAction::triggered, this, &Stepper::endSessionAsked);
   auto* legend = actions_.showLegend =
       add(makeAction(this, "actionShowStepLegend", tr("Step &Legend"), nullptr, {},
                      tr("Show what the step overlay's colours mean")));
@@ -293,7 +307,7 @@ void Stepper::createDocks() {
   makeDock("stepDock", tr("Step Controls"), panel_);
   makeDock("inspectorDock", tr("Inspector"), inspector_);
   makeDock("teachingDock", tr("Teaching"), teaching_);
-  makeDock("debuggerDock", tr("Front Debugger"), debugger_);
+  makeDock("debuggerDock", tr("Debugger"), debugger_);
 }
 
 void Stepper::tabifyDocks(QDockWidget* mesherDock, QDockWidget* qualityDock) {
@@ -470,7 +484,7 @@ void Stepper::endSession() {
   checkedUpTo_ = 0;
   overlay_->clearAll();
   inspector_->clear();
-  teaching_->showStep(nullptr, nullptr);
+  showIdleTeaching();
   debugger_->showProblems({}, 0);
   if (partitionTree_) {
     partitionTree_.reset();
@@ -481,6 +495,30 @@ void Stepper::endSession() {
   meshLayer_.setStale(document_.meshIsStale());
   refresh();
   emit sessionChanged(false);
+}
+
+bool Stepper::endSessionAsked() {
+  if (!controller_->active()) return true;
+  const int triangles = controller_->operation().mesh().numTriangles();
+  if (triangles > 0 && hooks_.askKeep) {
+    const QString question =
+        controller_->done()
+            ? tr("The stepped mesh is finished (%1 triangles). Keep it as the document's mesh?")
+            : tr("The stepped mesh has %1 triangles so far. Keep it as the document's mesh?");
+    switch (hooks_.askKeep(tr("End Stepping"), question.arg(QLocale().toString(triangles)))) {
+      case Hooks::Answer::Keep:
+        return keepMesh();
+      case Hooks::Answer::Discard:
+        break;
+      case Hooks::Answer::Cancel:
+        return false;
+    }
+  }
+  endSession();
+  if (hooks_.showStatus)
+    hooks_.showStatus(triangles > 0 ? tr("Stepping ended; the stepped mesh was discarded.")
+                                    : tr("Stepping ended."));
+  return true;
 }
 
 void Stepper::restorePartitionLayers() {
@@ -504,6 +542,8 @@ bool Stepper::keepMesh() {
                          std::make_shared<const Domain>(document_.domain()), partitionTree_));
   closing_ = false;
   endSession();
+  if (hooks_.showStatus)
+    hooks_.showStatus(tr("Kept the stepped mesh (%1 steps): undo takes it back.").arg(steps));
   return true;
 }
 

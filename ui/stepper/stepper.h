@@ -54,6 +54,9 @@ class Stepper : public QObject {
     std::function<void(const QString& title, const QString& message)> reportError;
     std::function<void(const QString& message)> showStatus;
     std::function<bool()> maySave;  // false: the user kept the document (Cancel)
+    // Asks whether to keep a stepped mesh that ending the session would throw away.
+    enum class Answer { Keep, Discard, Cancel };
+    std::function<Answer(const QString& title, const QString& question)> askKeep;
   };
   // Partition: the document's domain meshed by divide and conquer, one PartitionEvent a step.
   enum class Source { None, Document, Trace, FrontState, Partition };
@@ -104,6 +107,9 @@ class Stepper : public QObject {
   bool startFromFrontState(const QString& path);
   bool saveFrontState(const QString& path);
   void endSession();
+  // End Stepping: a session that has made triangles asks first whether to keep them (Keep /
+  // Discard / Cancel), as closing a modified document does. False: the session goes on.
+  bool endSessionAsked();
   // Puts the stepped mesh (as far as it got) on the document's undo stack and ends the session.
   bool keepMesh();
 
@@ -149,6 +155,9 @@ class Stepper : public QObject {
   // Shows or hides the step legend and keeps a fitted view clear of it.
   void updateLegend();
   void updateActions();
+  // Between sessions the Teaching dock shows the pseudo-code of the algorithm the document
+  // meshes with, so what Step would start is explained before the first step.
+  void showIdleTeaching();
   const Front* currentFront() const;
   DirectedEdge queueHead();
   void showProblem(int index);
