@@ -613,7 +613,11 @@ void MainWindow::connectStepper() {
   });
   // A partition is animated coloured by partition, with its cuts; the colouring the user had
   // comes back with the document's mesh.
+  // Following the steps zooms in; a view that was fitted before the session is fitted after it.
+  connect(stepper_, &Stepper::sessionStarting, this,
+          [this] { fittedBeforeSession_ = view_->isFitted(); });
   connect(stepper_, &Stepper::sessionChanged, this, [this](bool active) {
+    if (!active && fittedBeforeSession_) view_->fitToData();
     const bool partition = active && stepper_->source() == Stepper::Source::Partition;
     if (partition && !colouringBeforePartition_) {
       colouringBeforePartition_ = meshLayer_->colouring();
@@ -952,12 +956,14 @@ void MainWindow::applyDefaultLayout() {
   QDockWidget* quality = docks_.quality;
   layout()->activate();
   // Wide enough for the panels' contents, so they do not scroll sideways, and for the tabs'
-  // titles, so none is cut short.
+  // titles, so none is cut short in a window of the default size or larger (a smaller one keeps
+  // its room for the view).
   const int scrollBar = style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 4;
+  const bool roomy = width() >= kDefaultWindowSize.width();
   const int left = std::max({300, boundaryPanel_->minimumSizeHint().width() + scrollBar,
-                             tabBarWidth(Qt::LeftDockWidgetArea)});
+                             roomy ? tabBarWidth(Qt::LeftDockWidgetArea) : 0});
   const int right = std::max({340, qualityPanel_->minimumSizeHint().width() + scrollBar,
-                              tabBarWidth(Qt::RightDockWidgetArea)});
+                              roomy ? tabBarWidth(Qt::RightDockWidgetArea) : 0});
   resizeDocks({boundary, mesher}, {left, right}, Qt::Horizontal);
   resizeDocks({boundary, display}, {height() * 11 / 20, height() * 9 / 20}, Qt::Vertical);
   // The docks' widths as laid out (their tab bars and contents may want more than asked for).
@@ -968,10 +974,8 @@ void MainWindow::applyDefaultLayout() {
     for (QDockWidget* dock : {docks_.boundary, docks_.display, docks_.history, docks_.problems})
       tabifyDockWidget(mesher, dock);
     mesher->raise();
-    layout()->activate();
-    const int wanted = std::max(right, tabBarWidth(Qt::RightDockWidgetArea));
     const int column =
-        std::min(wanted, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));
+        std::min(right, static_cast<int>((1.0 - kLeastViewShare) * width() - scrollBar));
     resizeDocks({mesher}, {column}, Qt::Horizontal);
   }
   // Room for the dock's title and for the coarse-boundary advice that may appear under Mesh.

@@ -178,7 +178,8 @@ class MainWindow : public QMainWindow {
   // The status line's text when it names the domain's errors (empty otherwise).
   QString problemMessage_;
   bool interactive_ = true;
-  bool modalWasActive_ = false;  // the focus was last in a modal dialog
+  bool modalWasActive_ = false;       // the focus was last in a modal dialog
+  bool fittedBeforeSession_ = false;  // the view was fitted when the stepping session began
   bool restoreSettings_ = true;
   bool layoutRestored_ = false;  // a saved layout was restored
   bool layoutApplied_ = false;   // the first show has laid the docks out

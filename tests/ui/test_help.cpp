@@ -1,6 +1,7 @@
 // Help: Keyboard Shortcuts lists the window's own actions with their keys and filters as one
 // types; the User Guide is the README's editor sections, built in; after the dialog the keys go
 // to the view again.
+#include <QComboBox>
 #include <QLineEdit>
 #include <QTableWidget>
 #include <QTimer>
@@ -40,7 +41,8 @@ class TestHelp : public QObject, private test::EditorWindow {
       filtered = visibleRows(*table);
       dialog->close();
     });
-    window_->view().setFocus();
+    // The keys elsewhere before the dialog: after it they go to the view.
+    window_->findChild<QComboBox*>("colouringBox")->setFocus();
     window_->action("actionShortcuts")->trigger();
     const QString saveAs =
         "Save As: " +
@@ -54,7 +56,8 @@ class TestHelp : public QObject, private test::EditorWindow {
     QVERIFY(filtered.size() < all.size());
     for (const QString& row : filtered)
       QVERIFY2(row.contains("save", Qt::CaseInsensitive), qPrintable(row));
-    QTRY_COMPARE_WITH_TIMEOUT(QApplication::focusWidget(), &window_->view(), 2000);
+    // The window's focus widget (the window itself need not be active without a window manager).
+    QCOMPARE(window_->focusWidget(), &window_->view());
   }
 
   void userGuideIsTheReadmesEditorSections() {

@@ -15,6 +15,7 @@
 #include "ui/panels/mesher_panel.h"
 #include "ui/stepper/teaching_panel.h"
 #include "ui/view/coordinate_text.h"
+#include "ui/view/vtk_view.h"
 
 using namespace fm;
 using namespace fm::ui;

@@ -309,9 +309,10 @@ void MesherPanel::onFinished() {
           tr("%1 triangles, %2 points in %3 s")
               .arg(locale.toString(mesh->numTriangles()), locale.toString(mesh->numPoints()),
                    QString::number(job_->seconds(), 'f', 2));
-      showResult(text, mesh);
       document_.undoStack()->push(new SetMeshCommand(document_, tr("Mesh"), std::move(mesh),
                                                      job_->source(), partitionOf(r)));
+      // The text belongs to the mesh as the document holds it.
+      showResult(text, document_.mesh());
       emit status(tr("Meshed: %1").arg(text));
       return;
     }

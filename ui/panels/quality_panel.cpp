@@ -142,12 +142,15 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   worstTable_->setAlternatingRowColors(true);
   worstTable_->setToolTip(tr("Click a triangle to zoom to it"));
 
+  // Two rows, so the dock fits the narrow column of a small window.
   auto* controls = new QHBoxLayout;
   controls->addWidget(metricBox_, 1);
-  controls->addWidget(new QLabel(tr("Bins")));
-  controls->addWidget(binsBox_);
-  controls->addWidget(rangeBox_);
-  controls->addWidget(scaleBox_);
+  auto* binning = new QHBoxLayout;
+  binning->addWidget(new QLabel(tr("Bins")));
+  binning->addWidget(binsBox_);
+  binning->addWidget(rangeBox_);
+  binning->addWidget(scaleBox_);
+  binning->addStretch(1);
   auto* selectionRow = new QHBoxLayout;
   selectionRow->addWidget(selectionLabel_, 1);
   selectionRow->addWidget(clearSelection_);
@@ -156,6 +159,7 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   worstRow->addWidget(worstBox_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(controls);
+  layout->addLayout(binning);
   layout->addWidget(summaryLabel_);
   layout->addWidget(chartView_, 3);
   layout->addLayout(selectionRow);
