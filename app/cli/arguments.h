@@ -7,7 +7,8 @@
 
 namespace fm::cli {
 
-enum ExitCode { kExitOk = 0, kExitBadInput = 1, kExitUsage = 2 };
+// kExitInterrupted: cancelled by SIGINT (128 + SIGINT, as a shell reports it).
+enum ExitCode { kExitOk = 0, kExitBadInput = 1, kExitUsage = 2, kExitInterrupted = 130 };
 
 // Thrown for a malformed command line; main() prints it with the command's usage and exits 2.
 struct UsageError : std::runtime_error {

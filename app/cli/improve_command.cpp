@@ -2,12 +2,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "app/cli/commands.h"
 #include "app/cli/improve_report_json.h"
+#include "app/cli/interrupt.h"
 #include "core/improve/improvement.h"
 #include "core/improve/light_cleanup.h"
 #include "core/io/file_io.h"
@@ -109,7 +111,12 @@ int runImprove(const Arguments& args) {
     return kExitBadInput;
   }
   TriMesh& mesh = *project.mesh;
-  const ImproveReport report = improveMesh(mesh, plan);
+  const ImproveReport report = improveMesh(mesh, plan, interruptToken());
+  if (interruptToken().cancelled()) {
+    std::cerr << "frontmesh-cli improve: " << input << ": interrupted; nothing written"
+              << std::endl;
+    std::_Exit(kExitInterrupted);  // now: freeing a big mesh takes a while
+  }
 
   start = std::chrono::steady_clock::now();
   writeFile(output, project);

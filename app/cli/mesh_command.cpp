@@ -1,6 +1,7 @@
 // frontmesh-cli mesh: validate a domain, mesh it, optionally clean up, write the mesh.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/improve_report_json.h"
+#include "app/cli/interrupt.h"
 #include "core/domain/domain_topology.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
@@ -114,6 +116,12 @@ int runMesh(const Arguments& args) {
     if (options.threads < 0)
       throw UsageError("option --threads expects 0 (all hardware threads) or a positive count");
   }
+  if (args.has("--max-triangles")) {
+    options.maxTriangles = args.number("--max-triangles", -1.0);
+    if (!(options.maxTriangles >= 1))
+      throw UsageError("option --max-triangles expects a triangle count of at least 1");
+  }
+  if (args.has("--force")) options.maxTriangles = 0;
   if (options.algorithm != Algorithm::DivideAndConquer &&
       (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
     throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
@@ -145,15 +153,25 @@ int runMesh(const Arguments& args) {
     };
   }
 
-  MeshResult result = meshDomain(project.domain, options, {}, {}, observer);
+  MeshResult result = meshDomain(project.domain, options, interruptToken(), {}, observer);
   for (const DomainIssue& issue : result.issues)
     std::cerr << input << ": "
               << (issue.severity == DomainIssue::Severity::Error ? "error: " : "warning: ")
               << issue.message(project.domain.idBase) << "\n";
   if (result.status == MeshResult::Status::InvalidDomain) return kExitBadInput;
+  if (result.status == MeshResult::Status::Cancelled) {
+    std::cerr << input << ": meshing interrupted; nothing written" << std::endl;
+    std::_Exit(kExitInterrupted);  // now: freeing a big partial mesh takes a while
+  }
+  if (result.error && result.error->kind == OperationError::Kind::TooLarge) {
+    std::cerr << input << ": " << result.error->message
+              << "; --force meshes it anyway, --size sets a larger size\n";
+    return kExitBadInput;
+  }
   if (result.status != MeshResult::Status::Ok) {
     std::cerr << input << ": meshing failed: "
-              << (result.error ? result.error->message : std::string("cancelled"));
+              << (result.error ? result.error->numbered(project.domain.idBase)
+                               : std::string("cancelled"));
     if (result.error && !result.error->vertices.empty())
       std::cerr << " (at (" << result.error->where.x() << ", " << result.error->where.y() << "))";
     std::cerr << "\n";
@@ -186,9 +204,11 @@ int runMesh(const Arguments& args) {
           {"validate", s.validate},
           {"sizing", s.sizing},
           {"mesh", s.mesh},
+          {"verify", s.verify},
           {"cleanup", s.cleanup},
           {"write", writeSeconds},
-          {"total", readSeconds + s.validate + s.sizing + s.mesh + s.cleanup + writeSeconds}}},
+          {"total",
+           readSeconds + s.validate + s.sizing + s.mesh + s.verify + s.cleanup + writeSeconds}}},
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
@@ -219,6 +239,10 @@ Command meshCommand() {
                  shortNumber(PartitionOptions{}.emptyZone) + ")"},
             {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
+            {"--max-triangles", "N",
+             "refuse a run expected to make more than N triangles (default " +
+                 shortNumber(MeshOptions{}.maxTriangles) + ")"},
+            {"--force", "", "mesh however many triangles the sizes ask for"},
             {"--stats", "", "one JSON object: counts, seconds per phase, quality, cleanup report"}},
            "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
            "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain.\n"

@@ -50,10 +50,6 @@ bool properlyCross(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
   return orientSign(u, v, p) * orientSign(u, v, q) < 0;
 }
 
-std::string edgeName(int a, int b) {
-  return std::to_string(a) + "->" + std::to_string(b);
-}
-
 }  // namespace
 
 AdvancingFront::AdvancingFront(const Domain& domain, const DomainTopology& topology,
@@ -133,14 +129,15 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   for (const auto& [a, b] : obstacles) {
     if (a < 0 || b < 0 || a >= n || b >= n || a == b) {
       if (!pendingError_)
-        pendingError_ = OperationError{
-            "obstacle " + edgeName(a, b) + " names no valid vertex pair", Vec2(0, 0), {a, b}};
+        pendingError_ =
+            operationError(OperationError::Kind::InvalidFront,
+                           "obstacle {0}->{1} names no valid vertex pair", Vec2(0, 0), {a, b});
       continue;
     }
     if (insideWall(mesh_.point(a)) && insideWall(mesh_.point(b)) && !pendingError_)
-      pendingError_ = OperationError{"obstacle " + edgeName(a, b) + " lies inside the wall",
-                                     0.5 * (mesh_.point(a) + mesh_.point(b)),
-                                     {a, b}};
+      pendingError_ = operationError(OperationError::Kind::InvalidFront,
+                                     "obstacle {0}->{1} lies inside the wall",
+                                     0.5 * (mesh_.point(a) + mesh_.point(b)), {a, b});
     keys.push_back(directedEdgeKey(a, b));
     front_.park(addFrontEdge(a, b, 0));
     ++obstacles_;
@@ -150,8 +147,9 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
     const auto [a, b] = seed.edge;
     if (a < 0 || b < 0 || a >= n || b >= n || a == b) {
       if (!pendingError_)
-        pendingError_ = OperationError{
-            "front edge " + edgeName(a, b) + " names no valid vertex pair", Vec2(0, 0), {a, b}};
+        pendingError_ =
+            operationError(OperationError::Kind::InvalidFront,
+                           "front edge {0}->{1} names no valid vertex pair", Vec2(0, 0), {a, b});
       continue;
     }
     ++balance[static_cast<size_t>(a)];
@@ -168,28 +166,28 @@ void AdvancingFront::initialise(const std::vector<SeedEdge>& edges,
   for (size_t i = 1; i < keys.size() && !pendingError_; ++i)
     if (keys[i] == keys[i - 1]) {
       const int a = static_cast<int>(keys[i] >> 32), b = static_cast<int>(keys[i] & 0xffffffffu);
-      pendingError_ = OperationError{"front edge " + edgeName(a, b) + " appears twice",
-                                     0.5 * (mesh_.point(a) + mesh_.point(b)),
-                                     {a, b}};
+      pendingError_ =
+          operationError(OperationError::Kind::InvalidFront, "front edge {0}->{1} appears twice",
+                         0.5 * (mesh_.point(a) + mesh_.point(b)), {a, b});
     }
   for (int v = 0; v < n && !pendingError_ && !walled_; ++v)
     if (balance[static_cast<size_t>(v)] != 0)
-      pendingError_ = OperationError{"the front is not closed at vertex " + std::to_string(v) +
-                                         ": " + std::to_string(balance[static_cast<size_t>(v)]) +
+      pendingError_ = operationError(OperationError::Kind::InvalidFront,
+                                     "the front is not closed at vertex {0}: " +
+                                         std::to_string(balance[static_cast<size_t>(v)]) +
                                          " more outgoing than incoming edges",
-                                     mesh_.point(v),
-                                     {v}};
+                                     mesh_.point(v), {v});
   if (const std::string problem = frontOptionsProblem(options_); !problem.empty())
-    pendingError_ = OperationError{"invalid front options: " + problem, reference, {}};
+    pendingError_ = operationError(OperationError::Kind::InvalidOptions,
+                                   "invalid front options: " + problem, reference);
   if (walled_) {
     // What a walled run can mesh lies in the wall box, wherever the front starts in it (a seed
     // triangle grows out to fill the box).
     totalArea_ = wallBox_.empty() ? 0.0 : wallBox_.size().x() * wallBox_.size().y();
   } else if (!pendingError_ && !edges.empty() && !(totalArea_ > 0))
-    pendingError_ = OperationError{
-        "the front encloses no area (its loops must run with the region on their left)",
-        reference,
-        {}};
+    pendingError_ = operationError(
+        OperationError::Kind::InvalidFront,
+        "the front encloses no area (its loops must run with the region on their left)", reference);
 
   for (int v : freeVertices) {
     if (v < 0 || v >= n || front_.firstOut(v) >= 0 || freeSlot_[static_cast<size_t>(v)] >= 0)
@@ -298,9 +296,9 @@ double AdvancingFront::progress() const {
   return std::clamp(meshedArea_ / totalArea_, 0.0, 1.0);
 }
 
-OperationError AdvancingFront::fail(std::string message, int a, int b) {
+OperationError AdvancingFront::fail(OperationError::Kind kind, std::string form, int a, int b) {
   failed_ = true;
-  return OperationError{std::move(message), 0.5 * (mesh_.point(a) + mesh_.point(b)), {a, b}};
+  return operationError(kind, std::move(form), 0.5 * (mesh_.point(a) + mesh_.point(b)), {a, b});
 }
 
 void AdvancingFront::gather(const BBox& box) {
@@ -547,7 +545,9 @@ StepEvent AdvancingFront::step() {
   if (steps_ >= maxSteps_) {
     const int e = front_.popShortest();
     const Front::Edge& edge = front_.edge(e);
-    return fail("the front stalled after " + std::to_string(steps_) + " steps", edge.a, edge.b);
+    return fail(OperationError::Kind::Stalled,
+                "the front stalled after " + std::to_string(steps_) + " steps at edge {0}->{1}",
+                edge.a, edge.b);
   }
 
   // A walled run parks the edges it cannot advance and goes on with the next one.
@@ -568,8 +568,9 @@ StepEvent AdvancingFront::step() {
     if (apex) break;
     if (!walled_) {
       front_.requeue(base, (mesh_.point(edge.b) - mesh_.point(edge.a)).squaredNorm());
-      return fail("no valid triangle on front edge " + edgeName(edge.a, edge.b) +
-                      ": the front is broken (crossing edges, or a node on an edge)",
+      return fail(OperationError::Kind::NoValidTriangle,
+                  "no valid triangle on front edge {0}->{1}: the front is broken (crossing "
+                  "edges, or a node on an edge)",
                   edge.a, edge.b);
     }
     front_.park(base);
@@ -622,13 +623,16 @@ StepEvent AdvancingFront::step() {
 
   if (walled_) return record;
   if (meshedArea_ > totalArea_ * (1.0 + 1e-9) + std::numeric_limits<double>::min())
-    return fail("the mesh covers more area than the front enclosed: the front is broken", a, b);
+    return fail(OperationError::Kind::AreaOverrun,
+                "the mesh covers more area than the front enclosed at edge {0}->{1}: the front is "
+                "broken",
+                a, b);
   if (front_.empty()) {
     if (freeLeft_ > 0) {
       const int v = freeVertices().front();
       failed_ = true;
-      return OperationError{
-          "isolated vertex " + std::to_string(v) + " lies outside the region", mesh_.point(v), {v}};
+      return operationError(OperationError::Kind::VertexOutside,
+                            "isolated vertex {0} lies outside the region", mesh_.point(v), {v});
     }
   }
   return record;

@@ -146,7 +146,8 @@ class AdvancingFront final : public Operation {
   Verdict checkNewPoint(int a, int b, const Vec2& p, double s, int base) const;
   std::optional<Apex> chooseApex(int base, int a, int b, FrontStep* record);
   std::optional<Apex> fallbackApex(int base, int a, int b, FrontStep* record);
-  OperationError fail(std::string message, int a, int b);
+  // The error of `kind`, its form naming the edge a->b as {0}->{1}; the run ends.
+  OperationError fail(OperationError::Kind kind, std::string form, int a, int b);
   void growVertexArrays();
   static bool strictlyInside(const BBox& box, const Vec2& p) {
     return p.x() > box.min.x() && p.x() < box.max.x() && p.y() > box.min.y() && p.y() < box.max.y();

@@ -11,6 +11,7 @@ ImproveOptions lightCleanupPlan(const LightCleanupOptions& options) {
   smoothing.method = SmoothingMethod::Smart;
   smoothing.iterations = options.sweeps;
   smoothing.boundary = options.boundary;
+  smoothing.pinned = options.pinned;
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
   if (options.sweeps > 0) plan.stages.emplace_back(std::in_place_type<SmoothingOptions>, smoothing);
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);

@@ -11,6 +11,7 @@ struct LightCleanupOptions {
   bool flips = true;
   FlipCriterion flipCriterion = FlipCriterion::MaxMinAngle;
   BoundaryMode boundary = BoundaryMode::Fixed;
+  std::vector<int> pinned;  // vertices that stay fixed besides the boundary's (SmoothingOptions)
   double reportThreshold = kPoorRadiusRatio;
 };
 

@@ -107,8 +107,11 @@ Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
     : mesh_(withAdjacency(std::move(mesh))), options_(options) {
   auto plan = std::make_shared<Plan>(
       Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}});
+  std::vector<bool> pinned(static_cast<size_t>(mesh_.numPoints()), false);
+  for (int v : options.pinned)
+    if (v >= 0 && v < mesh_.numPoints()) pinned[static_cast<size_t>(v)] = true;
   for (int v = 0; v < mesh_.numPoints(); ++v)
-    if (plan->mobility.movable(v)) plan->order.push_back(v);
+    if (plan->mobility.movable(v) && !pinned[static_cast<size_t>(v)]) plan->order.push_back(v);
   done_ = plan->order.empty() || options_.iterations <= 0;
 
   if (options_.method == SmoothingMethod::Spring) {

@@ -45,6 +45,9 @@ struct SmoothingOptions {
   SmoothingMethod method = SmoothingMethod::Smart;
   int iterations = 3;  // sweeps over the movable vertices
   BoundaryMode boundary = BoundaryMode::Fixed;
+  // Vertices that stay where they are besides the boundary's: a domain's isolated vertices,
+  // which the mesh must keep at their exact coordinates.
+  std::vector<int> pinned;
   // Stop after a sweep in which no vertex moved more than this fraction of its mean edge length.
   double tolerance = 1e-4;
   int ascentSteps = 12;  // Optimize: ascent steps per vertex and sweep

@@ -74,8 +74,10 @@ void StepTraceWriter::write(const StepEvent& event) {
   if (const auto* step = std::get_if<FrontStep>(&event)) {
     out_ << frontStepLine(*step) << '\n';
   } else if (const auto* error = std::get_if<OperationError>(&event)) {
-    const json line = {
-        {"error", error->message}, {"where", point(error->where)}, {"vertices", error->vertices}};
+    const json line = {{"error", error->message},
+                       {"kind", operationErrorKindName(error->kind)},
+                       {"where", point(error->where)},
+                       {"vertices", error->vertices}};
     out_ << line.dump() << '\n';
   }
 }
@@ -114,6 +116,11 @@ StepTrace readStepTrace(const std::string& path) {
       if (line.contains("error")) {
         OperationError error;
         error.message = line.at("error").get<std::string>();
+        const std::string kind = line.value("kind", std::string());
+        error.kind = OperationError::Kind::NoValidTriangle;  // traces before kinds: a broken front
+        for (int k = 0; k <= static_cast<int>(OperationError::Kind::WrongMesh); ++k)
+          if (kind == operationErrorKindName(static_cast<OperationError::Kind>(k)))
+            error.kind = static_cast<OperationError::Kind>(k);
         error.where =
             Vec2(line.at("where").at(0).get<double>(), line.at("where").at(1).get<double>());
         error.vertices = line.at("vertices").get<std::vector<int>>();

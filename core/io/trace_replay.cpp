@@ -43,7 +43,8 @@ OperationError TraceReplay::fail(std::string message, const Vec2& where,
                                  std::vector<int> vertices) {
   failed_ = true;
   errorReplayed_ = true;
-  return OperationError{std::move(message), where, std::move(vertices)};
+  return operationError(OperationError::Kind::TraceMismatch, std::move(message), where,
+                        std::move(vertices));
 }
 
 StepEvent TraceReplay::step() {
@@ -60,29 +61,24 @@ StepEvent TraceReplay::step() {
   const int n = mesh_.numPoints();
   if (s.newVertex) {
     if (s.chosen != n)
-      return fail(where + "new vertex " + std::to_string(s.chosen) + " where " + std::to_string(n) +
-                      " comes next",
-                  s.apex, {s.chosen});
+      return fail(where + "new vertex {0} where " + std::to_string(n) + " comes next", s.apex,
+                  {s.chosen});
     mesh_.addPoint(s.apex);
     front_.reserveVertices(n + 1);
   }
   for (int v : s.triangle)
     if (v < 0 || v >= mesh_.numPoints())
-      return fail(where + "the triangle names vertex " + std::to_string(v) + ", which is not there",
-                  s.apex, {v});
+      return fail(where + "the triangle names vertex {0}, which is not there", s.apex, {v});
   for (const auto& [a, b] : s.removed) {
     const int e = a >= 0 && a < mesh_.numPoints() ? front_.find(a, b) : -1;
     if (e < 0)
-      return fail(where + "it removes " + std::to_string(a) + "->" + std::to_string(b) +
-                      ", which is not on the front",
-                  s.apex, {a, b});
+      return fail(where + "it removes {0}->{1}, which is not on the front", s.apex, {a, b});
     front_.remove(e);
   }
   for (const auto& [a, b] : s.added) {
     if (a < 0 || b < 0 || a >= mesh_.numPoints() || b >= mesh_.numPoints() ||
         front_.find(a, b) >= 0)
-      return fail(where + "it adds " + std::to_string(a) + "->" + std::to_string(b) +
-                      ", which is already on the front or names no vertex",
+      return fail(where + "it adds {0}->{1}, which is already on the front or names no vertex",
                   s.apex, {a, b});
     front_.add(a, b, 0, length2(a, b));
   }

@@ -10,6 +10,7 @@
 #include "core/geometry/bbox.h"
 #include "core/geometry/directed_edge.h"
 #include "core/geometry/vec2.h"
+#include "core/operation/operation_error.h"
 
 // The typed records an Operation's step() returns. They carry what a viewer draws and a trace
 // stores, with vertex ids into the operation's mesh.
@@ -120,13 +121,6 @@ struct LocalEdit {
   // A viewer redraws them, the points keptVertex and removedVertex, and cuts its arrays to the
   // mesh's counts.
   std::vector<int> changedTriangles;
-};
-
-// The operation cannot go on; step() will not be called again. Carries where it happened.
-struct OperationError {
-  std::string message;
-  Vec2 where{0, 0};
-  std::vector<int> vertices;
 };
 
 using StepEvent = std::variant<std::monostate, FrontStep, PartitionEvent, VertexMove, EdgeFlip,

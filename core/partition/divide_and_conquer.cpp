@@ -3,7 +3,6 @@
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_invoke.h>
 #include <tbb/task_group.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "core/front/bucket_grid.h"
 #include "core/mesh/edge_key.h"
 #include "core/mesh/huge_pages.h"
+#include "core/partition/fork_join.h"
 #include "core/sizing/raster_min_size_field.h"
 
 namespace fm {
@@ -33,6 +33,9 @@ constexpr double kMergeStripLayers = 4.0;
 // A walled node exposes an edge rather than make a worse triangle: near its walls the only valid
 // apexes are often poor, and its parent, with the room beyond the wall, does better.
 constexpr double kWalledMinQuality = 0.5;
+
+// An error vertex the node's front did not have.
+constexpr std::uint64_t kNoVertex = ~std::uint64_t{0};
 
 // The mesh's assembly renumbers a node's triangles in blocks of this many per task.
 constexpr size_t kAssemblyGrain = 8192;
@@ -67,8 +70,11 @@ BBox mergeStrip(const PartitionNode& node, const SizeField& size) {
 }  // namespace
 
 struct DivideAndConquer::NodeResult {
-  bool computed = false;           // claimed by the batch that computes it
-  std::atomic<bool> ready{false};  // its results are complete (read without waiting)
+  // Claimed by the first run to compute it: this one, its work ahead, or a clone's (they share
+  // the results), which may be on other threads; the others wait for `ready`.
+  std::atomic<bool> claimed{false};
+  // Its results are complete: loaded (acquire) before reading them on another thread.
+  std::atomic<bool> ready{false};
   std::optional<OperationError> error;
   std::vector<VertexKey> errorVertices;
   std::vector<VertexKey> inputs;  // its local vertices 0 .. k-1, sorted
@@ -90,6 +96,13 @@ struct DivideAndConquer::NodeResult {
   std::vector<VertexKey> freeLeft;  // isolated vertices it did not reach, handed to its parent
   std::int64_t steps = 0;
   int fallbackSteps = 0;
+
+  void markReady() {
+    ready.store(true, std::memory_order_release);
+    ready.notify_all();
+  }
+  // Returns once whichever run claimed it has finished it.
+  void awaitReady() const { ready.wait(false, std::memory_order_acquire); }
 };
 
 DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& topology,
@@ -110,14 +123,14 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   std::sort(segmentKeys_.begin(), segmentKeys_.end());
 
   if (const std::string problem = partitionOptionsProblem(partition); !problem.empty()) {
-    pendingError_ = OperationError{"invalid partition options: " + problem, Vec2(0, 0), {}};
+    pendingError_ = operationError(OperationError::Kind::InvalidOptions,
+                                   "invalid partition options: " + problem, Vec2(0, 0));
     return;
   }
   if (threads < 0) {
-    pendingError_ = OperationError{
-        "the thread count must be 0 (all) or positive, not " + std::to_string(threads),
-        Vec2(0, 0),
-        {}};
+    pendingError_ = operationError(
+        OperationError::Kind::InvalidOptions,
+        "the thread count must be 0 (all) or positive, not " + std::to_string(threads), Vec2(0, 0));
     return;
   }
   tree_ = buildPartitionTree(domain, topology, *size_, partition);
@@ -196,20 +209,27 @@ class DivideAndConquer::Ahead {
  public:
   ~Ahead() { wait(); }
   template <class Work>
-  void run(int threads, Work&& work) {
+  void run(int threads, Work work) {
     limit_.emplace(threads);
-    group_.run(std::forward<Work>(work));
+    sync_.fork();
+    group_.run([this, work = std::move(work)] {
+      sync_.start();
+      work();
+      sync_.end();
+    });
     pending_ = true;
   }
   void wait() {
     if (!pending_) return;
     pending_ = false;
     group_.wait();
+    sync_.join();
     limit_.reset();
   }
 
  private:
   tbb::task_group group_;
+  ForkJoin sync_;
   std::optional<ThreadLimit> limit_;  // as long as the work runs
   bool pending_ = false;
 };
@@ -249,11 +269,14 @@ int DivideAndConquer::globalId(VertexKey key) const {
 
 std::size_t DivideAndConquer::heldBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  (*ahead_).wait();  // its work writes the results
   std::size_t total = 0;
   for (const std::shared_ptr<NodeResult>& r : results_)
-    total += bytes(r->errorVertices) + bytes(r->inputs) + bytes(r->points) + bytes(r->triangles) +
-             bytes(r->neighbours) + bytes(r->constrained) + bytes(r->open) + bytes(r->start) +
-             bytes(r->exposed) + bytes(r->freeLeft);
+    // A node a clone's run is computing now is left out.
+    if (!r->claimed.load(std::memory_order_acquire) || r->ready.load(std::memory_order_acquire))
+      total += bytes(r->errorVertices) + bytes(r->inputs) + bytes(r->points) + bytes(r->triangles) +
+               bytes(r->neighbours) + bytes(r->constrained) + bytes(r->open) + bytes(r->start) +
+               bytes(r->exposed) + bytes(r->freeLeft);
   return total;
 }
 
@@ -269,9 +292,10 @@ double DivideAndConquer::progress() const {
 }
 
 void DivideAndConquer::ensureComputed(int node) {
-  if (results_[static_cast<size_t>(node - 1)]->ready.load(std::memory_order_acquire)) return;
+  NodeResult& r = *results_[static_cast<size_t>(node - 1)];
+  if (r.ready.load(std::memory_order_acquire)) return;
   (*ahead_).wait();
-  if (!results_[static_cast<size_t>(node - 1)]->computed) {
+  if (!r.claimed.load(std::memory_order_acquire)) {
     const ThreadLimit limit(threads_);
     // One thread computes each node at its End: its results are then still in cache when they
     // join the mesh, and at most one node's are held. More threads compute subtrees together.
@@ -280,6 +304,7 @@ void DivideAndConquer::ensureComputed(int node) {
     else
       computeBatch(node);
   }
+  r.awaitReady();  // computed here, by the work ahead, or by a clone's run
   if (threads_ != 1) startNextBatch();
 }
 
@@ -289,7 +314,8 @@ void DivideAndConquer::startNextBatch() {
     if (planned.kind != PartitionEvent::Kind::LeafEnd &&
         planned.kind != PartitionEvent::Kind::MergeEnd)
       continue;
-    if (results_[static_cast<size_t>(planned.node - 1)]->computed) continue;
+    if (results_[static_cast<size_t>(planned.node - 1)]->claimed.load(std::memory_order_acquire))
+      continue;
     const int node = planned.node;
     (*ahead_).run(threads_, [this, node] { computeBatch(node); });
     return;
@@ -305,8 +331,8 @@ void DivideAndConquer::computeBatch(int node) {
     const std::array<int, 2>& children = tree_.node(parent).children;
     const int sibling = children[0] == unit ? children[1] : children[0];
     if (unitRoot_[static_cast<size_t>(sibling - 1)] == sibling &&
-        !results_[static_cast<size_t>(sibling - 1)]->computed) {
-      tbb::parallel_invoke([&] { computeSubtree(unit); }, [&] { computeSubtree(sibling); });
+        !results_[static_cast<size_t>(sibling - 1)]->claimed.load(std::memory_order_acquire)) {
+      parallelInvoke([&] { computeSubtree(unit); }, [&] { computeSubtree(sibling); });
       return;
     }
   }
@@ -314,25 +340,32 @@ void DivideAndConquer::computeBatch(int node) {
 }
 
 void DivideAndConquer::computeSubtree(int node) {
-  if (results_[static_cast<size_t>(node - 1)]->computed) return;
+  NodeResult& r = *results_[static_cast<size_t>(node - 1)];
+  if (r.claimed.load(std::memory_order_acquire)) {
+    r.awaitReady();
+    return;
+  }
   const PartitionNode& n = tree_.node(node);
   if (!n.leaf())
-    tbb::parallel_invoke([&] { computeSubtree(n.children[0]); },
-                         [&] { computeSubtree(n.children[1]); });
+    parallelInvoke([&] { computeSubtree(n.children[0]); }, [&] { computeSubtree(n.children[1]); });
   compute(node);
 }
 
 void DivideAndConquer::compute(int id) {
   const PartitionNode& node = tree_.node(id);
   NodeResult& r = *results_[static_cast<size_t>(id - 1)];
-  r.computed = true;
+  if (r.claimed.exchange(true, std::memory_order_acq_rel)) {  // another run was first
+    r.awaitReady();
+    return;
+  }
   std::vector<VertexKey> free;
   if (!node.leaf())
     for (int c : node.children) {
       NodeResult& child = *results_[static_cast<size_t>(c - 1)];
-      if (child.error) {  // reported at the child's end; nothing to merge
+      child.awaitReady();  // computed by this run or another one; its writes are seen from here
+      if (child.error) {   // reported at the child's end; nothing to merge
         r.error = child.error;
-        r.ready.store(true, std::memory_order_release);
+        r.markReady();
         return;
       }
       r.start.insert(r.start.end(), child.exposed.begin(), child.exposed.end());
@@ -401,7 +434,7 @@ void DivideAndConquer::compute(int id) {
     r.error = outcome.error;
     if (r.error)
       for (int v : r.error->vertices)
-        if (v >= 0 && v < af.mesh().numPoints()) r.errorVertices.push_back(keyOfLocal(v));
+        r.errorVertices.push_back(v >= 0 && v < af.mesh().numPoints() ? keyOfLocal(v) : kNoVertex);
   }
   for (const auto& [a, b] : af.exposedEdges()) r.exposed.emplace_back(keyOfLocal(a), keyOfLocal(b));
   for (int v : af.freeVertices()) r.freeLeft.push_back(keyOfLocal(v));
@@ -437,7 +470,7 @@ void DivideAndConquer::compute(int id) {
   if (r.seed) scan(0, *r.seed, {-1, -1, -1});
   for (size_t t = 0; t < r.triangles.size(); ++t)
     scan(static_cast<int>(t) + seeded, r.triangles[t], r.neighbours[t]);
-  r.ready.store(true, std::memory_order_release);
+  r.markReady();
 }
 
 PartitionEvent DivideAndConquer::describe(const PlannedEvent& planned) const {
@@ -534,7 +567,15 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   };
   {
     const ThreadLimit limit(threads_);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, r.triangles.size(), kAssemblyGrain), renumber);
+    ForkJoin sync;
+    sync.fork();
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, r.triangles.size(), kAssemblyGrain),
+                      [&](const tbb::blocked_range<size_t>& range) {
+                        sync.start();
+                        renumber(range);
+                        sync.end();
+                      });
+    sync.join();
   }
   std::copy(r.constrained.begin(), r.constrained.end(), mesh_.constrainedEdges.begin() + first);
   stitch(first, r.open);
@@ -564,9 +605,12 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   if (r.error) {
     failed_ = true;
     OperationError error = *r.error;
-    error.vertices.clear();
-    for (VertexKey key : r.errorVertices) error.vertices.push_back(globalId(key));
-    error.message = "partition node " + std::to_string(id) + ": " + error.message;
+    std::vector<int> vertices;
+    for (VertexKey key : r.errorVertices) vertices.push_back(key == kNoVertex ? -1 : globalId(key));
+    const std::string node = "partition node " + std::to_string(id) + ": ";
+    if (!error.form.empty()) error.form = node + error.form;
+    error.message = node + error.message;
+    renumberVertices(error, vertices);  // the node's local ids become the mesh's
     return error;
   }
   return event;

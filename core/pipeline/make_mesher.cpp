@@ -8,6 +8,7 @@
 #include "core/front/advancing_front.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/domain_size_field.h"
+#include "core/sizing/triangle_estimate.h"
 
 namespace fm {
 
@@ -66,6 +67,8 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   plan.validateSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
   setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+  plan.expectedTriangles =
+      estimateTriangles(*setup.size, setup.domain->bounds(), setup.topology->meshedArea);
   plan.sizingSeconds = secondsSince(start);
   plan.setup = std::move(setup);
   return plan;

@@ -42,8 +42,9 @@ struct MeshPlan {
   std::vector<DomainIssue> issues;            // validation findings; errors leave setup empty
   std::vector<OptionProblem> optionProblems;  // any leaves setup empty
   std::optional<MeshSetup> setup;
-  double validateSeconds = 0.0;  // validation and topology
-  double sizingSeconds = 0.0;    // the size field
+  double validateSeconds = 0.0;    // validation and topology
+  double sizingSeconds = 0.0;      // the size field
+  double expectedTriangles = 0.0;  // estimateTriangles over the meshed region, once set up
   bool ok() const { return setup.has_value(); }
 };
 

@@ -2,6 +2,11 @@
 
 namespace fm {
 
+const std::vector<Algorithm>& allAlgorithms() {
+  static const std::vector<Algorithm> all{Algorithm::AdvancingFront, Algorithm::DivideAndConquer};
+  return all;
+}
+
 std::string_view algorithmName(Algorithm a) {
   switch (a) {
     case Algorithm::AdvancingFront:
@@ -13,7 +18,7 @@ std::string_view algorithmName(Algorithm a) {
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer})
+  for (Algorithm a : allAlgorithms())
     if (algorithmName(a) == name) return a;
   return std::nullopt;
 }

@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "core/front/front_options.h"
 #include "core/partition/partition_options.h"
@@ -13,6 +14,8 @@ namespace fm {
 
 enum class Algorithm { AdvancingFront, DivideAndConquer };
 
+// Every algorithm, in the order to list them (the stress suite meshes with each).
+const std::vector<Algorithm>& allAlgorithms();
 std::string_view algorithmName(Algorithm a);  // "af", "dc"
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
@@ -23,6 +26,12 @@ struct MeshOptions {
   PartitionOptions partition;
   bool cleanup = true;  // the light smoothing-and-flips pass after meshing
   int threads = 0;      // 0: all hardware threads (divide and conquer)
+  // A run expected to make more triangles than this is refused before it starts (it would
+  // exhaust memory); 0: no limit. The editor asks, the CLI needs --force.
+  double maxTriangles = 50e6;
+  // Check the mesher's result with verifyTopology (O(n log n)): a mesh that is not a conforming
+  // triangulation of the domain fails the run (WrongMesh) instead of being handed on.
+  bool verify = true;
 };
 
 }  // namespace fm

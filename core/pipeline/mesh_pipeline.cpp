@@ -1,10 +1,12 @@
 #include "core/pipeline/mesh_pipeline.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
 #include "core/improve/light_cleanup.h"
+#include "core/mesh/verify_topology.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/pipeline/make_mesher.h"
 
@@ -39,10 +41,20 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
   }
   if (!plan.optionProblems.empty()) {
     result.status = MeshResult::Status::Failed;
-    result.error = OperationError{plan.optionProblems.front().message, Vec2(0, 0), {}};
+    result.error = operationError(OperationError::Kind::InvalidOptions,
+                                  plan.optionProblems.front().message, Vec2(0, 0));
     return result;
   }
   result.seconds.sizing = plan.sizingSeconds;
+  if (options.maxTriangles > 0 && plan.expectedTriangles > options.maxTriangles) {
+    result.status = MeshResult::Status::Failed;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "the sizes would make about %.3g triangles, more than the limit of %.3g",
+                  plan.expectedTriangles, options.maxTriangles);
+    result.error = operationError(OperationError::Kind::TooLarge, text, Vec2(0, 0));
+    return result;
+  }
 
   Stopwatch clock;
   std::unique_ptr<Operation> mesher = makeMesher(*plan.setup);
@@ -71,9 +83,29 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     return result;
   }
 
+  if (options.verify) {
+    const TopologyReport report = verifyTopology(result.mesh, domain);
+    result.seconds.verify = clock.lap();
+    if (!report.ok()) {
+      const TopologyIssue& first = report.issues.front();
+      result.status = MeshResult::Status::Failed;
+      result.error = operationError(
+          OperationError::Kind::WrongMesh,
+          "the mesher made a mesh that is not a conforming triangulation of the domain (" +
+              std::to_string(report.totalIssues) + " problems; the first: " + first.message + ")",
+          first.point, first.vertices);
+      result.error->form.clear();  // the message's ids are the mesh's, with no placeholders
+      return result;
+    }
+  }
+
   if (options.cleanup) {
-    result.cleanupReport = lightCleanup(result.mesh);
+    LightCleanupOptions cleanup;
+    cleanup.pinned = plan.setup->topology->isolatedVertices;  // the mesh keeps them exactly
+    result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel);
     result.seconds.cleanup = clock.lap();
+    // The mesh is whole after a cancelled cleanup, only not as smooth.
+    if (cancel.cancelled()) result.status = MeshResult::Status::Cancelled;
   }
   return result;
 }

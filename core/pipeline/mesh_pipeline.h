@@ -19,6 +19,7 @@ struct PhaseTimes {
   double sizing = 0.0;
   double mesh = 0.0;
   double cleanup = 0.0;
+  double verify = 0.0;
 };
 
 struct MeshResult {
@@ -31,7 +32,7 @@ struct MeshResult {
   std::int64_t steps = 0;  // triangles the advancing front made (all fronts, divide and conquer)
   int fallbackSteps = 0;   // steps the advancing front's constrained-Delaunay fallback decided
   std::optional<ImproveReport> cleanupReport;  // set when the light cleanup ran
-  std::optional<PartitionTree> partition;  // divide and conquer: the cut tree (triangle tags)
+  std::optional<PartitionTree> partition;      // divide and conquer: the cut tree (triangle tags)
   bool ok() const { return status == Status::Ok; }
 };
 

@@ -170,45 +170,55 @@ class TestAdvancingFront : public QObject {
   void brokenFrontsAreErrorEvents_data() {
     QTest::addColumn<std::vector<Vec2>>("points");
     QTest::addColumn<std::vector<AdvancingFront::SeedEdge>>("edges");
-    QTest::addColumn<QString>("message");
+    // The kind expected (-1: any that a run finds, not the start) and the vertices named.
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<std::vector<int>>("vertices");
+    const int invalidFront = static_cast<int>(OperationError::Kind::InvalidFront);
     const std::vector<Vec2> square = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
     QTest::newRow("open chain") << square
                                 << std::vector<AdvancingFront::SeedEdge>{{{0, 1}, 0}, {{1, 2}, 0}}
-                                << "not closed";
+                                << invalidFront << std::vector<int>{0};
     QTest::newRow("clockwise") << square
                                << std::vector<AdvancingFront::SeedEdge>{{{1, 0}, 0},
                                                                         {{2, 1}, 0},
                                                                         {{3, 2}, 0},
                                                                         {{0, 3}, 0}}
-                               << "encloses no area";
+                               << invalidFront << std::vector<int>{};
     QTest::newRow("bow tie") << std::vector<Vec2>{Vec2(0, 0), Vec2(1, 1), Vec2(1, 0), Vec2(0, 1)}
-                             << loop(0, 4) << "encloses no area";
+                             << loop(0, 4) << invalidFront << std::vector<int>{};
     QTest::newRow("edge twice") << square
                                 << std::vector<AdvancingFront::SeedEdge>{{{0, 1}, 0}, {{1, 2}, 0},
                                                                          {{2, 0}, 0}, {{0, 1}, 0},
                                                                          {{1, 2}, 0}, {{2, 0}, 0}}
-                                << "twice";
+                                << invalidFront << std::vector<int>{0, 1};
     QTest::newRow("bad vertex") << square
                                 << std::vector<AdvancingFront::SeedEdge>{{{0, 1}, 0},
                                                                          {{1, 7}, 0},
                                                                          {{7, 0}, 0}}
-                                << "no valid vertex";
+                                << invalidFront << std::vector<int>{1, 7};
     std::vector<Vec2> overlapping = {Vec2(0, 0), Vec2(2, 0), Vec2(2, 2), Vec2(0, 2),
                                      Vec2(1, 1), Vec2(3, 1), Vec2(3, 3), Vec2(1, 3)};
     std::vector<AdvancingFront::SeedEdge> both = loop(0, 4);
     for (const auto& e : loop(4, 4)) both.push_back(e);
-    QTest::newRow("crossing loops") << overlapping << both << "";
+    QTest::newRow("crossing loops") << overlapping << both << -1 << std::vector<int>{};
   }
   void brokenFrontsAreErrorEvents() {
     QFETCH(std::vector<Vec2>, points);
     QFETCH(std::vector<AdvancingFront::SeedEdge>, edges);
-    QFETCH(QString, message);
+    QFETCH(int, kind);
+    QFETCH(std::vector<int>, vertices);
     AdvancingFront af(points, edges, {}, {}, std::make_shared<UniformSizeField>(0.25));
     const RunOutcome outcome = runToEnd(af);
     QCOMPARE(outcome.status, RunOutcome::Status::Failed);
     QVERIFY(outcome.error);
-    QVERIFY2(QString::fromStdString(outcome.error->message).contains(message),
-             outcome.error->message.c_str());
+    if (kind >= 0) {
+      QCOMPARE(static_cast<int>(outcome.error->kind), kind);
+      QCOMPARE(outcome.error->vertices, vertices);
+    } else {
+      QVERIFY2(outcome.error->kind != OperationError::Kind::InvalidFront &&
+                   outcome.error->kind != OperationError::Kind::InvalidOptions,
+               outcome.error->message.c_str());
+    }
     QVERIFY(af.done());
     QVERIFY(af.failed());
   }

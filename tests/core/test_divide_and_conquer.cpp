@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <thread>
 
 #include "core/domain/domain_topology.h"
 #include "core/domain/validate.h"
@@ -13,6 +14,7 @@
 #include "core/mesh/verify_topology.h"
 #include "core/operation/step_timeline.h"
 #include "core/partition/divide_and_conquer.h"
+#include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/triangle_quality.h"
 #include "core/sizing/domain_size_field.h"
@@ -465,15 +467,18 @@ class TestDivideAndConquer : public QObject {
 
   void badOptionsAreErrors() {
     const Domain domain = squareMinusCircle(0.1);
-    MeshResult result = meshDomain(domain, dcOptions(0));
-    QCOMPARE(result.status, MeshResult::Status::Failed);
-    QVERIFY(result.error->message.find("leaf_triangles") != std::string::npos);
-    result = meshDomain(domain, dcOptions(100, -1));
-    QCOMPARE(result.status, MeshResult::Status::Failed);
-    QVERIFY(result.error->message.find("empty_zone") != std::string::npos);
-    result = meshDomain(domain, dcOptions(100, 1, -2));
-    QCOMPARE(result.status, MeshResult::Status::Failed);
-    QVERIFY(result.error->message.find("thread") != std::string::npos);
+    const std::vector<std::pair<MeshOptions, std::string>> cases = {
+        {dcOptions(0), "partition"},
+        {dcOptions(100, -1), "partition"},
+        {dcOptions(100, 1, -2), "threads"}};
+    for (const auto& [options, option] : cases) {
+      const MeshResult result = meshDomain(domain, options);
+      QCOMPARE(result.status, MeshResult::Status::Failed);
+      QCOMPARE(result.error->kind, OperationError::Kind::InvalidOptions);
+      const std::vector<OptionProblem> problems = planMesh(domain, options).optionProblems;
+      QCOMPARE(problems.size(), size_t{1});
+      QCOMPARE(problems[0].option, option);
+    }
   }
 
   // A clone taken at any step goes on exactly as the original did: the same events from there
@@ -519,6 +524,32 @@ class TestDivideAndConquer : public QObject {
       QCOMPARE(copy.mesh().neighbours, whole.neighbours);
       QCOMPARE(copy.mesh().constrainedEdges, whole.constrainedEdges);
       QCOMPARE(static_cast<const DivideAndConquer&>(copy).frontSteps(), dc.frontSteps());
+    }
+  }
+
+  // Runs sharing node results may step on different threads: a clone stepped on its own thread
+  // while the original and its work ahead run on others takes each node once, whoever claims it
+  // first, and both reach the straight run's mesh.
+  void clonesOnOtherThreadsShareTheWork() {
+    const Domain domain = readFile(samplePath("plate_with_holes.poly")).domain;
+    const DomainTopology topology = analyseTopology(domain);
+    const auto size = makeSizeField(domain, topology, SizeOptions{});
+    const PartitionOptions partition{300, 1.0};
+    DivideAndConquer straight(domain, topology, size, {}, partition, 1);
+    while (!straight.done()) straight.step();
+    QVERIFY(!straight.failed());
+    for (int round = 0; round < 3; ++round) {
+      DivideAndConquer original(domain, topology, size, {}, partition, 2);
+      std::unique_ptr<Operation> copy = original.clone();
+      std::thread other([&copy] {
+        while (!copy->done()) copy->step();
+      });
+      while (!original.done()) original.step();
+      other.join();
+      QVERIFY(!original.failed());
+      QCOMPARE(original.mesh().triangles, straight.mesh().triangles);
+      QCOMPARE(copy->mesh().triangles, straight.mesh().triangles);
+      QCOMPARE(copy->mesh().neighbours, straight.mesh().neighbours);
     }
   }
 

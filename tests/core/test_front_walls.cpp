@@ -347,13 +347,15 @@ class TestFrontWalls : public QObject {
                           nullptr, AdvancingFront::Wall{wall, {}, {{0, 2}}});
     StepEvent event = inside.step();
     QVERIFY(std::holds_alternative<OperationError>(event));
-    QVERIFY(std::get<OperationError>(event).message.find("inside the wall") != std::string::npos);
+    QCOMPARE(std::get<OperationError>(event).kind, OperationError::Kind::InvalidFront);
+    QCOMPARE(std::get<OperationError>(event).vertices, (std::vector<int>{0, 2}));
     QVERIFY(inside.done());
     AdvancingFront invalid(points, seeds, {}, {}, std::make_shared<UniformSizeField>(0.1), {},
                            nullptr, AdvancingFront::Wall{wall, {}, {{0, 9}}});
     event = invalid.step();
     QVERIFY(std::holds_alternative<OperationError>(event));
-    QVERIFY(std::get<OperationError>(event).message.find("obstacle 0->9") != std::string::npos);
+    QCOMPARE(std::get<OperationError>(event).kind, OperationError::Kind::InvalidFront);
+    QCOMPARE(std::get<OperationError>(event).vertices, (std::vector<int>{0, 9}));
   }
 
   void anEmptyWallExposesEverything() {

@@ -1,8 +1,11 @@
 #include <QtTest>
+#include <cmath>
+#include <csignal>
 #include <fstream>
 #include <set>
 
 #include "core/io/file_io.h"
+#include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "support/cli_run.h"
 
@@ -153,6 +156,61 @@ class TestMeshCommand : public QObject {
     QCOMPARE(runCli({"mesh", in, "-o", "x.ele", "--algorithm", "magic"}).exitCode, 2);
   }
 
+  // A size that would make more triangles than the limit is refused before meshing, unless
+  // forced; the estimate is the pipeline's (uniform size: the area over sqrt(3)/4 h^2).
+  void oversizedRunsNeedForce() {
+    const QString in = writePoly("fm_cli_limit.poly", kSquareWithHole);
+    const QString out = QDir::tempPath() + "/fm_cli_limit_mesh.ele";
+    QFile::remove(out);
+    CliRun r = runCli({"mesh", in, "-o", out, "--size", "1e-5"});  // ~2e10 triangles
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("--force"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
+    r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--max-triangles", "100"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY(!QFile::exists(out));
+    r = runCli({"mesh", in, "-o", out, "--size", "0.05", "--max-triangles", "100", "--force"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY(readFile(out.toStdString()).mesh->numTriangles() > 100);
+
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)});
+    MeshOptions options;
+    options.size.automatic = false;
+    options.size.h = 0.01;
+    const double expected = planMesh(d, options).expectedTriangles;
+    QVERIFY2(std::abs(expected - 1.0 / (std::sqrt(3.0) / 4 * 1e-4)) < 1e-6 * expected,
+             qPrintable(QString::number(expected)));
+    options.maxTriangles = 0.5 * expected;
+    const MeshResult refused = meshDomain(d, options);
+    QCOMPARE(refused.status, MeshResult::Status::Failed);
+    QCOMPARE(refused.error->kind, OperationError::Kind::TooLarge);
+    QCOMPARE(refused.mesh.numTriangles(), 0);
+  }
+
+  // SIGINT stops a long run at its next check: the command exits with 130 soon after, writing
+  // nothing.
+  void interruptCancelsTheRun() {
+    const QString in = writePoly("fm_cli_interrupt.poly", kSquareWithHole);
+    const QString out = QDir::tempPath() + "/fm_cli_interrupt_mesh.ele";
+    QFile::remove(out);
+    QProcess process;
+    process.start(FRONTMESH_CLI, {"mesh", in, "-o", out, "--size", "0.0007"});  // ~4M triangles
+    QVERIFY(process.waitForStarted());
+    QThread::msleep(1500);  // reading, validating and sizing take milliseconds: it is meshing
+    QCOMPARE(process.state(), QProcess::Running);
+    QElapsedTimer clock;
+    clock.start();
+    ::kill(static_cast<pid_t>(process.processId()), SIGINT);
+    QVERIFY(process.waitForFinished(10000));
+    const qint64 ms = clock.elapsed();
+    qInfo("SIGINT to exit: %lld ms", static_cast<long long>(ms));
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(process.exitCode(), 130);
+    QVERIFY(!QFile::exists(out));
+    QVERIFY2(ms < 1000, qPrintable(QString("%1 ms").arg(ms)));  // 100 ms when the machine is idle
+  }
+
   void badFrontOptionsAreRefused() {
     Domain d;
     d.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)});
@@ -160,7 +218,8 @@ class TestMeshCommand : public QObject {
     options.front.ballRadius = 0.1;  // below the proximity radii
     const MeshResult result = meshDomain(d, options);
     QCOMPARE(result.status, MeshResult::Status::Failed);
-    QVERIFY(QString::fromStdString(result.error->message).contains("ball_radius"));
+    QCOMPARE(result.error->kind, OperationError::Kind::InvalidOptions);
+    QCOMPARE(planMesh(d, options).optionProblems.at(0).option, std::string("front"));
   }
 
   void pipelineRefusesAnInvalidDomain() {

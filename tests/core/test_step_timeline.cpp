@@ -180,8 +180,8 @@ class TestStepTimeline : public QObject {
     const StepEvent event = replay.step();
     const OperationError* error = std::get_if<OperationError>(&event);
     QVERIFY(error);
-    QVERIFY2(error->message.find("trace step 0") != std::string::npos, error->message.c_str());
-    QVERIFY2(error->message.find("2->1") != std::string::npos, error->message.c_str());
+    QCOMPARE(error->kind, OperationError::Kind::TraceMismatch);
+    QCOMPARE(error->vertices, (std::vector<int>{2, 1}));
     QVERIFY(replay.done());
   }
 

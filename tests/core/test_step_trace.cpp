@@ -72,11 +72,13 @@ class TestStepTrace : public QObject {
       std::ofstream out(path);
       StepTraceWriter writer(out);
       writer.writeHeader({Vec2(0, 0), Vec2(1, 0)}, {{0, 1}, {1, 0}});
-      writer.write(OperationError{"the front is broken", Vec2(0.5, 0), {0, 1}});
+      writer.write(operationError(OperationError::Kind::AreaOverrun, "the front is broken",
+                                  Vec2(0.5, 0), {0, 1}));
     }
     const StepTrace trace = readStepTrace(path);
     QVERIFY(trace.error);
     QCOMPARE(trace.error->message, std::string("the front is broken"));
+    QCOMPARE(trace.error->kind, OperationError::Kind::AreaOverrun);
     QCOMPARE(trace.error->vertices, (std::vector<int>{0, 1}));
     {
       std::ofstream out(path, std::ios::app);
