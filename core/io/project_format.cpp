@@ -139,11 +139,7 @@ const char* typeName(const Json& value) {
 }  // namespace
 
 JsonDocument::JsonDocument(const std::string& path) : path_(path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, 0, "cannot open");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  text_ = std::move(contents).str();
+  text_ = readTextFile(path);
   try {
     root_ = Json::parse(text_);
   } catch (const Json::parse_error& e) {
@@ -573,8 +569,12 @@ void writeProject(const std::string& path, const Project& project) {
       separator = ",\n      ";
     }
     out << (mesh.triangles.empty() ? "" : "\n    ") << "],\n    \"tags\": [";
+    // 32 to a line: a big mesh's tags stay far below the readers' longest line.
     for (size_t t = 0; t < mesh.triangles.size(); ++t)
-      out << (t == 0 ? "" : ", ") << (t < mesh.tags.size() ? mesh.tags[t] : 0);
+      out << (t == 0        ? ""
+              : t % 32 == 0 ? ",\n      "
+                            : ", ")
+          << (t < mesh.tags.size() ? mesh.tags[t] : 0);
     out << "],\n    \"segments\": [";
     separator = "\n      ";
     for (const Segment& s : mesh.segments) {

@@ -24,18 +24,38 @@ bool isSpace(char c) {
 
 }  // namespace
 
-TextReader::TextReader(const std::string& path, Comments comments)
-    : path_(path), comments_(comments) {
+std::string readTextFile(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     throw FormatError(path, 0, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FormatError(path, 0, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream contents;
-  contents << in.rdbuf();
+  constexpr size_t kChunk = size_t{1} << 20;
+  std::string text;
+  size_t lineStart = 0;  // where the line being read began
+  int line = 1;
+  while (in) {
+    const size_t scanned = text.size();
+    text.resize(scanned + kChunk);
+    in.read(text.data() + scanned, static_cast<std::streamsize>(kChunk));
+    text.resize(scanned + static_cast<size_t>(in.gcount()));
+    for (size_t i = text.find('\n', scanned); i != std::string::npos; i = text.find('\n', i + 1)) {
+      if (i - lineStart > kMaxLineBytes) break;
+      lineStart = i + 1;
+      ++line;
+    }
+    const size_t end = std::min(text.find('\n', lineStart), text.size());
+    if (end - lineStart > kMaxLineBytes)
+      throw FormatError(path, line,
+                        "the line is longer than " + std::to_string(kMaxLineBytes >> 20) +
+                            " MiB; this is not a text file the readers take");
+  }
   if (in.bad()) throw FormatError(path, 0, "cannot read");
-  text_ = std::move(contents).str();
+  return text;
 }
+
+TextReader::TextReader(const std::string& path, Comments comments)
+    : path_(path), text_(readTextFile(path)), comments_(comments) {}
 
 bool TextReader::next() {
   while (position_ < text_.size()) {

@@ -8,6 +8,13 @@
 // parse problem becomes a FormatError that names the file and the line.
 namespace fm {
 
+// The longest line a reader takes. A longer one is refused as it is read, naming its line, so a
+// hostile file of one enormous line is never held whole.
+constexpr size_t kMaxLineBytes = size_t{16} << 20;
+
+// The whole file; FormatError when it cannot be read or has a line longer than kMaxLineBytes.
+std::string readTextFile(const std::string& path);
+
 // Reads a whole text file and hands it out one non-blank line at a time, split on whitespace.
 class TextReader {
  public:

@@ -52,6 +52,22 @@ NodeList readNodeSection(TextReader& in, std::string_view what) {
   return list;
 }
 
+// The number that starts an item's line (segment, hole, region, triangle): the first one 0 or 1,
+// the others in sequence from it, so a repeated or skipped id is an error, as for vertices.
+void readItemNumber(const TextReader& in, std::string_view what, int k, int& first) {
+  const long long number = in.integer(0, std::string(what) + " number", -kMaxInt, kMaxInt);
+  if (k == 0) {
+    if (number != 0 && number != 1)
+      in.fail("the first " + std::string(what) + " is numbered " + std::to_string(number) +
+              "; expected 0 or 1");
+    first = static_cast<int>(number);
+  } else if (number != static_cast<long long>(first) + k) {
+    in.fail(std::string(what) + " number " + std::to_string(number) +
+            " out of sequence; expected " + std::to_string(first + k) +
+            " (each id once, in order)");
+  }
+}
+
 int readIndex(const TextReader& in, size_t token, std::string_view what, const NodeList& nodes) {
   const int n = static_cast<int>(nodes.vertices.size());
   if (n == 0) in.fail(std::string(what) + ": there are no vertices to refer to");
@@ -88,10 +104,11 @@ PolyContents readPolyContents(const std::string& path) {
   const int segments = in.count(0, "segment count");
   const int markers = in.size() > 1 ? static_cast<int>(in.integer(1, "marker flag", 0, 1)) : 0;
   const size_t fields = 3 + static_cast<size_t>(markers);
+  int firstSegment = 0;
   for (int k = 0; k < segments; ++k) {
     in.require("segment " + std::to_string(k + 1) + " of " + std::to_string(segments));
     in.expectTokens(fields, fields, "segment line");
-    in.integer(0, "segment number", -kMaxInt, kMaxInt);
+    readItemNumber(in, "segment", k, firstSegment);
     Segment s;
     s.a = readIndex(in, 1, "segment endpoint", nodes);
     s.b = readIndex(in, 2, "segment endpoint", nodes);
@@ -103,20 +120,22 @@ PolyContents readPolyContents(const std::string& path) {
   in.require("the hole section header");
   in.expectTokens(1, 1, "hole section header");
   const int holes = in.count(0, "hole count");
+  int firstHole = 0;
   for (int k = 0; k < holes; ++k) {
     in.require("hole " + std::to_string(k + 1) + " of " + std::to_string(holes));
     in.expectTokens(3, 3, "hole line");
-    in.integer(0, "hole number", -kMaxInt, kMaxInt);
+    readItemNumber(in, "hole", k, firstHole);
     poly.domain.holes.emplace_back(in.real(1, "hole x"), in.real(2, "hole y"));
   }
 
   if (in.next()) {
     in.expectTokens(1, 1, "region section header");
     const int regions = in.count(0, "region count");
+    int firstRegion = 0;
     for (int k = 0; k < regions; ++k) {
       in.require("region " + std::to_string(k + 1) + " of " + std::to_string(regions));
       in.expectTokens(4, 5, "region line");
-      in.integer(0, "region number", -kMaxInt, kMaxInt);
+      readItemNumber(in, "region", k, firstRegion);
       Region r;
       r.point = Vec2(in.real(1, "region x"), in.real(2, "region y"));
       r.attribute = in.real(3, "region attribute");
@@ -203,10 +222,11 @@ TriangleMesh readTriangleMesh(const std::string& path) {
             " nodes per triangle");
   const int attributes = in.size() > 2 ? in.count(2, "attribute count") : 0;
   const size_t fields = 4 + static_cast<size_t>(attributes);
+  int firstTriangle = 0;
   for (int k = 0; k < count; ++k) {
     in.require("triangle " + std::to_string(k + 1) + " of " + std::to_string(count));
     in.expectTokens(fields, fields, "triangle line");
-    in.integer(0, "triangle number", -kMaxInt, kMaxInt);
+    readItemNumber(in, "triangle", k, firstTriangle);
     Triangle t;
     for (size_t c = 0; c < 3; ++c) t[c] = readIndex(in, c + 1, "triangle corner", nodes);
     int tag = 0;
