@@ -1,0 +1,47 @@
+// Fuzz target: a .poly domain from arbitrary bytes, validated; when valid, meshed by every
+// algorithm (runs limited to 20,000 triangles so that an input is quick), and every mesh must
+// pass verifyTopology. A crash, a hang, an exception other than FormatError or a wrong mesh
+// (abort) is a finding.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "core/domain/validate.h"
+#include "core/io/file_io.h"
+#include "core/io/format_error.h"
+#include "core/mesh/verify_topology.h"
+#include "core/pipeline/mesh_pipeline.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
+  static const std::string path = "/tmp/frontmesh_fuzz_mesh_" + std::to_string(getpid()) + ".poly";
+  {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  fm::Domain domain;
+  try {
+    domain = fm::readFile(path).domain;
+  } catch (const fm::FormatError&) {
+    return 0;
+  }
+  if (domain.vertices.size() > 2000 || fm::hasErrors(fm::validate(domain))) return 0;
+  for (fm::Algorithm algorithm : fm::allAlgorithms()) {
+    fm::MeshOptions options;
+    options.algorithm = algorithm;
+    options.maxTriangles = 20000;
+    options.threads = 1;
+    const fm::MeshResult result = fm::meshDomain(domain, options);
+    if (!result.ok()) continue;  // a refused or failed run says why; it is not a wrong mesh
+    const fm::TopologyReport report = fm::verifyTopology(result.mesh, domain);
+    if (!report.ok()) {
+      std::fprintf(stderr, "%s: wrong mesh: %s\n",
+                   std::string(fm::algorithmName(algorithm)).c_str(), report.summary().c_str());
+      std::abort();
+    }
+  }
+  return 0;
+}
