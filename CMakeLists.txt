@@ -6,6 +6,7 @@ option(FRONTMESH_BUILD_GUI "Build the Qt6/VTK editor (frontmesh_ui, frontmesh)" 
 option(FRONTMESH_BUILD_TESTS "Build the QtTest suites" ON)
 option(FRONTMESH_BUILD_BENCH "Build the benchmarks in tests/bench" OFF)
 set(FRONTMESH_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
+option(FRONTMESH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; core with coverage)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,8 +18,15 @@ endif()
 
 set(FRONTMESH_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
 if(FRONTMESH_SANITIZE)
-  add_compile_options(-fsanitize=${FRONTMESH_SANITIZE} -fno-omit-frame-pointer)
+  # A report ends the program, so that it fails the test that made it.
+  add_compile_options(-fsanitize=${FRONTMESH_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${FRONTMESH_SANITIZE})
+endif()
+
+if(FRONTMESH_FUZZ)
+  # The whole build records coverage for libFuzzer; the fuzz_* targets link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

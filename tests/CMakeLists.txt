@@ -29,6 +29,9 @@ if(FRONTMESH_BUILD_GUI)
   frontmesh_add_tests(ui LIBS frontmesh_ui)
 endif()
 
+add_subdirectory(stress)
+add_subdirectory(fuzz)
+
 if(FRONTMESH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
