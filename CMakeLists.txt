@@ -5,6 +5,7 @@ project(FrontMesh VERSION 0.1.0 LANGUAGES C CXX)
 option(FRONTMESH_BUILD_GUI "Build the Qt6/VTK editor (frontmesh_ui, frontmesh)" ON)
 option(FRONTMESH_BUILD_TESTS "Build the QtTest suites" ON)
 option(FRONTMESH_BUILD_BENCH "Build the benchmarks in tests/bench" OFF)
+option(FRONTMESH_STRICT "Treat compiler warnings as errors (CI builds this way)" OFF)
 set(FRONTMESH_SANITIZE "" CACHE STRING "Sanitizers to enable, e.g. address,undefined")
 option(FRONTMESH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; core with coverage)" OFF)
 
@@ -16,7 +17,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-set(FRONTMESH_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion)
+set(FRONTMESH_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(FRONTMESH_STRICT)
+  list(APPEND FRONTMESH_WARNINGS -Werror)
+endif()
 if(FRONTMESH_SANITIZE)
   # A report ends the program, so that it fails the test that made it.
   add_compile_options(-fsanitize=${FRONTMESH_SANITIZE} -fno-sanitize-recover=all

@@ -118,7 +118,7 @@ StepTrace readStepTrace(const std::string& path) {
         error.message = line.at("error").get<std::string>();
         const std::string kind = line.value("kind", std::string());
         error.kind = OperationError::Kind::NoValidTriangle;  // traces before kinds: a broken front
-        for (int k = 0; k <= static_cast<int>(OperationError::Kind::WrongMesh); ++k)
+        for (int k = 0; k <= static_cast<int>(OperationError::Kind::BudgetExhausted); ++k)
           if (kind == operationErrorKindName(static_cast<OperationError::Kind>(k)))
             error.kind = static_cast<OperationError::Kind>(k);
         error.where =

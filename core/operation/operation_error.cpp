@@ -56,6 +56,10 @@ const char* operationErrorKindName(OperationError::Kind kind) {
       return "too_large";
     case OperationError::Kind::WrongMesh:
       return "wrong_mesh";
+    case OperationError::Kind::NotInserted:
+      return "not_inserted";
+    case OperationError::Kind::BudgetExhausted:
+      return "budget_exhausted";
   }
   return "unknown";
 }

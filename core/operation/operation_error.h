@@ -20,6 +20,8 @@ struct OperationError {
     TraceMismatch,    // a replayed trace does not fit the front it replays on
     TooLarge,         // the run would make more triangles than the limit (MeshOptions)
     WrongMesh,        // the mesh made is not a conforming triangulation (verifyTopology)
+    NotInserted,      // constrained Delaunay: a vertex, a segment or a split could not be made
+    BudgetExhausted,  // refinement used its Steiner-point budget before meeting its bounds
   };
   Kind kind = Kind::InvalidOptions;
   std::string message;  // one sentence; vertex ids are the mesh's, counted from 0

@@ -3,7 +3,8 @@
 namespace fm {
 
 const std::vector<Algorithm>& allAlgorithms() {
-  static const std::vector<Algorithm> all{Algorithm::AdvancingFront, Algorithm::DivideAndConquer};
+  static const std::vector<Algorithm> all{Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
+                                          Algorithm::ConstrainedDelaunay, Algorithm::Ruppert};
   return all;
 }
 
@@ -13,6 +14,10 @@ std::string_view algorithmName(Algorithm a) {
       return "af";
     case Algorithm::DivideAndConquer:
       return "dc";
+    case Algorithm::ConstrainedDelaunay:
+      return "cdt";
+    case Algorithm::Ruppert:
+      return "ruppert";
   }
   return "unknown";
 }

@@ -4,6 +4,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/delaunay/delaunay_options.h"
 #include "core/front/front_options.h"
 #include "core/partition/partition_options.h"
 #include "core/sizing/size_options.h"
@@ -12,11 +13,11 @@
 // file all read and write this struct. Each algorithm owns its own options; this aggregates them.
 namespace fm {
 
-enum class Algorithm { AdvancingFront, DivideAndConquer };
+enum class Algorithm { AdvancingFront, DivideAndConquer, ConstrainedDelaunay, Ruppert };
 
 // Every algorithm, in the order to list them (the stress suite meshes with each).
 const std::vector<Algorithm>& allAlgorithms();
-std::string_view algorithmName(Algorithm a);  // "af", "dc"
+std::string_view algorithmName(Algorithm a);  // "af", "dc", "cdt", "ruppert"
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
 struct MeshOptions {
@@ -24,8 +25,9 @@ struct MeshOptions {
   SizeOptions size;
   FrontOptions front;
   PartitionOptions partition;
-  bool cleanup = true;  // the light smoothing-and-flips pass after meshing
-  int threads = 0;      // 0: all hardware threads (divide and conquer)
+  DelaunayOptions delaunay;  // ruppert
+  bool cleanup = true;       // the light smoothing-and-flips pass after af and dc
+  int threads = 0;           // 0: all hardware threads (divide and conquer)
   // A run expected to make more triangles than this is refused before it starts (it would
   // exhaust memory); 0: no limit. The editor asks, the CLI needs --force.
   double maxTriangles = 50e6;

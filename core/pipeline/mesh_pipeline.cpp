@@ -69,6 +69,9 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
   } else if (auto* af = dynamic_cast<AdvancingFront*>(mesher.get())) {
     result.fallbackSteps = af->fallbackSteps();
     result.mesh = af->takeMesh();
+  } else if (auto* delaunay = dynamic_cast<DelaunayMesher*>(mesher.get())) {
+    result.delaunay = delaunay->report();
+    result.mesh = delaunay->mesh();
   } else {
     result.mesh = mesher->mesh();
   }
@@ -99,7 +102,7 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     }
   }
 
-  if (options.cleanup) {
+  if (options.cleanup && !result.delaunay) {
     LightCleanupOptions cleanup;
     cleanup.pinned = plan.setup->topology->isolatedVertices;  // the mesh keeps them exactly
     result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel);
