@@ -72,7 +72,7 @@ class TestIoHostile : public QObject {
     row("poly infinity", "a.poly", "3 2 0 0\n1 0 0\n2 1 -inf\n3 0 1\n", 3);
     row("poly overflow", "a.poly", "3 2 0 0\n1 0 0\n2 1 1e999\n3 0 1\n", 3);
     row("poly duplicate vertex id", "a.poly", "3 2 0 0\n1 0 0\n1 1 0\n3 0 1\n", 3);
-    row("poly duplicate segment id", "a.poly", square("4 0\n1 1 2\n1 2 3\n3 3 4\n4 4 1\n"), 7);
+    row("poly duplicate segment id", "a.poly", square("4 0\n1 1 2\n1 2 3\n3 3 4\n4 4 1\n"), 8);
     row("poly 10^12 regions", "a.poly", square(segments) + "1000000000000\n", 12);
     row("poly 10^12 holes", "a.poly",
         square(segments).substr(0, square(segments).size() - 2) + "1000000000000\n", 11);

@@ -214,7 +214,9 @@ inline RandomDomain ulpApart(SplitMix64& rng, int triangles) {
 inline RandomDomain graded(SplitMix64& rng, int triangles) {
   RandomDomain result;
   const double width = rng.uniform(1.0, 2.0), height = rng.uniform(0.3, 0.8);
-  const double h = spacingFor(0.5 * width * height, triangles);
+  // A quarter of the count at the coarse end: the graded end adds about as many again as the
+  // other families make in all.
+  const double h = spacingFor(0.5 * width * height, std::max(1, triangles / 4));
   const double ratio = 1000.0;
   // n spacings h * q^k, q^(n-1) = 1 / ratio, the fewest whose sum reaches the width, then all
   // scaled to end exactly there (the ratio stays).
