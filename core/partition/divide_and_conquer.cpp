@@ -1,13 +1,11 @@
 #include "core/partition/divide_and_conquer.h"
 
-#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <future>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -205,33 +203,25 @@ DivideAndConquer::DivideAndConquer(const Domain& domain, const DomainTopology& t
   }
 }
 
+// The work ahead runs on a thread of its own (std::async), which starts oneTBB's parallel work
+// itself: its start and its end are then seen by ThreadSanitizer, as a task group's are not.
 class DivideAndConquer::Ahead {
  public:
   ~Ahead() { wait(); }
   template <class Work>
   void run(int threads, Work work) {
     limit_.emplace(threads);
-    sync_.fork();
-    group_.run([this, work = std::move(work)] {
-      sync_.start();
-      work();
-      sync_.end();
-    });
-    pending_ = true;
+    pending_ = std::async(std::launch::async, std::move(work));
   }
   void wait() {
-    if (!pending_) return;
-    pending_ = false;
-    group_.wait();
-    sync_.join();
+    if (!pending_.valid()) return;
+    pending_.get();
     limit_.reset();
   }
 
  private:
-  tbb::task_group group_;
-  ForkJoin sync_;
+  std::future<void> pending_;
   std::optional<ThreadLimit> limit_;  // as long as the work runs
-  bool pending_ = false;
 };
 
 DivideAndConquer::AheadSlot::AheadSlot() : ahead_(std::make_unique<Ahead>()) {}
@@ -555,8 +545,8 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   }
   // The renumbering is a pass over every triangle of the mesh: on big nodes the threads share it.
   const int shift = first + seeds;
-  auto renumber = [&](const tbb::blocked_range<size_t>& range) {
-    for (size_t t = range.begin(); t < range.end(); ++t) {
+  auto renumber = [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t) {
       const size_t to = t + static_cast<size_t>(shift);
       mesh_.triangles[to] = global(r.triangles[t]);
       const std::array<int, 3>& across = r.neighbours[t];
@@ -567,15 +557,7 @@ StepEvent DivideAndConquer::finish(int id, PartitionEvent event) {
   };
   {
     const ThreadLimit limit(threads_);
-    ForkJoin sync;
-    sync.fork();
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, r.triangles.size(), kAssemblyGrain),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        sync.start();
-                        renumber(range);
-                        sync.end();
-                      });
-    sync.join();
+    parallelForRange(0, r.triangles.size(), kAssemblyGrain, renumber);
   }
   std::copy(r.constrained.begin(), r.constrained.end(), mesh_.constrainedEdges.begin() + first);
   stitch(first, r.open);

@@ -2,13 +2,20 @@
 
 #include <tbb/parallel_invoke.h>
 
+#include <cstddef>
 #include <utility>
 
-// What oneTBB's scheduler guarantees, said to ThreadSanitizer: what a thread wrote before it
-// started parallel work happens before that work, and the work happens before the join that waits
-// for it. Debian's libtbb is not built with TSan, so TSan cannot see the scheduler's own
+// Fork and join on oneTBB, said to ThreadSanitizer: what a thread wrote before it started
+// parallel work happens before that work, and the work happens before the join that waits for
+// it. Debian's libtbb is not built with TSan, so TSan cannot see the scheduler's own
 // synchronisation and would report every hand-over across a spawn or a join as a race. Without
-// TSan these compile to nothing.
+// TSan the annotations compile to nothing.
+//
+// One sync object serves every fork and join: a task must acquire before it reads anything,
+// even the captures of its own closure, so the address it acquires cannot come from memory. That
+// can add an order TBB does not give between two tasks of different forks that run one after the
+// other (the first's end, then the second's start), so a race between such tasks may go unseen;
+// races between the threads of one fork, and with the forking thread, are still reported.
 #if defined(__SANITIZE_THREAD__)
 #define FRONTMESH_TSAN 1
 #elif defined(__has_feature)
@@ -24,48 +31,51 @@ extern "C" void __tsan_release(void* address);
 
 namespace fm {
 
-// One fork and its join: fork() before spawning, start() first and end() last in each task,
-// join() after waiting for them.
-class ForkJoin {
- public:
+namespace detail {
+inline char forkJoinSync;
 #ifdef FRONTMESH_TSAN
-  void fork() {
-    __tsan_release(this);
-  }
-  void start() {
-    __tsan_acquire(this);
-  }
-  void end() {
-    __tsan_release(this);
-  }
-  void join() {
-    __tsan_acquire(this);
-  }
+inline void forkJoinRelease() {
+  __tsan_release(&forkJoinSync);
+}
+inline void forkJoinAcquire() {
+  __tsan_acquire(&forkJoinSync);
+}
 #else
-  void fork() {}
-  void start() {}
-  void end() {}
-  void join() {}
+inline void forkJoinRelease() {}
+inline void forkJoinAcquire() {}
 #endif
-};
+}  // namespace detail
 
-// tbb::parallel_invoke of two functions, with its fork and join told to TSan.
+// tbb::parallel_invoke of two functions, its fork and join told to TSan.
 template <class First, class Second>
 void parallelInvoke(First&& first, Second&& second) {
-  ForkJoin sync;
-  sync.fork();
-  tbb::parallel_invoke(
-      [&] {
-        sync.start();
-        first();
-        sync.end();
-      },
-      [&] {
-        sync.start();
-        second();
-        sync.end();
-      });
-  sync.join();
+  // The closures are made before the release: the tasks read them.
+  const auto runFirst = [&] {
+    detail::forkJoinAcquire();
+    first();
+    detail::forkJoinRelease();
+  };
+  const auto runSecond = [&] {
+    detail::forkJoinAcquire();
+    second();
+    detail::forkJoinRelease();
+  };
+  detail::forkJoinRelease();
+  tbb::parallel_invoke(runFirst, runSecond);
+  detail::forkJoinAcquire();
+}
+
+// body(begin, end) over [begin, end) in pieces of at most `grain`, split in halves with
+// parallelInvoke (no copies of the body, so nothing is handed over unseen).
+template <class Body>
+void parallelForRange(size_t begin, size_t end, size_t grain, const Body& body) {
+  if (end - begin <= grain) {
+    if (end > begin) body(begin, end);
+    return;
+  }
+  const size_t middle = begin + (end - begin) / 2;
+  parallelInvoke([&] { parallelForRange(begin, middle, grain, body); },
+                 [&] { parallelForRange(middle, end, grain, body); });
 }
 
 }  // namespace fm
