@@ -12,10 +12,10 @@
 #include "app/cli/commands.h"
 #include "app/cli/improve_report_json.h"
 #include "app/cli/interrupt.h"
-#include "core/domain/domain_topology.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
 #include "core/operation/stopwatch.h"
+#include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
 
@@ -95,6 +95,7 @@ nlohmann::json delaunaySummary(const DelaunayReport& report) {
           {"segment_splits", report.segmentSplits},
           {"circumcentres", report.circumcentres},
           {"rejected_centres", report.rejectedCentres},
+          {"smoothed", report.smoothed},
           {"min_angle_bound", report.minAngleBound},
           {"below_bound", report.belowBound.size()},
           {"below_bound_forced_by_input_angle", forced},
@@ -127,6 +128,7 @@ int runMesh(const Arguments& args) {
     }
   }
   if (args.has("--no-cleanup")) options.cleanup = false;
+  if (args.has("--keep-boundary")) options.keepBoundary = true;
   if (args.has("--leaf-size")) {
     options.partition.leafTriangles = args.number("--leaf-size", 0.0);
     if (!(options.partition.leafTriangles >= 1))
@@ -164,36 +166,35 @@ int runMesh(const Arguments& args) {
     if (!(options.delaunay.maxArea > 0))
       throw UsageError("option --max-area expects a positive area");
   }
-  if (options.algorithm != Algorithm::Ruppert &&
+  if (options.algorithm == Algorithm::ConstrainedDelaunay &&
       (args.has("--min-angle") || args.has("--max-area")))
-    throw UsageError("--min-angle and --max-area apply to --algorithm ruppert only");
+    throw UsageError("cdt adds no points: --min-angle and --max-area need ruppert, af or dc");
+  if ((options.algorithm == Algorithm::AdvancingFront ||
+       options.algorithm == Algorithm::DivideAndConquer) &&
+      (args.has("--min-angle") || args.has("--max-area")))
+    options.minAngleGuarantee = true;
 
+  MeshPlan plan = planMesh(project.domain, options);
   std::ofstream traceFile;
   std::unique_ptr<StepTraceWriter> trace;
   StepObserver observer;
-  if (args.has("--trace")) {
+  if (args.has("--trace") && plan.ok()) {
     traceFile.open(args.value("--trace"));
     if (!traceFile) {
       std::cerr << "frontmesh-cli mesh: cannot write the trace " << args.value("--trace") << "\n";
       return kExitBadInput;
     }
     trace = std::make_unique<StepTraceWriter>(traceFile);
-    observer = [&, headerWritten = false](const StepEvent& event) mutable {
-      if (!headerWritten) {
-        // Meshing has started, so the domain is valid: its front is the topology's.
-        std::vector<Vec2> points;
-        for (const DomainVertex& v : project.domain.vertices) points.push_back(v.position);
-        std::vector<DirectedEdge> front;
-        for (const auto& be : analyseTopology(project.domain).boundaryEdges)
-          front.push_back(be.edge);
-        trace->writeHeader(points, front);
-        headerWritten = true;
-      }
-      trace->write(event);
-    };
+    // The front starts on the domain meshed: the input with its long segments split.
+    std::vector<Vec2> points;
+    for (const DomainVertex& v : plan.setup->domain->vertices) points.push_back(v.position);
+    std::vector<DirectedEdge> front;
+    for (const auto& be : plan.setup->topology->boundaryEdges) front.push_back(be.edge);
+    trace->writeHeader(points, front);
+    observer = [&](const StepEvent& event) { trace->write(event); };
   }
 
-  MeshResult result = meshDomain(project.domain, options, interruptToken(), {}, observer);
+  MeshResult result = meshDomain(std::move(plan), interruptToken(), {}, observer);
   for (const DomainIssue& issue : result.issues)
     std::cerr << input << ": "
               << (issue.severity == DomainIssue::Severity::Error ? "error: " : "warning: ")
@@ -239,6 +240,9 @@ int runMesh(const Arguments& args) {
         {"vertices", mesh.numPoints()},
         {"steps", result.steps},
         {"fallback_steps", result.fallbackSteps},
+        {"keep_boundary", options.keepBoundary},
+        {"split_segments", result.splitSegments},
+        {"added_boundary_vertices", result.addedBoundaryVertices},
         {"seconds",
          {{"read", readSeconds},
           {"validate", s.validate},
@@ -246,9 +250,10 @@ int runMesh(const Arguments& args) {
           {"mesh", s.mesh},
           {"verify", s.verify},
           {"cleanup", s.cleanup},
+          {"guarantee", s.guarantee},
           {"write", writeSeconds},
-          {"total",
-           readSeconds + s.validate + s.sizing + s.mesh + s.verify + s.cleanup + writeSeconds}}},
+          {"total", readSeconds + s.validate + s.sizing + s.mesh + s.verify + s.cleanup +
+                        s.guarantee + writeSeconds}}},
         {"quality", qualitySummary(mesh)}};
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
@@ -273,11 +278,16 @@ Command meshCommand() {
              "(Delaunay refinement)"},
             {"--min-angle", "D",
              "ruppert: the smallest angle wanted, 0 to " + shortNumber(kMaxRefinementAngle) +
-                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) + ")"},
+                 " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) +
+                 "); af, dc: refine the triangles below D after the cleanup (off by default)"},
             {"--max-area", "A",
-             "ruppert: the largest triangle area (a .poly region's own applies too)"},
+             "ruppert (af, dc: with the --min-angle pass): the largest triangle area (a .poly "
+             "region's own applies too)"},
             {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
+            {"--keep-boundary", "",
+             "keep every boundary segment whole (by default segments longer than the local "
+             "size are split into equal pieces)"},
             {"--leaf-size", "N",
              "dc: cut boxes until each should hold at most N triangles (default " +
                  shortNumber(PartitionOptions{}.leafTriangles) + ")"},
@@ -293,8 +303,11 @@ Command meshCommand() {
             {"--stats", "",
              "one JSON object: counts, seconds per phase, quality, cleanup report; ruppert: "
              "Steiner points and the triangles left below the angle bound with their cause"}},
-           "The boundary's vertices and segments are kept exactly as given: mesh vertices\n"
-           "0..n-1 are the domain's vertices. Exit 1 with located messages on an invalid domain.\n"
+           "Mesh vertices 0..n-1 are the domain's vertices. With af and dc a segment longer than\n"
+           "the local size (1.5 times it or more) is split into the nearest number of equal\n"
+           "pieces, whose new vertices follow the domain's and take the segment's marker;\n"
+           "--keep-boundary keeps every segment whole. --stats counts the split segments and the\n"
+           "vertices added. Exit 1 with located messages on an invalid domain.\n"
            "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
            "node that made it, and the mesh is the same for any --threads.\n"
            "cdt and ruppert skip the light cleanup, which would undo their Delaunay property."},

@@ -5,10 +5,7 @@
 
 namespace fm {
 
-namespace {
-
-// "3", "3 and 7", "3, 7 and 9"; long lists end with "and N more".
-std::string idList(const std::vector<int>& ids, int base) {
+std::string formatIdList(const std::vector<int>& ids, int base) {
   constexpr size_t kShown = 8;
   std::string text;
   const size_t shown = ids.size() > kShown ? kShown - 1 : ids.size();
@@ -20,9 +17,11 @@ std::string idList(const std::vector<int>& ids, int base) {
   return text;
 }
 
+namespace {
+
 std::string pluralIds(const char* singular, const char* pluralForm, const std::vector<int>& ids,
                       int base) {
-  return std::string(ids.size() == 1 ? singular : pluralForm) + " " + idList(ids, base);
+  return std::string(ids.size() == 1 ? singular : pluralForm) + " " + formatIdList(ids, base);
 }
 
 }  // namespace
@@ -106,6 +105,19 @@ std::string DomainIssue::message(int idBase) const {
     case K::RegionOutsideDomain:
       text = pointName + " at " + at + " lies outside the meshed region";
       break;
+    case K::SmallAngle:
+      text = plural("segment", "segments", segments) + " meet at a sharp angle at vertex " +
+             first(vertices) + " " + at;
+      break;
+    case K::VertexNearSegment:
+      text = "vertex " + first(vertices) + " at " + at + " is very close to segment " +
+             first(segments);
+      break;
+    case K::SegmentLengthJump:
+      text = "segment " + first(segments) + " is much longer than segment " +
+             (segments.size() > 1 ? std::to_string(segments[1] + idBase) : std::string("?")) +
+             ", which it meets at vertex " + first(vertices) + " " + at;
+      break;
   }
   if (!detail.empty()) text += "; " + detail;
   return text;
@@ -142,6 +154,12 @@ const char* issueKindName(DomainIssue::Kind kind) {
       return "isolated_vertex";
     case K::RegionOutsideDomain:
       return "region_outside_domain";
+    case K::SmallAngle:
+      return "small_angle";
+    case K::VertexNearSegment:
+      return "vertex_near_segment";
+    case K::SegmentLengthJump:
+      return "segment_length_jump";
   }
   return "unknown";
 }

@@ -25,9 +25,16 @@ struct MeshOptions {
   SizeOptions size;
   FrontOptions front;
   PartitionOptions partition;
-  DelaunayOptions delaunay;  // ruppert
-  bool cleanup = true;       // the light smoothing-and-flips pass after af and dc
-  int threads = 0;           // 0: all hardware threads (divide and conquer)
+  DelaunayOptions delaunay;  // ruppert, and af and dc with minAngleGuarantee
+  // af and dc: after the light cleanup, refine locally (Delaunay refinement of the triangles
+  // below delaunay.minAngle or above delaunay.maxArea only) until every triangle meets the bound,
+  // input angles below it aside.
+  bool minAngleGuarantee = false;
+  bool cleanup = true;  // the light smoothing-and-flips pass after af and dc
+  // Keep every boundary segment whole; by default af and dc split segments longer than the local
+  // size into equal pieces before meshing (discretiseBoundary). cdt and ruppert keep the input's.
+  bool keepBoundary = false;
+  int threads = 0;  // 0: all hardware threads (divide and conquer)
   // A run expected to make more triangles than this is refused before it starts (it would
   // exhaust memory); 0: no limit. The editor asks, the CLI needs --force.
   double maxTriangles = 50e6;

@@ -31,8 +31,12 @@ class Stopwatch {
 
 MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const CancelToken& cancel,
                       const ProgressSink& progress, const StepObserver& observer) {
+  return meshDomain(planMesh(domain, options), cancel, progress, observer);
+}
+
+MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSink& progress,
+                      const StepObserver& observer) {
   MeshResult result;
-  MeshPlan plan = planMesh(domain, options);
   result.issues = std::move(plan.issues);
   result.seconds.validate = plan.validateSeconds;
   if (hasErrors(result.issues)) {
@@ -46,6 +50,10 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     return result;
   }
   result.seconds.sizing = plan.sizingSeconds;
+  result.splitSegments = plan.splitSegments;
+  result.addedBoundaryVertices = plan.addedBoundaryVertices;
+  result.meshedDomain = plan.setup->domain;
+  const MeshOptions& options = plan.setup->options;
   if (options.maxTriangles > 0 && plan.expectedTriangles > options.maxTriangles) {
     result.status = MeshResult::Status::Failed;
     char text[160];
@@ -87,7 +95,7 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
   }
 
   if (options.verify) {
-    const TopologyReport report = verifyTopology(result.mesh, domain);
+    const TopologyReport report = verifyTopology(result.mesh, *plan.setup->domain);
     result.seconds.verify = clock.lap();
     if (!report.ok()) {
       const TopologyIssue& first = report.issues.front();
@@ -109,6 +117,19 @@ MeshResult meshDomain(const Domain& domain, const MeshOptions& options, const Ca
     result.seconds.cleanup = clock.lap();
     // The mesh is whole after a cancelled cleanup, only not as smooth.
     if (cancel.cancelled()) result.status = MeshResult::Status::Cancelled;
+  }
+  if (options.minAngleGuarantee && !result.delaunay) {
+    DelaunayMesher pass(plan.setup->domain, plan.setup->topology, result.mesh, options.delaunay);
+    const RunOutcome guarantee = runToEnd(pass, cancel);
+    result.delaunay = pass.report();
+    result.mesh = pass.mesh();
+    result.seconds.guarantee = clock.lap();
+    if (guarantee.status == RunOutcome::Status::Cancelled) {
+      result.status = MeshResult::Status::Cancelled;
+    } else if (guarantee.status == RunOutcome::Status::Failed) {
+      result.status = MeshResult::Status::Failed;
+      result.error = guarantee.error;
+    }
   }
   return result;
 }

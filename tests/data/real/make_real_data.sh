@@ -33,3 +33,6 @@ make "$world/countries-50m.json" countries "Madagascar" madagascar_50m
 make "$us/states-10m.json" states "Maine" maine_10m
 make "$us/states-10m.json" states "Louisiana" louisiana_10m
 make "$us/states-10m.json" states "Florida" florida_10m
+# 1:10m Greece as GeoJSON only: refused as it comes (coincident vertices, a crossing), the
+# repair tests' real case.
+node "$scratch/extract.mjs" "$world/countries-10m.json" countries "Greece" "$here/greece_10m.geojson"
