@@ -151,10 +151,11 @@ bool DelaunayMesher::inside(int slot) const {
   return tag >= 0 && topology_->faceMeshed[static_cast<size_t>(tag)];
 }
 
-OperationError DelaunayMesher::failure(const std::string& message, const Vec2& where) {
+OperationError DelaunayMesher::failure(OperationError::Kind kind, const std::string& message,
+                                       const Vec2& where) {
   phase_ = Phase::Done;
   meshStale_ = true;
-  return OperationError{message, where, {}};
+  return operationError(kind, message, where);
 }
 
 StepEvent DelaunayMesher::step() {
@@ -193,7 +194,8 @@ StepEvent DelaunayMesher::insertStep() {
   step.reason = InsertionStep::Reason::InputVertex;
   step.position = tri_.point(kernel);
   if (inserted.vertex == kNone)
-    return failure("vertex " + std::to_string(v + domain_->idBase) + " could not be inserted",
+    return failure(OperationError::Kind::NotInserted,
+                   "vertex " + std::to_string(v + domain_->idBase) + " could not be inserted",
                    step.position);
   if (inserted.existing) {
     if (v < inputCount_) kernelVertex_[static_cast<size_t>(v)] = inserted.vertex;
@@ -218,7 +220,8 @@ StepEvent DelaunayMesher::recoverStep() {
   step.b = b - kFirst;
   if (a == b) return step;
   if (!tri_.insertConstraint(a, b, s))
-    return failure("segment " + std::to_string(s + domain_->idBase) +
+    return failure(OperationError::Kind::NotInserted,
+                   "segment " + std::to_string(s + domain_->idBase) +
                        " crosses another segment or a vertex on it",
                    0.5 * (tri_.point(a) + tri_.point(b)));
   if (recording_) {
@@ -381,7 +384,8 @@ StepEvent DelaunayMesher::splitSegment(int a, int b, InsertionStep::Reason reaso
   const int s = tri_.label(t, i);
   const Vec2 pa = tri_.point(a), pb = tri_.point(b);
   if (report_.steinerPoints >= budget_)
-    return failure("refinement used its budget of " + std::to_string(budget_) +
+    return failure(OperationError::Kind::BudgetExhausted,
+                   "refinement used its budget of " + std::to_string(budget_) +
                        " Steiner points without meeting the bounds; lower the minimum angle or "
                        "raise the maximum area",
                    0.5 * (pa + pb));
@@ -402,7 +406,8 @@ StepEvent DelaunayMesher::splitSegment(int a, int b, InsertionStep::Reason reaso
     if (split != pa && split != pb) v = tri_.splitConstrainedEdge(a, b, split);
   }
   if (v == kNone)
-    return failure("the segment piece from (" + std::to_string(pa.x()) + ", " +
+    return failure(OperationError::Kind::NotInserted,
+                   "the segment piece from (" + std::to_string(pa.x()) + ", " +
                        std::to_string(pa.y()) + ") to (" + std::to_string(pb.x()) + ", " +
                        std::to_string(pb.y()) + ") is too short to split in double precision",
                    0.5 * (pa + pb));
@@ -472,7 +477,8 @@ StepEvent DelaunayMesher::refineStep() {
       continue;
     }
     if (report_.steinerPoints >= budget_)
-      return failure("refinement used its budget of " + std::to_string(budget_) +
+      return failure(OperationError::Kind::BudgetExhausted,
+                     "refinement used its budget of " + std::to_string(budget_) +
                          " Steiner points without meeting the bounds; lower the minimum angle "
                          "or raise the maximum area",
                      centre);

@@ -115,7 +115,7 @@ class DelaunayMesher : public Operation {
            v < DelaunayTriangulation::kFirstVertex + inputCount_;
   }
   void fillInsertion(InsertionStep& step) const;
-  OperationError failure(const std::string& message, const Vec2& where);
+  OperationError failure(OperationError::Kind kind, const std::string& message, const Vec2& where);
 
   std::shared_ptr<const Domain> domain_;
   std::shared_ptr<const DomainTopology> topology_;

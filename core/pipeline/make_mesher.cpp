@@ -11,6 +11,7 @@
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/boundary_discretisation.h"
 #include "core/sizing/domain_size_field.h"
+#include "core/sizing/triangle_estimate.h"
 
 namespace fm {
 
@@ -91,6 +92,8 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
       setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
     }
   }
+  plan.expectedTriangles =
+      estimateTriangles(*setup.size, setup.domain->bounds(), setup.topology->meshedArea);
   plan.sizingSeconds = secondsSince(start);
   plan.setup = std::move(setup);
   return plan;

@@ -44,10 +44,11 @@ struct MeshPlan {
   std::vector<DomainIssue> issues;            // validation findings; errors leave setup empty
   std::vector<OptionProblem> optionProblems;  // any leaves setup empty
   std::optional<MeshSetup> setup;
-  int splitSegments = 0;          // input segments split to the local size
-  int addedBoundaryVertices = 0;  // the vertices those splits appended
-  double validateSeconds = 0.0;   // validation and topology
-  double sizingSeconds = 0.0;     // the size field and the boundary's discretisation
+  int splitSegments = 0;           // input segments split to the local size
+  int addedBoundaryVertices = 0;   // the vertices those splits appended
+  double validateSeconds = 0.0;    // validation and topology
+  double sizingSeconds = 0.0;      // the size field and the boundary's discretisation
+  double expectedTriangles = 0.0;  // estimateTriangles over the meshed region, once set up
   bool ok() const { return setup.has_value(); }
 };
 

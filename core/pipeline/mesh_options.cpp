@@ -2,6 +2,12 @@
 
 namespace fm {
 
+const std::vector<Algorithm>& allAlgorithms() {
+  static const std::vector<Algorithm> all{Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
+                                          Algorithm::ConstrainedDelaunay, Algorithm::Ruppert};
+  return all;
+}
+
 std::string_view algorithmName(Algorithm a) {
   switch (a) {
     case Algorithm::AdvancingFront:
@@ -17,8 +23,7 @@ std::string_view algorithmName(Algorithm a) {
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
-                      Algorithm::ConstrainedDelaunay, Algorithm::Ruppert})
+  for (Algorithm a : allAlgorithms())
     if (algorithmName(a) == name) return a;
   return std::nullopt;
 }

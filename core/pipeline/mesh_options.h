@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "core/delaunay/delaunay_options.h"
 #include "core/front/front_options.h"
@@ -14,6 +15,8 @@ namespace fm {
 
 enum class Algorithm { AdvancingFront, DivideAndConquer, ConstrainedDelaunay, Ruppert };
 
+// Every algorithm, in the order to list them (the stress suite meshes with each).
+const std::vector<Algorithm>& allAlgorithms();
 std::string_view algorithmName(Algorithm a);  // "af", "dc", "cdt", "ruppert"
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
@@ -32,6 +35,12 @@ struct MeshOptions {
   // size into equal pieces before meshing (discretiseBoundary). cdt and ruppert keep the input's.
   bool keepBoundary = false;
   int threads = 0;  // 0: all hardware threads (divide and conquer)
+  // A run expected to make more triangles than this is refused before it starts (it would
+  // exhaust memory); 0: no limit. The editor asks, the CLI needs --force.
+  double maxTriangles = 50e6;
+  // Check the mesher's result with verifyTopology (O(n log n)): a mesh that is not a conforming
+  // triangulation of the domain fails the run (WrongMesh) instead of being handed on.
+  bool verify = true;
 };
 
 }  // namespace fm

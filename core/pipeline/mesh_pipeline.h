@@ -22,6 +22,7 @@ struct PhaseTimes {
   double sizing = 0.0;
   double mesh = 0.0;
   double cleanup = 0.0;
+  double verify = 0.0;
   double guarantee = 0.0;  // af and dc with the minimum-angle guarantee
 };
 

@@ -165,7 +165,7 @@ class TestDelaunayRefinement : public QObject {
     const MeshResult result = ruppert(project.domain, 33.0, 0.0, 100);
     QCOMPARE(result.status, MeshResult::Status::Failed);
     QVERIFY(result.error);
-    QVERIFY2(QString::fromStdString(result.error->message).contains("budget of 100 Steiner"),
+    QVERIFY2(result.error->kind == OperationError::Kind::BudgetExhausted,
              result.error->message.c_str());
   }
 

@@ -1,16 +1,15 @@
 #include <QtTest>
 
-#include "core/domain/domain_topology.h"
 #include "core/domain/validate.h"
 #include "core/mesh/verify_topology.h"
 #include "core/pipeline/mesh_pipeline.h"
-#include "support/mesh_checks.h"
 #include "support/random_domains.h"
 
 using namespace fm;
 
 // The robustness set: seeded random polygons (spiky stars, holes, interior constraints, narrow
-// slits, isolated vertices) must all mesh to conforming meshes, raw and cleaned.
+// slits, isolated vertices) must all mesh to conforming meshes, raw and cleaned, as
+// verifyTopology checks them (the cleanup keeps isolated vertices where they are).
 class TestFrontRandom : public QObject {
   Q_OBJECT
 
@@ -31,20 +30,10 @@ class TestFrontRandom : public QObject {
       const MeshResult result = meshDomain(domain, options);
       QVERIFY2(result.ok(), qPrintable(QString::fromStdString(random.description) + ": " +
                                        (result.error ? result.error->message.c_str() : "")));
-      // The mesh's boundary edges are the segments of the domain meshed, the input's split to
-      // the size; the input's segments are unions of them.
-      const DomainTopology topology = analyseTopology(*result.meshedDomain);
-      // lightCleanup has no way yet to keep isolated domain vertices fixed: it smooths them.
-      const std::string problem = testing::checkBoundaryConformingMesh(
-          result.mesh, *result.meshedDomain, topology,
-          cleanup ? topology.isolatedVertices : std::vector<int>{});
-      QVERIFY2(problem.empty(),
-               qPrintable(QString::fromStdString(
-                   random.description + (cleanup ? " (cleaned)" : " (raw)") + ": " + problem)));
-      if (!cleanup) {
-        const TopologyReport report = verifyTopology(result.mesh, domain);
-        QVERIFY2(report.ok(), (random.description + ": " + report.summary()).c_str());
-      }
+      const TopologyReport report = verifyTopology(result.mesh, domain);
+      QVERIFY2(report.ok(), qPrintable(QString::fromStdString(random.description +
+                                                              (cleanup ? " (cleaned)" : " (raw)") +
+                                                              ": " + report.summary())));
     }
   }
 };
