@@ -1,31 +1,22 @@
 #include "core/delaunay/delaunay_options.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include "core/operation/number_text.h"
 
 namespace fm {
-
-namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
 
 std::vector<DelaunayOptionProblem> delaunayOptionProblems(const DelaunayOptions& options) {
   std::vector<DelaunayOptionProblem> problems;
   if (!(options.minAngle >= 0 && options.minAngle <= kMaxRefinementAngle))
     problems.push_back({"min_angle", "the minimum angle must be between 0 and " +
-                                         number(kMaxRefinementAngle) +
+                                         numberText(kMaxRefinementAngle) +
                                          " degrees (refinement may not end above it), not " +
-                                         number(options.minAngle)});
+                                         numberText(options.minAngle)});
   if (!std::isfinite(options.maxArea) || options.maxArea < 0)
     problems.push_back(
         {"max_area", "the maximum area must be a positive number (or 0 for none), not " +
-                         number(options.maxArea)});
+                         numberText(options.maxArea)});
   if (options.steinerBudget < 0)
     problems.push_back({"steiner_budget",
                         "the Steiner point budget must be 0 (automatic) or "

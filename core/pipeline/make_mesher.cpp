@@ -7,6 +7,7 @@
 #include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
+#include "core/operation/number_text.h"
 #include "core/operation/stopwatch.h"
 #include "core/partition/divide_and_conquer.h"
 #include "core/sizing/boundary_discretisation.h"
@@ -15,21 +16,11 @@
 
 namespace fm {
 
-namespace {
-
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
-
 std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allParts) {
   std::vector<OptionProblem> problems;
   if (!options.size.automatic && !(options.size.h > 0 && std::isfinite(options.size.h)))
-    problems.push_back(
-        {"size/h", "the uniform size must be a positive number, not " + number(options.size.h)});
+    problems.push_back({"size/h", "the uniform size must be a positive number, not " +
+                                      numberText(options.size.h)});
   for (const PointSource& source : options.size.sources)
     if (!(source.size > 0 && std::isfinite(source.size)) || !(source.radius >= 0) ||
         !std::isfinite(source.position.x()) || !std::isfinite(source.position.y())) {

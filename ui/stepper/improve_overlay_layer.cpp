@@ -1,9 +1,6 @@
 #include "ui/stepper/improve_overlay_layer.h"
 
-#include <vtkActor.h>
-
 #include "ui/stepper/front_step_phase.h"
-#include "ui/view/vtk_view.h"
 
 namespace fm::ui {
 
@@ -24,7 +21,7 @@ void showLines(PolyActor& actor, const std::vector<Vec2>& ends) {
 }  // namespace
 
 ImproveOverlayLayer::ImproveOverlayLayer(QObject* parent)
-    : ViewLayer(parent),
+    : LiveOverlayLayer(parent),
       path_(PolyActor::Kind::Lines, kBase, layer_depth::kOverlay),
       quad_(PolyActor::Kind::Lines, kBase, layer_depth::kOverlay),
       oldEdge_(PolyActor::Kind::Lines, kRemoved, layer_depth::kOverlay + 0.1),
@@ -45,38 +42,15 @@ std::vector<PolyActor*> ImproveOverlayLayer::actors() {
   return {&path_, &quad_, &oldEdge_, &newEdge_, &ring_, &refused_};
 }
 
-void ImproveOverlayLayer::attach(VtkView& view) {
-  for (PolyActor* a : actors()) {
-    a->addTo(view.renderer());
-    view.setPropRole(a->actor(), PropRole::Live);
-  }
-  applyVisibility();
-}
-
-void ImproveOverlayLayer::detach(VtkView& view) {
-  for (PolyActor* a : actors()) {
-    a->removeFrom(view.renderer());
-    view.forgetProp(a->actor());
-  }
-}
-
-void ImproveOverlayLayer::viewChanged(const VtkView& view) {
-  for (PolyActor* a : actors()) a->setDevicePixelRatio(view.devicePixelRatioF());
-}
-
-void ImproveOverlayLayer::applyVisibility() {
-  for (PolyActor* a : actors()) a->setVisible(isVisible());
-}
-
 void ImproveOverlayLayer::clear() {
-  for (PolyActor* a : actors()) a->clear();
+  clearActors();
   markedPoint_.reset();
   markedEdge_.reset();
   emit changed();
 }
 
 void ImproveOverlayLayer::show(const StepEvent& event, const TriMesh& mesh) {
-  for (PolyActor* a : actors()) a->clear();
+  clearActors();
   markedPoint_.reset();
   markedEdge_.reset();
   if (const auto* move = std::get_if<VertexMove>(&event)) {

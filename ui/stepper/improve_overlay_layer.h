@@ -5,8 +5,8 @@
 
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/step_event.h"
+#include "ui/view/live_overlay_layer.h"
 #include "ui/view/poly_actor.h"
-#include "ui/view/view_layer.h"
 
 namespace fm::ui {
 
@@ -15,7 +15,7 @@ namespace fm::ui {
 // with the old diagonal in red and the new one in green, an edge collapse as the point the two
 // vertices merged into, a removed vertex as a red point. Drawn over the view's cached scene
 // (live), rebuilt per frame from the step's record alone.
-class ImproveOverlayLayer : public ViewLayer {
+class ImproveOverlayLayer : public LiveOverlayLayer {
   Q_OBJECT
 
  public:
@@ -30,17 +30,10 @@ class ImproveOverlayLayer : public ViewLayer {
   std::optional<Vec2> markedPoint() const { return markedPoint_; }
   std::optional<std::pair<int, int>> markedEdge() const { return markedEdge_; }
 
-  void attach(VtkView& view) override;
-  void detach(VtkView& view) override;
-  void viewChanged(const VtkView& view) override;
-  bool isLive() const override { return true; }
-
  protected:
-  void applyVisibility() override;
+  std::vector<PolyActor*> actors() override;
 
  private:
-  std::vector<PolyActor*> actors();
-
   PolyActor path_;
   PolyActor quad_;
   PolyActor oldEdge_;

@@ -1,9 +1,6 @@
 #include "ui/stepper/insertion_overlay_layer.h"
 
-#include <vtkActor.h>
-
 #include "ui/stepper/front_step_phase.h"
-#include "ui/view/vtk_view.h"
 
 namespace fm::ui {
 
@@ -42,7 +39,7 @@ bool showEdge(PolyActor& actor, const TriMesh& mesh, int a, int b) {
 }  // namespace
 
 InsertionOverlayLayer::InsertionOverlayLayer(QObject* parent)
-    : ViewLayer(parent),
+    : LiveOverlayLayer(parent),
       cavity_(PolyActor::Kind::Lines, kRemoved, layer_depth::kOverlay),
       fan_(PolyActor::Kind::Lines, kAdded, layer_depth::kOverlay + 0.1),
       segment_(PolyActor::Kind::Lines, kEncroached, layer_depth::kOverlay + 0.2),
@@ -63,31 +60,8 @@ std::vector<PolyActor*> InsertionOverlayLayer::actors() {
   return {&cavity_, &fan_, &segment_, &badTriangle_, &point_, &refused_};
 }
 
-void InsertionOverlayLayer::attach(VtkView& view) {
-  for (PolyActor* a : actors()) {
-    a->addTo(view.renderer());
-    view.setPropRole(a->actor(), PropRole::Live);
-  }
-  applyVisibility();
-}
-
-void InsertionOverlayLayer::detach(VtkView& view) {
-  for (PolyActor* a : actors()) {
-    a->removeFrom(view.renderer());
-    view.forgetProp(a->actor());
-  }
-}
-
-void InsertionOverlayLayer::viewChanged(const VtkView& view) {
-  for (PolyActor* a : actors()) a->setDevicePixelRatio(view.devicePixelRatioF());
-}
-
-void InsertionOverlayLayer::applyVisibility() {
-  for (PolyActor* a : actors()) a->setVisible(isVisible());
-}
-
 void InsertionOverlayLayer::clear() {
-  for (PolyActor* a : actors()) a->clear();
+  clearActors();
   markedPoint_.reset();
   cavityTriangles_ = fanTriangles_ = 0;
   segmentMarked_ = badTriangleMarked_ = false;
@@ -95,7 +69,7 @@ void InsertionOverlayLayer::clear() {
 }
 
 void InsertionOverlayLayer::show(const StepEvent& event, const TriMesh& mesh) {
-  for (PolyActor* a : actors()) a->clear();
+  clearActors();
   markedPoint_.reset();
   cavityTriangles_ = fanTriangles_ = 0;
   segmentMarked_ = badTriangleMarked_ = false;

@@ -4,8 +4,8 @@
 
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/step_event.h"
+#include "ui/view/live_overlay_layer.h"
 #include "ui/view/poly_actor.h"
-#include "ui/view/view_layer.h"
 
 namespace fm::ui {
 
@@ -15,7 +15,7 @@ namespace fm::ui {
 // purple), and a refused circumcentre as a red point; for a recovered segment, the segment with
 // the triangles it crossed and those made along it. Drawn over the view's cached scene (live),
 // from the step's record alone.
-class InsertionOverlayLayer : public ViewLayer {
+class InsertionOverlayLayer : public LiveOverlayLayer {
   Q_OBJECT
 
  public:
@@ -32,17 +32,10 @@ class InsertionOverlayLayer : public ViewLayer {
   bool segmentMarked() const { return segmentMarked_; }
   bool badTriangleMarked() const { return badTriangleMarked_; }
 
-  void attach(VtkView& view) override;
-  void detach(VtkView& view) override;
-  void viewChanged(const VtkView& view) override;
-  bool isLive() const override { return true; }
-
  protected:
-  void applyVisibility() override;
+  std::vector<PolyActor*> actors() override;
 
  private:
-  std::vector<PolyActor*> actors();
-
   PolyActor cavity_;
   PolyActor fan_;
   PolyActor segment_;
