@@ -4,9 +4,9 @@
 #include <optional>
 #include <vector>
 
+#include "ui/document/domain_selection.h"
 #include "ui/editor/domain_edits.h"
 #include "ui/editor/domain_pick.h"
-#include "ui/document/domain_selection.h"
 #include "ui/view/view_tool.h"
 
 namespace fm::ui {
