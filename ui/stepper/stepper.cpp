@@ -116,29 +116,18 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
                             .arg(QString::fromStdString(problems_.back().message)));
   });
   connect(controller_, &StepController::finished, this, [this] {
-    if (source_ == Source::Partition) {
-      if (hooks_.showStatus)
-        hooks_.showStatus(
-            tr("Divide and conquer is done after %1 events: %2 triangles. Keep the mesh with "
-               "Step \u203a Keep Stepped Mesh.")
-                .arg(QLocale().toString(static_cast<qlonglong>(controller_->position())))
-                .arg(QLocale().toString(controller_->operation().mesh().numTriangles())));
-      return;
-    }
-    if (source_ == Source::Delaunay) {
-      if (hooks_.showStatus)
-        hooks_.showStatus(
-            tr("The Delaunay mesher is done after %1 steps: %2 triangles. Keep the mesh with "
-               "Step \u203a Keep Stepped Mesh.")
-                .arg(QLocale().toString(static_cast<qlonglong>(controller_->position())))
-                .arg(QLocale().toString(controller_->operation().mesh().numTriangles())));
-      return;
-    }
-    if (hooks_.showStatus)
-      hooks_.showStatus(
-          tr("The front is closed after %1 steps: keep the mesh with Step \u203a "
-             "Keep Stepped Mesh.")
-              .arg(QLocale().toString(static_cast<qlonglong>(controller_->position()))));
+    if (!hooks_.showStatus) return;
+    const QString steps = QLocale().toString(static_cast<qlonglong>(controller_->position()));
+    const QString triangles = QLocale().toString(controller_->operation().mesh().numTriangles());
+    const QString keep = tr("Keep the mesh with Step \u203a Keep Stepped Mesh.");
+    if (source_ == Source::Partition)
+      hooks_.showStatus(tr("Divide and conquer is done after %1 events: %2 triangles. %3")
+                            .arg(steps, triangles, keep));
+    else if (source_ == Source::Delaunay)
+      hooks_.showStatus(tr("The Delaunay mesher is done after %1 steps: %2 triangles. %3")
+                            .arg(steps, triangles, keep));
+    else
+      hooks_.showStatus(tr("The front is closed after %1 steps: %2").arg(steps, keep));
   });
   connect(teaching_, &TeachingPanel::phaseChanged, this, [this] { refresh(); });
   connect(inspector_, &InspectorPanel::candidateSelected, this, [this] { refresh(); });
