@@ -172,8 +172,12 @@ Eigen::VectorXd BackgroundSizeField::solveSizes(const NodeGraph& g,
     triplets.emplace_back(i, j, -1.0);
     triplets.emplace_back(j, i, -1.0);
   }
+  const size_t laplacian = triplets.size();
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  // Per node: the range of the samples in the leaves it is a corner of.
+  std::vector<double> nodeLow(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<double> nodeHigh(static_cast<size_t>(n), 0.0);
   for (const SizeSample& s : samples) {
     if (!(s.size > 0)) continue;
     lowest = std::min(lowest, s.size);
@@ -189,6 +193,9 @@ Eigen::VectorXd BackgroundSizeField::solveSizes(const NodeGraph& g,
     const double w[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
     const std::array<int, 4>& ids = g.leafNodes[static_cast<size_t>(-cell.child - 1)];
     for (int a = 0; a < 4; ++a) {
+      nodeLow[static_cast<size_t>(ids[a])] = std::min(nodeLow[static_cast<size_t>(ids[a])], s.size);
+      nodeHigh[static_cast<size_t>(ids[a])] =
+          std::max(nodeHigh[static_cast<size_t>(ids[a])], s.size);
       rhs[ids[a]] += kSampleWeight * w[a] * s.size;
       for (int b = 0; b < 4; ++b)
         triplets.emplace_back(ids[a], ids[b], kSampleWeight * w[a] * w[b]);
@@ -201,6 +208,31 @@ Eigen::VectorXd BackgroundSizeField::solveSizes(const NodeGraph& g,
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
     if (solver.info() == Eigen::Success) values = solver.solve(rhs);
     if (values.size() != n || !values.allFinite()) values = Eigen::VectorXd::Constant(n, lowest);
+    // The fit overshoots where one leaf holds samples of very different sizes: a corner goes far
+    // outside their range (negative, next to a crossing split 1e4 times finer than its
+    // neighbours), and the Laplace equation spreads that over whole regions, which then look as
+    // fine as the finest sample. Then solve again with the corners of the samples' leaves held
+    // in the range of their samples, and the Laplace equation between them.
+    bool overshoot = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      overshoot = overshoot || values[i] < nodeLow[k] * (1 - 1e-9) ||
+                  (nodeHigh[k] > 0 && values[i] > nodeHigh[k] * (1 + 1e-9));
+    }
+    if (overshoot) {
+      triplets.resize(laplacian);
+      Eigen::VectorXd held = Eigen::VectorXd::Zero(n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const size_t k = static_cast<size_t>(i);
+        if (!std::isfinite(nodeLow[k])) continue;
+        triplets.emplace_back(i, i, kSampleWeight);
+        held[i] = kSampleWeight * std::clamp(values[i], nodeLow[k], nodeHigh[k]);
+      }
+      matrix.setFromTriplets(triplets.begin(), triplets.end());
+      solver.compute(matrix);
+      if (solver.info() == Eigen::Success) values = solver.solve(held);
+      if (values.size() != n || !values.allFinite()) values = Eigen::VectorXd::Constant(n, lowest);
+    }
     values = values.cwiseMax(lowest).cwiseMin(highest);  // the maximum principle, against round-off
   } else {
     // No samples: the sources alone set the sizes, over a background of the largest of them.

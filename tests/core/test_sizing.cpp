@@ -68,6 +68,28 @@ class TestSizing : public QObject {
     QVERIFY(field->size(Vec2(0.95, 0.5)) > 0.15);
   }
 
+  void samplesOfVeryDifferentSizesInOneLeafDoNotOvershoot() {
+    // As a repaired crossing leaves it: a 100 x 100 square whose corner has a notch of segments
+    // 1e-4 long beside its sides of 10. Fitting both sizes in one leaf used to push a corner of
+    // that leaf far below 1e-4 (negative), and the Laplace equation spread the clamped smallest
+    // size over whole regions, far from the notch; the front's index then split without end.
+    Domain d;
+    const std::vector<Vec2> loop = {
+        {0, 0},  {1e-4, 0}, {1e-4, 1e-4}, {2e-4, 1e-4}, {10, 0}, {20, 0},  {30, 0},    {40, 0},
+        {50, 0}, {60, 0},   {70, 0},      {80, 0},      {90, 0}, {100, 0}, {100, 100}, {0, 100}};
+    d.addLoop(loop, 1);
+    const auto field = makeSizeField(d, analyseTopology(d), SizeOptions{});
+    testing::SplitMix64 rng(5);
+    for (int k = 0; k < 400; ++k) {
+      const Vec2 p(rng.uniform(0, 100), rng.uniform(0, 100));
+      if (p.norm() < 30) continue;  // the notch's surroundings grade from 1e-4
+      QVERIFY2(
+          field->size(p) > 1.0,
+          qPrintable(QString("size %1 at (%2, %3)").arg(field->size(p)).arg(p.x()).arg(p.y())));
+      QVERIFY(field->minSize(BBox{p, p + Vec2(0.01, 0.01)}) > 1.0);
+    }
+  }
+
   void minSizeIsALowerBound() {
     const Domain domain = gradedSquare(0.01, 0.25);
     const auto field = makeSizeField(domain, analyseTopology(domain), SizeOptions{});
