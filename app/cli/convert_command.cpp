@@ -78,7 +78,10 @@ Command convertCommand() {
       .details =
           "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj and\n"
           ".geojson (Polygon and MultiPolygon, holes too, lon/lat projected about the centroid\n"
-          "to km: outer loops marker 1, holes marker 2);\n"
+          "to km: outer loops marker 1, holes marker 2) and .svg (paths, polygons, polylines,\n"
+          "rects, circles and ellipses as closed loops, transforms applied, curves flattened to\n"
+          "a thousandth of the drawing, y upwards; loops inside an odd number of others are\n"
+          "holes);\n"
           "writes .poly (the domain), .node/.ele (the mesh; with an .poly of its segments),\n"
           ".msh (the mesh, or the domain's segments), .vtu (the mesh, for ParaView), .svg (a\n"
           "figure) and .fmproj (everything).\n"

@@ -1,5 +1,6 @@
 #include "core/domain/loops.h"
 
+#include <algorithm>
 #include <numeric>
 #include <utility>
 
@@ -115,6 +116,43 @@ int orientBoundary(Domain& domain) {
     }
   }
   return reversed;
+}
+
+bool insidePolygon(const std::vector<Vec2>& polygon, const Vec2& p) {
+  bool inside = false;
+  const size_t n = polygon.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2 &a = polygon[i], &b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < a.x() + (p.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      inside = !inside;
+  }
+  return inside;
+}
+
+Vec2 pointInsideLoop(const std::vector<Vec2>& loop, const std::vector<std::vector<Vec2>>& inner) {
+  std::vector<double> heights;
+  for (const Vec2& p : loop) heights.push_back(p.y());
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  if (heights.size() < 2) return loop.empty() ? Vec2(0, 0) : loop.front();
+  const size_t mid = heights.size() / 2;
+  const double y = 0.5 * (heights[mid - 1] + heights[mid]);
+  // The leftmost crossing enters the loop (the inner polygons lie inside it), and the next one,
+  // of any polygon, ends a stretch inside the loop and outside every inner polygon.
+  std::vector<double> xs;
+  auto crossings = [&](const std::vector<Vec2>& polygon) {
+    const size_t n = polygon.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Vec2 &p = polygon[i], &q = polygon[(i + 1) % n];
+      if ((p.y() > y) != (q.y() > y))
+        xs.push_back(p.x() + (y - p.y()) * (q.x() - p.x()) / (q.y() - p.y()));
+    }
+  };
+  crossings(loop);
+  for (const std::vector<Vec2>& polygon : inner) crossings(polygon);
+  std::sort(xs.begin(), xs.end());
+  return xs.size() >= 2 ? Vec2(0.5 * (xs[0] + xs[1]), y) : loop.front();
 }
 
 }  // namespace fm

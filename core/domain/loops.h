@@ -31,4 +31,13 @@ double signedArea(const Domain& domain, const SegmentChain& chain);
 // Returns the number of segments reversed. Expects a domain that validate() accepts.
 int orientBoundary(Domain& domain);
 
+// True if p lies inside the polygon (even-odd rule; a point on its boundary either way).
+bool insidePolygon(const std::vector<Vec2>& polygon, const Vec2& p);
+
+// A point strictly inside a simple polygon and outside the simple polygons `inner` that lie
+// inside it (the islands of a hole): the middle of the first inside stretch of the horizontal
+// line halfway between the polygon's two middle vertex heights.
+Vec2 pointInsideLoop(const std::vector<Vec2>& loop,
+                     const std::vector<std::vector<Vec2>>& inner = {});
+
 }  // namespace fm

@@ -3,6 +3,7 @@
 #include "core/io/geojson_format.h"
 #include "core/io/mesh_assembly.h"
 #include "core/io/project_format.h"
+#include "core/io/svg_format.h"
 #include "core/io/text_io.h"
 #include "core/io/triangle_format.h"
 #include "core/io/vtu_format.h"
@@ -20,8 +21,8 @@ std::string listed(const std::vector<std::string>& extensions) {
 }  // namespace
 
 const std::vector<std::string>& readableExtensions() {
-  static const std::vector<std::string> kReadable = {".poly", ".node",   ".ele",
-                                                     ".msh",  ".fmproj", ".geojson"};
+  static const std::vector<std::string> kReadable = {".poly",   ".node",    ".ele", ".msh",
+                                                     ".fmproj", ".geojson", ".svg"};
   return kReadable;
 }
 
@@ -54,6 +55,8 @@ Project readFile(const std::string& path) {
     project = readProject(path);
   } else if (ext == ".geojson") {
     project.domain = readGeoJson(path).domain;
+  } else if (ext == ".svg") {
+    project.domain = readSvg(path).domain;
   } else {
     throw FormatError(
         path, 0,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/domain/loops.h"
 #include "core/io/format_error.h"
 #include "core/io/project_format.h"
 
@@ -164,25 +165,6 @@ class GeoJsonReader {
 };
 
 }  // namespace
-
-Vec2 pointInsideLoop(const std::vector<Vec2>& loop) {
-  std::vector<double> heights;
-  for (const Vec2& p : loop) heights.push_back(p.y());
-  std::sort(heights.begin(), heights.end());
-  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
-  if (heights.size() < 2) return loop.empty() ? Vec2(0, 0) : loop.front();
-  const size_t mid = heights.size() / 2;
-  const double y = 0.5 * (heights[mid - 1] + heights[mid]);
-  std::vector<double> xs;
-  const size_t n = loop.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 &p = loop[i], &q = loop[(i + 1) % n];
-    if ((p.y() > y) != (q.y() > y))
-      xs.push_back(p.x() + (y - p.y()) * (q.x() - p.x()) / (q.y() - p.y()));
-  }
-  std::sort(xs.begin(), xs.end());
-  return xs.size() >= 2 ? Vec2(0.5 * (xs[0] + xs[1]), y) : loop.front();
-}
 
 GeoJsonContents readGeoJson(const std::string& path, const GeoJsonOptions& options) {
   return GeoJsonReader(path, options).read();

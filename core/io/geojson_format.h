@@ -37,8 +37,4 @@ struct GeoJsonContents {
 // holds no polygon.
 GeoJsonContents readGeoJson(const std::string& path, const GeoJsonOptions& options = {});
 
-// A point strictly inside a simple polygon: the middle of the first inside stretch of the
-// horizontal line halfway between the two middle vertex heights.
-Vec2 pointInsideLoop(const std::vector<Vec2>& loop);
-
 }  // namespace fm
