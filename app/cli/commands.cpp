@@ -9,11 +9,12 @@ Command improveCommand();
 Command qualityCommand();
 Command meshCommand();
 Command repairCommand();
+Command simplifyCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      checkCommand(),  convertCommand(), meshCommand(),
-      repairCommand(), improveCommand(), qualityCommand(),
+      checkCommand(),    convertCommand(), meshCommand(),    repairCommand(),
+      simplifyCommand(), improveCommand(), qualityCommand(),
   };
   return all;
 }
