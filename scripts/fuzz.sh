@@ -3,13 +3,13 @@
 # runs each for SECONDS (default 600) on a copy of its corpus; prints the executions and the
 # crashes per target. New crashers are left in build/fuzz/crashes/<target>/: copy them into
 # tests/fuzz/corpus/<target>/ once fixed, so that ctest replays them.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   targets: poly node ele msh fmproj trace mesh
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   targets: poly node ele msh fmproj trace geojson svg mesh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-600}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(poly node ele msh fmproj trace mesh)
+[ ${#targets[@]} -eq 0 ] && targets=(poly node ele msh fmproj trace geojson svg mesh)
 cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFRONTMESH_BUILD_GUI=OFF \
   -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DFRONTMESH_FUZZ=ON \
   -DFRONTMESH_SANITIZE=address,undefined >/dev/null

@@ -578,9 +578,10 @@ class SvgReader {
       for (const Piece& piece : o.pieces)
         for (const Vec2& q : piece)
           if (!finite(q)) fail(o.line, "a point of '" + o.name + "' is not finite");
-    out.tolerance = options_.tolerance > 0 ? options_.tolerance
-                                           : 1e-3 * std::max(box.size().x(), box.size().y());
-    const double merge = 1e-9 * std::max(box.size().x(), box.size().y());
+    const double extent = std::max(box.size().x(), box.size().y());
+    out.tolerance = options_.tolerance > 0 ? options_.tolerance : 1e-3 * extent;
+    if (!(out.tolerance > 0)) out.tolerance = 1.0;  // a drawing of one point: nothing to flatten
+    const double merge = 1e-9 * extent;
     std::vector<std::vector<Vec2>> loops;
     std::vector<const Outline*> owner;
     for (const Outline& o : outlines_) {

@@ -2,7 +2,8 @@
 # replays each target's corpus (corpus/<target>/: the seeds and every crasher found, kept as
 # regression tests) through replay_main.cpp, with any compiler. With clang and
 # FRONTMESH_FUZZ=ON, fuzz_<target> are the libFuzzer binaries: scripts/fuzz.sh runs them.
-set(FRONTMESH_FUZZ_READERS poly .poly node .node ele .ele msh .msh fmproj .fmproj trace .jsonl)
+set(FRONTMESH_FUZZ_READERS poly .poly node .node ele .ele msh .msh fmproj .fmproj trace .jsonl
+  geojson .geojson svg .svg)
 
 function(frontmesh_fuzz_target name source)
   cmake_parse_arguments(ARG "" "EXTENSION" "" ${ARGN})

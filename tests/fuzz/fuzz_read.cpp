@@ -1,6 +1,6 @@
-// Fuzz target: one reader (FUZZ_EXTENSION picks it: .poly .node .ele .msh .fmproj, or .jsonl for
-// step traces) on arbitrary bytes. Reading must succeed or throw FormatError; anything else (a
-// crash, another exception, a sanitizer report) is a finding.
+// Fuzz target: one reader (FUZZ_EXTENSION picks it: .poly .node .ele .msh .fmproj .geojson .svg,
+// or .jsonl for step traces) on arbitrary bytes. Reading must succeed or throw FormatError;
+// anything else (a crash, another exception, a sanitizer report) is a finding.
 #include <unistd.h>
 
 #include <cstdint>
