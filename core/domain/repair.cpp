@@ -30,7 +30,10 @@ struct WorkSegment {
 class Repairer {
  public:
   Repairer(const Domain& input, double tolerance)
-      : input_(input), tolerance_(tolerance), numInput_(static_cast<int>(input.vertices.size())) {
+      : input_(input),
+        tolerance_(tolerance),
+        snap_(1e-9 * std::max(input.bounds().size().x(), input.bounds().size().y())),
+        numInput_(static_cast<int>(input.vertices.size())) {
     vertices_ = input.vertices;
     inputDegree_.assign(vertices_.size(), 0);
     for (int s = 0; s < static_cast<int>(input.segments.size()); ++s) {
@@ -183,10 +186,22 @@ class Repairer {
         case IssueKind::CrossingSegments: {
           const int t = issue.segments[1];
           if (!usable(segments_[static_cast<size_t>(t)])) break;
-          const int v = addVertex(issue.point, segments_[static_cast<size_t>(s)].marker);
+          // A crossing a rounding error from an end of either segment is that end touching the
+          // other segment: a new vertex there would sit 1e-13 from the end, which no mesher
+          // that works in floating point can separate.
+          int v = -1;
+          double nearest = snap_;
+          for (int end : {segments_[static_cast<size_t>(s)].a, segments_[static_cast<size_t>(s)].b,
+                          segments_[static_cast<size_t>(t)].a, segments_[static_cast<size_t>(t)].b})
+            if (const double d = (point(end) - issue.point).norm(); d <= nearest) {
+              nearest = d;
+              v = end;
+            }
+          if (v < 0) v = addVertex(issue.point, segments_[static_cast<size_t>(s)].marker);
           cutAt(s, v);
           cutAt(t, v);
-          report(K::SplitCrossing, issue.point, {}, origins({s, t}));
+          report(K::SplitCrossing, point(v),
+                 v < numInput_ ? std::vector<int>{v} : std::vector<int>{}, origins({s, t}));
           break;
         }
         case IssueKind::VertexOnSegment: {
@@ -360,6 +375,7 @@ class Repairer {
 
   const Domain& input_;
   double tolerance_;
+  double snap_;  // rounding noise: a billionth of the input's extent
   int numInput_;
   std::vector<DomainVertex> vertices_;
   std::vector<WorkSegment> segments_;
@@ -386,7 +402,8 @@ std::string RepairChange::message(int idBase) const {
                               : "removed " + named("segment", "segments", segments) + " at " + at;
       break;
     case Kind::SplitCrossing:
-      text = "split " + named("segment", "segments", segments) + " where they cross at " + at;
+      text = "split " + named("segment", "segments", segments) + " where they cross at " +
+             (vertices.empty() ? at : named("vertex", "vertices", vertices) + " " + at);
       break;
     case Kind::SplitAtVertex:
       text = "split " + named("segment", "segments", segments) + " at " +

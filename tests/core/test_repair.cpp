@@ -98,6 +98,23 @@ class TestRepair : public QObject {
     requireMeshable(r.domain);
   }
 
+  // A loop dips 1e-13 below its own bottom side: the two crossings lie a rounding error from
+  // the dipping vertex, which becomes the split point (a pinch), instead of two new vertices
+  // 1e-13 from it that no mesher can separate (Natural Earth's Norway at 1:10m has one).
+  void crossingAtARoundingErrorFromAVertexSnapsToIt() {
+    const Domain d =
+        fromLoopPoints({{0, 0}, {2, 0}, {2, 2}, {1.5, 2}, {1 + 1e-13, -1e-13}, {0.5, 2}, {0, 2}});
+    const RepairResult r = repairDomain(d);
+    QVERIFY2(!hasErrors(r.remaining), qPrintable(describe(r)));
+    QCOMPARE(r.domain.vertices.size(), size_t(7));
+    for (const RepairChange& c : r.changes)
+      if (c.kind == K::SplitCrossing) QCOMPARE(c.vertices, (std::vector<int>{4}));
+    QCOMPARE(r.changes[0].message(1),
+             std::string(
+                 "split segments 1 and 4 where they cross at vertex 5 (1.0000000000001, -1e-13)"));
+    requireMeshable(r.domain);
+  }
+
   // A second square whose left side lies along part of the first's right side: the shared run
   // becomes one segment, an interior constraint between the two.
   void overlap() {
