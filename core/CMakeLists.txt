@@ -41,7 +41,8 @@ frontmesh_core_layer(front DEPENDS operation sizing quality)
 frontmesh_core_layer(partition DEPENDS front PRIVATE TBB::tbb Threads::Threads)
 frontmesh_core_layer(improve DEPENDS operation quality)
 frontmesh_core_layer(delaunay DEPENDS operation)
-frontmesh_core_layer(pipeline DEPENDS partition improve delaunay)
+frontmesh_core_layer(hybrid DEPENDS improve delaunay sizing)
+frontmesh_core_layer(pipeline DEPENDS partition improve delaunay hybrid)
 frontmesh_core_layer(io DEPENDS pipeline PUBLIC nlohmann_json::nlohmann_json)
 
 # Runs at every build: each folder includes only the layers below it, and nothing includes Qt or

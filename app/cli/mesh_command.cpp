@@ -118,11 +118,12 @@ int runMesh(const Arguments& args) {
     options.algorithm = *algorithm;
   }
   if (args.has("--size")) {
-    if (args.value("--size") == "auto") {
+    if (args.value("--size") == "auto" || args.value("--size") == "hybrid") {
       options.size.automatic = true;
+      options.size.hybrid = args.value("--size") == "hybrid";
     } else {
       const double h = args.number("--size", 0.0);
-      if (!(h > 0)) throw UsageError("option --size expects a positive size or 'auto'");
+      if (!(h > 0)) throw UsageError("option --size expects a positive size, 'auto' or 'hybrid'");
       options.size.automatic = false;
       options.size.h = h;
     }
@@ -153,6 +154,9 @@ int runMesh(const Arguments& args) {
   if (options.algorithm != Algorithm::DivideAndConquer &&
       (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
     throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
+  if (options.size.hybrid && options.algorithm != Algorithm::AdvancingFront &&
+      options.algorithm != Algorithm::DivideAndConquer)
+    throw UsageError("--size hybrid sizes the front: use it with --algorithm af or dc");
   if (options.algorithm != Algorithm::AdvancingFront && args.has("--trace"))
     throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
   if (args.has("--min-angle")) {
@@ -234,7 +238,8 @@ int runMesh(const Arguments& args) {
         {"input", input},
         {"output", output},
         {"algorithm", algorithmName(options.algorithm)},
-        {"size", options.size.automatic ? nlohmann::json("auto") : nlohmann::json(options.size.h)},
+        {"size", options.size.automatic ? nlohmann::json(options.size.hybrid ? "hybrid" : "auto")
+                                        : nlohmann::json(options.size.h)},
         {"cleanup", options.cleanup},
         {"triangles", mesh.numTriangles()},
         {"vertices", mesh.numPoints()},
@@ -258,6 +263,14 @@ int runMesh(const Arguments& args) {
     if (result.cleanupReport) stats["cleanup_report"] = improveReportJson(*result.cleanupReport);
     if (result.partition) stats["partition"] = partitionSummary(*result.partition, options, mesh);
     if (result.delaunay) stats["delaunay"] = delaunaySummary(*result.delaunay);
+    if (result.hybrid)
+      stats["hybrid"] = {{"rounds", result.hybrid->rounds},
+                         {"converged", result.hybrid->converged},
+                         {"centroids", result.hybrid->centroids},
+                         {"flips", result.hybrid->flips},
+                         {"rejected_moves", result.hybrid->rejectedMoves},
+                         {"last_move", result.hybrid->lastMove},
+                         {"last_size_change", result.hybrid->lastSizeChange}};
     std::cout << stats.dump() << "\n";
   }
   return kExitOk;
@@ -272,10 +285,11 @@ Command meshCommand() {
            1,
            1,
            {{"--output", "OUT", "the mesh to write, by extension (.msh, .ele, .fmproj, ...)", "-o"},
-            {"--algorithm", "af|dc|cdt|ruppert",
+            {"--algorithm", "af|dc|cdt|ruppert|hybrid",
              "the mesher: af (advancing front, the default), dc (divide and conquer: parallel "
-             "leaves sewn by merges), cdt (constrained Delaunay, no new points) or ruppert "
-             "(Delaunay refinement)"},
+             "leaves sewn by merges), cdt (constrained Delaunay, no new points), ruppert "
+             "(Delaunay refinement) or hybrid (centroids into the boundary's CDT, Laplace "
+             "smoothing of nodes and sizes, Delaunay flips, round after round)"},
             {"--min-angle", "D",
              "ruppert: the smallest angle wanted, 0 to " + shortNumber(kMaxRefinementAngle) +
                  " degrees (default " + shortNumber(DelaunayOptions{}.minAngle) +
@@ -283,7 +297,9 @@ Command meshCommand() {
             {"--max-area", "A",
              "ruppert (af, dc: with the --min-angle pass): the largest triangle area (a .poly "
              "region's own applies too)"},
-            {"--size", "H|auto", "uniform element size H, or auto from the boundary (default)"},
+            {"--size", "H|auto|hybrid",
+             "uniform element size H, auto from the boundary (default), or (af, dc) hybrid: "
+             "the hybrid's converged size field"},
             {"--no-cleanup", "", "skip the light smoothing-and-flips pass"},
             {"--keep-boundary", "",
              "keep every boundary segment whole (by default segments longer than the local "
@@ -310,7 +326,8 @@ Command meshCommand() {
            "vertices added. Exit 1 with located messages on an invalid domain.\n"
            "With --algorithm dc every triangle's tag (the .msh element tag) is the partition\n"
            "node that made it, and the mesh is the same for any --threads.\n"
-           "cdt and ruppert skip the light cleanup, which would undo their Delaunay property."},
+           "cdt, ruppert and hybrid skip the light cleanup, which would undo their Delaunay\n"
+           "property. hybrid keeps the input's boundary points."},
           runMesh};
 }
 

@@ -60,6 +60,8 @@ const char* operationErrorKindName(OperationError::Kind kind) {
       return "not_inserted";
     case OperationError::Kind::BudgetExhausted:
       return "budget_exhausted";
+    case OperationError::Kind::NotConverged:
+      return "not_converged";
   }
   return "unknown";
 }

@@ -22,6 +22,7 @@ struct OperationError {
     WrongMesh,        // the mesh made is not a conforming triangulation (verifyTopology)
     NotInserted,      // constrained Delaunay: a vertex, a segment or a split could not be made
     BudgetExhausted,  // refinement used its Steiner-point budget before meeting its bounds
+    NotConverged,     // an iteration (the hybrid's rounds) reached its limit unsettled
   };
   Kind kind = Kind::InvalidOptions;
   std::string message;  // one sentence; vertex ids are the mesh's, counted from 0

@@ -7,6 +7,8 @@
 #include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
+#include "core/hybrid/hybrid_mesher.h"
+#include "core/hybrid/mesh_size_field.h"
 #include "core/operation/number_text.h"
 #include "core/operation/stopwatch.h"
 #include "core/partition/divide_and_conquer.h"
@@ -44,6 +46,23 @@ std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allPa
   return problems;
 }
 
+namespace {
+
+// The hybrid run to its end on the domain, its converged sizes as a field; null with `problem`
+// set when it fails.
+std::shared_ptr<const SizeField> hybridSizeField(const MeshSetup& setup, std::string& problem) {
+  HybridMesher hybrid(setup.domain, setup.topology, setup.options.hybrid);
+  const RunOutcome outcome = runToEnd(hybrid);
+  if (!outcome.ok()) {
+    problem = "the hybrid's size field could not be made: " +
+              (outcome.error ? outcome.error->message : std::string("interrupted"));
+    return nullptr;
+  }
+  return std::make_shared<const MeshSizeField>(hybrid.mesh(), hybrid.sizes());
+}
+
+}  // namespace
+
 MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   MeshPlan plan;
   auto start = std::chrono::steady_clock::now();
@@ -59,11 +78,22 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   setup.options = options;
   plan.validateSeconds = secondsSince(start);
   start = std::chrono::steady_clock::now();
-  setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
   // The front meshers fill the region to the size field, so their boundary should be at that
   // size; the Delaunay meshers keep the input's points (cdt) or split segments themselves.
   const bool frontMesher = options.algorithm == Algorithm::AdvancingFront ||
                            options.algorithm == Algorithm::DivideAndConquer;
+  const bool hybridSize = frontMesher && options.size.automatic && options.size.hybrid;
+  if (hybridSize) {
+    std::string problem;
+    setup.size = hybridSizeField(setup, problem);
+    if (!setup.size) {
+      plan.optionProblems.push_back({"size/hybrid", problem});
+      plan.sizingSeconds = secondsSince(start);
+      return plan;
+    }
+  } else {
+    setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+  }
   if (!options.keepBoundary && frontMesher) {
     BoundaryDiscretisation split;
     try {
@@ -79,8 +109,9 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
       plan.addedBoundaryVertices = split.addedVertices;
       setup.domain = std::make_shared<const Domain>(std::move(split.domain));
       setup.topology = std::make_shared<const DomainTopology>(analyseTopology(*setup.domain));
-      // The field again, from the new boundary: the automatic one follows its spacing.
-      setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
+      // The field again, from the new boundary: the automatic one follows its spacing (the
+      // hybrid's already holds the sizes the boundary was split to).
+      if (!hybridSize) setup.size = makeSizeField(*setup.domain, *setup.topology, options.size);
     }
   }
   plan.expectedTriangles =
@@ -102,6 +133,8 @@ std::unique_ptr<Operation> makeMesher(const MeshSetup& setup) {
     case Algorithm::Ruppert:
       return std::make_unique<DelaunayMesher>(setup.domain, setup.topology,
                                               DelaunayMesher::Mode::Refine, options.delaunay);
+    case Algorithm::Hybrid:
+      return std::make_unique<HybridMesher>(setup.domain, setup.topology, options.hybrid);
     case Algorithm::AdvancingFront:
       break;
   }

@@ -4,7 +4,8 @@ namespace fm {
 
 const std::vector<Algorithm>& allAlgorithms() {
   static const std::vector<Algorithm> all{Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
-                                          Algorithm::ConstrainedDelaunay, Algorithm::Ruppert};
+                                          Algorithm::ConstrainedDelaunay, Algorithm::Ruppert,
+                                          Algorithm::Hybrid};
   return all;
 }
 
@@ -18,6 +19,8 @@ std::string_view algorithmName(Algorithm a) {
       return "cdt";
     case Algorithm::Ruppert:
       return "ruppert";
+    case Algorithm::Hybrid:
+      return "hybrid";
   }
   return "unknown";
 }

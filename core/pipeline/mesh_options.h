@@ -6,6 +6,7 @@
 
 #include "core/delaunay/delaunay_options.h"
 #include "core/front/front_options.h"
+#include "core/hybrid/hybrid_options.h"
 #include "core/partition/partition_options.h"
 #include "core/sizing/size_options.h"
 
@@ -13,11 +14,11 @@
 // file all read and write this struct. Each algorithm owns its own options; this aggregates them.
 namespace fm {
 
-enum class Algorithm { AdvancingFront, DivideAndConquer, ConstrainedDelaunay, Ruppert };
+enum class Algorithm { AdvancingFront, DivideAndConquer, ConstrainedDelaunay, Ruppert, Hybrid };
 
 // Every algorithm, in the order to list them (the stress suite meshes with each).
 const std::vector<Algorithm>& allAlgorithms();
-std::string_view algorithmName(Algorithm a);  // "af", "dc", "cdt", "ruppert"
+std::string_view algorithmName(Algorithm a);  // "af", "dc", "cdt", "ruppert", "hybrid"
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
 struct MeshOptions {
@@ -26,6 +27,7 @@ struct MeshOptions {
   FrontOptions front;
   PartitionOptions partition;
   DelaunayOptions delaunay;  // ruppert, and af and dc with minAngleGuarantee
+  HybridOptions hybrid;      // hybrid, and the front's size with size.hybrid
   // af and dc: after the light cleanup, refine locally (Delaunay refinement of the triangles
   // below delaunay.minAngle or above delaunay.maxArea only) until every triangle meets the bound,
   // input angles below it aside.

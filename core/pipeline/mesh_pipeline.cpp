@@ -5,6 +5,7 @@
 
 #include "core/domain/validate.h"
 #include "core/front/advancing_front.h"
+#include "core/hybrid/hybrid_mesher.h"
 #include "core/improve/light_cleanup.h"
 #include "core/mesh/verify_topology.h"
 #include "core/partition/divide_and_conquer.h"
@@ -77,6 +78,9 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
   } else if (auto* af = dynamic_cast<AdvancingFront*>(mesher.get())) {
     result.fallbackSteps = af->fallbackSteps();
     result.mesh = af->takeMesh();
+  } else if (auto* hybrid = dynamic_cast<HybridMesher*>(mesher.get())) {
+    result.hybrid = hybrid->report();
+    result.mesh = hybrid->mesh();
   } else if (auto* delaunay = dynamic_cast<DelaunayMesher*>(mesher.get())) {
     result.delaunay = delaunay->report();
     result.mesh = delaunay->mesh();
@@ -110,7 +114,11 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
     }
   }
 
-  if (options.cleanup && !result.delaunay) {
+  // The Delaunay meshers and the hybrid (whose rounds end on smoothing and Delaunay flips) skip
+  // the light cleanup.
+  const bool frontMesher = options.algorithm == Algorithm::AdvancingFront ||
+                           options.algorithm == Algorithm::DivideAndConquer;
+  if (options.cleanup && frontMesher && !result.delaunay) {
     LightCleanupOptions cleanup;
     cleanup.pinned = plan.setup->topology->isolatedVertices;  // the mesh keeps them exactly
     result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel);

@@ -7,6 +7,7 @@
 #include "core/delaunay/delaunay_mesher.h"
 #include "core/domain/domain.h"
 #include "core/domain/domain_issue.h"
+#include "core/hybrid/hybrid_mesher.h"
 #include "core/improve/improve_report.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/operation/operation.h"
@@ -44,6 +45,7 @@ struct MeshResult {
   std::optional<PartitionTree> partition;      // divide and conquer: the cut tree (triangle tags)
   // cdt, ruppert, and the guarantee pass of af and dc: counts, what is left below the bound
   std::optional<DelaunayReport> delaunay;
+  std::optional<HybridReport> hybrid;  // hybrid: rounds, centroids, flips, convergence
   bool ok() const { return status == Status::Ok; }
 };
 

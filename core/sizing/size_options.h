@@ -17,6 +17,9 @@ struct SizeOptions {
   // Automatic: sizes come from the boundary's own spacing (and per-vertex sizes where set),
   // spread inside by a smoothed field. Otherwise the uniform size h applies.
   bool automatic = true;
+  // With automatic, for the front meshers (af, dc): the hybrid's converged element-size function
+  // (seed 002: a Laplace field on its own mesh of the domain) instead of the background quadtree's.
+  bool hybrid = false;
   double h = 0.0;
   std::vector<PointSource> sources;
 };

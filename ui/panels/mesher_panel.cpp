@@ -42,6 +42,8 @@ QString algorithmTitle(Algorithm a) {
       return MesherPanel::tr("Constrained Delaunay");
     case Algorithm::Ruppert:
       return MesherPanel::tr("Ruppert refinement");
+    case Algorithm::Hybrid:
+      return MesherPanel::tr("Front-Delaunay hybrid");
   }
   return {};
 }
