@@ -42,6 +42,7 @@ frontmesh_core_layer(partition DEPENDS front PRIVATE TBB::tbb Threads::Threads)
 frontmesh_core_layer(improve DEPENDS operation quality)
 frontmesh_core_layer(delaunay DEPENDS operation)
 frontmesh_core_layer(hybrid DEPENDS improve delaunay sizing)
+frontmesh_core_layer(refine DEPENDS operation quality)
 frontmesh_core_layer(pipeline DEPENDS partition improve delaunay hybrid)
 frontmesh_core_layer(io DEPENDS pipeline PUBLIC nlohmann_json::nlohmann_json)
 
@@ -58,4 +59,4 @@ add_custom_target(check_core_layers
 target_compile_options(frontmesh_geometry PUBLIC -ffp-contract=off)
 
 add_library(frontmesh_core INTERFACE)
-target_link_libraries(frontmesh_core INTERFACE frontmesh_io)
+target_link_libraries(frontmesh_core INTERFACE frontmesh_io frontmesh_refine)

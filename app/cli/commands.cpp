@@ -8,12 +8,13 @@ Command convertCommand();
 Command improveCommand();
 Command qualityCommand();
 Command meshCommand();
+Command refineCommand();
 Command repairCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      checkCommand(),  convertCommand(), meshCommand(),
-      repairCommand(), improveCommand(), qualityCommand(),
+      checkCommand(),   convertCommand(), meshCommand(),    repairCommand(),
+      improveCommand(), refineCommand(),  qualityCommand(),
   };
   return all;
 }
