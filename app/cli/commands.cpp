@@ -10,11 +10,12 @@ Command qualityCommand();
 Command meshCommand();
 Command refineCommand();
 Command repairCommand();
+Command simplifyCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      checkCommand(),   convertCommand(), meshCommand(),    repairCommand(),
-      improveCommand(), refineCommand(),  qualityCommand(),
+      checkCommand(),    convertCommand(), meshCommand(),   repairCommand(),
+      simplifyCommand(), improveCommand(), refineCommand(), qualityCommand(),
   };
   return all;
 }
