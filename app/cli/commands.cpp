@@ -8,13 +8,14 @@ Command convertCommand();
 Command improveCommand();
 Command qualityCommand();
 Command meshCommand();
+Command refineCommand();
 Command repairCommand();
 Command simplifyCommand();
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      checkCommand(),    convertCommand(), meshCommand(),    repairCommand(),
-      simplifyCommand(), improveCommand(), qualityCommand(),
+      checkCommand(),    convertCommand(), meshCommand(),   repairCommand(),
+      simplifyCommand(), improveCommand(), refineCommand(), qualityCommand(),
   };
   return all;
 }
