@@ -1,6 +1,6 @@
 // frontmesh: the interactive editor.
 //   frontmesh [FILE] [--mesh] [--steps N|end] [--algorithm af|dc] [--leaf-size N]
-//             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH]
+//             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH] [--recover]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
 #include <QApplication>
@@ -90,7 +90,9 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   parser.addVersionOption();
   parser.addPositionalArgument(
-      "FILE", "A domain, mesh or project to open (.poly .node .ele .msh .fmproj).", "[FILE]");
+      "FILE",
+      "A domain, mesh, outline or project to open (.poly .node .ele .msh .fmproj .geojson).",
+      "[FILE]");
   const QCommandLineOption meshOption("mesh", "Mesh the file with the saved (or default) options.");
   const QCommandLineOption exportOption("export",
                                         "Write the mesh (or domain) to OUT, by extension "
@@ -112,8 +114,12 @@ int main(int argc, char** argv) {
       "leaf-size", "Divide and conquer: cut until a part should hold at most N triangles.", "N");
   const QCommandLineOption colourOption("colour-by",
                                         "Colour the mesh by quality, flat or partition.", "MODE");
+  const QCommandLineOption recoverOption(
+      "recover",
+      "Recover the document autosaved by an editor that did not close properly, without asking "
+      "(instead of FILE).");
   parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption,
-                     algorithmOption, leafSizeOption, colourOption});
+                     algorithmOption, leafSizeOption, colourOption, recoverOption});
   parser.process(app);
 
   const QStringList files = parser.positionalArguments();
@@ -165,8 +171,15 @@ int main(int argc, char** argv) {
   window.show();
   settle(window);
 
+  // After a crash: the autosaved document, offered to a user, taken when asked for.
+  const bool recover = parser.isSet(recoverOption);
+  const bool recovered = (recover || !headless) && window.recoverCrashedSession(!recover);
+  if (recover && !recovered) {
+    std::fprintf(stderr, "frontmesh: there is no autosaved document to recover\n");
+    if (headless) return 1;
+  }
   const QString file = files.isEmpty() ? defaultSample() : files.front();
-  if (!file.isEmpty() && !window.openFile(file) && headless) return 1;
+  if (!recovered && !file.isEmpty() && !window.openFile(file) && headless) return 1;
   if (algorithm || leafSize > 0) {
     fm::MeshOptions options = window.document().options();
     if (algorithm) options.algorithm = *algorithm;

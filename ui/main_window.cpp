@@ -27,20 +27,25 @@
 #include <QUndoView>
 #include <QVBoxLayout>
 #include <QWindow>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
+#include "core/domain/repair.h"
 #include "core/domain/validate.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
+#include "ui/document/autosave.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
 #include "ui/document/document_io.h"
 #include "ui/document/mesh_failure.h"
 #include "ui/editor/boundary_editor.h"
 #include "ui/editor/domain_edits.h"
+#include "ui/editor/domain_pick.h"
+#include "ui/editor/pick_text.h"
 #include "ui/help/help_dialogs.h"
 #include "ui/layers/boundary_layer.h"
 #include "ui/layers/grid_layer.h"
@@ -48,7 +53,9 @@
 #include "ui/layers/mesh_layer.h"
 #include "ui/layers/partition_layer.h"
 #include "ui/layers/tool_overlay_layer.h"
+#include "ui/layers/vertex_number_layer.h"
 #include "ui/panels/boundary_panel.h"
+#include "ui/panels/dock_tab_titles.h"
 #include "ui/panels/elided_label.h"
 #include "ui/panels/mesher_panel.h"
 #include "ui/panels/panel_dock.h"
@@ -88,6 +95,7 @@ MeshOptions readOptions(QSettings& settings) {
   options.size.automatic = settings.value("automatic", options.size.automatic).toBool();
   options.size.h = settings.value("h", options.size.h).toDouble();
   options.cleanup = settings.value("cleanup", options.cleanup).toBool();
+  options.keepBoundary = settings.value("keepBoundary", options.keepBoundary).toBool();
   options.threads = settings.value("threads", options.threads).toInt();
   // The editor's angle bound starts at 28 degrees, for Ruppert and the front's guarantee alike.
   options.delaunay.minAngle = settings.value("minAngle", kEditorMinAngle).toDouble();
@@ -100,13 +108,18 @@ MeshOptions readOptions(QSettings& settings) {
 }  // namespace
 
 MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
-    : QMainWindow(parent), document_(new Document(this)), restoreSettings_(restoreSettings) {
+    : QMainWindow(parent),
+      document_(new Document(this)),
+      autosave_(new Autosave(*document_, Autosave::defaultDirectory(),
+                             Autosave::defaultIntervalMs(), this)),
+      restoreSettings_(restoreSettings) {
   initResources();
   setObjectName("mainWindow");
   setWindowIcon(icon("frontmesh"));
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
   setDocumentMode(true);
+  new DockTabTitles(*this);
 
   view_ = new VtkView(this);
   view_->setObjectName("meshView");
@@ -129,6 +142,8 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent)
   createStatusBar();
   connectDocument();
   connectStepper();
+  connect(autosave_, &Autosave::failed, this,
+          [this](const QString& message) { messageLabel_->setFullText(message); });
 
   // After a modal dialog (a message, a file dialog, help), the keys go to the view again.
   connect(qApp, &QGuiApplication::focusWindowChanged, this, [this](QWindow* window) {
@@ -173,11 +188,18 @@ void MainWindow::createLayers() {
           &BoundaryLayer::targetSizesChanged);
   connect(document_, &Document::domainChanged, markerLayer_, &MarkerLayer::domainChanged);
   connect(document_, &Document::verticesMoved, markerLayer_, &MarkerLayer::domainChanged);
+  vertexNumberLayer_ = new VertexNumberLayer(this);
+  vertexNumberLayer_->setDomain(document_->domain());
+  connect(document_, &Document::domainChanged, vertexNumberLayer_,
+          &VertexNumberLayer::domainChanged);
+  connect(document_, &Document::verticesMoved, vertexNumberLayer_,
+          &VertexNumberLayer::domainChanged);
   overlayLayer_ = new ToolOverlayLayer(this);
   gridLayer_->setVisible(false);
   markerLayer_->setVisible(false);
-  for (ViewLayer* layer : std::initializer_list<ViewLayer*>{
-           gridLayer_, meshLayer_, partitionLayer_, markerLayer_, boundaryLayer_, overlayLayer_})
+  for (ViewLayer* layer :
+       std::initializer_list<ViewLayer*>{gridLayer_, meshLayer_, partitionLayer_, markerLayer_,
+                                         boundaryLayer_, vertexNumberLayer_, overlayLayer_})
     view_->addLayer(layer);
 }
 
@@ -194,7 +216,7 @@ void MainWindow::createFileActions() {
                                tr("Start an empty domain"));
   connect(newAction, &QAction::triggered, this, &MainWindow::newDocument);
   auto* open = makeAction(this, "actionOpen", tr("&Open\u2026"), "open", QKeySequence::Open,
-                          tr("Open a domain, mesh or project"));
+                          tr("Open a domain, mesh, outline (GeoJSON) or project"));
   connect(open, &QAction::triggered, this, &MainWindow::openDialog);
   auto* saveAction = makeAction(this, "actionSave", tr("&Save"), "save", QKeySequence::Save,
                                 tr("Save the project"));
@@ -237,6 +259,13 @@ void MainWindow::createEditActions() {
                              QKeySequence(Qt::SHIFT | Qt::Key_Delete),
                              tr("Delete the whole loops the selection touches, with their holes"));
   connect(delLoop, &QAction::triggered, editor_, &BoundaryEditor::deleteSelectedChains);
+  auto* repairAction = makeAction(
+      this, "actionRepair", tr("&Repair Domain"), nullptr, QKeySequence(Qt::CTRL | Qt::Key_R),
+      tr("Fix the domain's errors as one undo step: merge duplicate vertices, remove zero-length "
+         "segments and spikes, split crossing segments, merge overlapping runs"));
+  repairAction->setIconText(tr("Repair"));
+  repairAction->setEnabled(false);
+  connect(repairAction, &QAction::triggered, this, &MainWindow::repair);
 }
 
 void MainWindow::createToolActions() {
@@ -320,6 +349,10 @@ void MainWindow::createViewActions() {
   bindLayer(makeToggle(this, "actionShowBoundaryVertices", tr("Boundary V&ertices"), true,
                        tr("Show the domain's vertices")),
             [this](bool on) { boundaryLayer_->setVerticesVisible(on); });
+  bindLayer(makeToggle(this, "actionShowVertexNumbers", tr("Vertex &Numbers"), false,
+                       tr("Label the boundary's vertices with their numbers in the file, once "
+                          "the view is zoomed in to a few hundred of them")),
+            [this](bool on) { vertexNumberLayer_->setVisible(on); });
   bindLayer(makeToggle(this, "actionShowTargetSizes", tr("&Target Sizes"), true,
                        tr("Show per-vertex target sizes as circles of that diameter")),
             [this](bool on) { boundaryLayer_->setTargetSizesVisible(on); });
@@ -377,10 +410,10 @@ void MainWindow::createDocks() {
   auto* colourRow = new QFormLayout;
   colourRow->addRow(tr("Colour by"), colouringBox_);
   displayLayout->addLayout(colourRow);
-  for (const char* name :
-       {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
-        "actionShowPartitionCuts", "actionShowBoundary", "actionShowBoundaryVertices",
-        "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"}) {
+  for (const char* name : {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices",
+                           "actionShowColourBar", "actionShowPartitionCuts", "actionShowBoundary",
+                           "actionShowBoundaryVertices", "actionShowVertexNumbers",
+                           "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"}) {
     QAction* a = action(name);
     auto* box = new QCheckBox(QString(a->text()).remove('&'));
     box->setToolTip(a->toolTip());
@@ -399,8 +432,10 @@ void MainWindow::createDocks() {
   undoView_->setObjectName("undoView");
   docks_.history = makeDock("historyDock", tr("History"), undoView_, Qt::LeftDockWidgetArea);
 
-  problemsPanel_ = new ProblemsPanel;
+  problemsPanel_ = new ProblemsPanel(action("actionRepair"));
   connect(problemsPanel_, &ProblemsPanel::issueActivated, this, &MainWindow::showIssue);
+  connect(problemsPanel_, &ProblemsPanel::repairChangeActivated, this,
+          &MainWindow::showRepairChange);
   docks_.problems =
       makeDock("problemsDock", tr("Problems"), problemsPanel_, Qt::LeftDockWidgetArea);
 
@@ -413,6 +448,8 @@ void MainWindow::createDocks() {
   });
   connect(mesherPanel_, &MesherPanel::resampleBoundaryRequested, this,
           &MainWindow::resampleWholeBoundary);
+  // A mesher that brings the editor down takes no unsaved work with it.
+  connect(mesherPanel_, &MesherPanel::meshStarting, autosave_, &Autosave::saveNow);
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
   connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
           &MesherPanel::cancelMeshing);
@@ -465,6 +502,8 @@ void MainWindow::createMenus() {
   edit->addAction(action("actionSelectAll"));
   edit->addAction(action("actionDelete"));
   edit->addAction(action("actionDeleteLoop"));
+  edit->addSeparator();
+  edit->addAction(action("actionRepair"));
 
   QMenu* tools = menuBar()->addMenu(tr("&Tools"));
   tools->addActions(toolGroup_->actions());
@@ -479,7 +518,7 @@ void MainWindow::createMenus() {
   for (const char* name :
        {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",
         "actionShowPartitionCuts", "actionShowBoundary", "actionShowBoundaryVertices",
-        "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"})
+        "actionShowVertexNumbers", "actionShowTargetSizes", "actionShowMarkers", "actionShowGrid"})
     viewMenu_->addAction(action(name));
   viewMenu_->addSeparator();
   QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
@@ -560,24 +599,31 @@ void MainWindow::createStatusBar() {
   problemLabel_->setMaximumWidth(460);
   domainLabel_ = new QLabel;
   meshLabel_ = new QLabel;
+  hoverLabel_ = new QLabel;
+  hoverLabel_->setObjectName("hoverLabel");
   cursorLabel_ = new QLabel;
   cursorLabel_->setMinimumWidth(190);
   statusBar()->addWidget(messageLabel_, 1);
   statusBar()->addPermanentWidget(problemLabel_);
   statusBar()->addPermanentWidget(domainLabel_);
   statusBar()->addPermanentWidget(meshLabel_);
+  statusBar()->addPermanentWidget(hoverLabel_);
   statusBar()->addPermanentWidget(cursorLabel_);
   connect(editor_, &BoundaryEditor::hint, messageLabel_, &ElidedLabel::setFullText);
   connect(view_, &VtkView::cursorMoved, this, [this](const Vec2& p) { showCursor(p.x(), p.y()); });
   connect(view_, &VtkView::cursorLeft, cursorLabel_, &QLabel::clear);
+  connect(view_, &VtkView::cursorLeft, hoverLabel_, &QLabel::clear);
 }
 
 void MainWindow::connectDocument() {
   connect(document_, &Document::domainChanged, this, [this] {
     updateDomainStatus();
     scheduleValidation();
+    // The repair's changes are of the domain it made; any other edit or an undo ends that.
+    problemsPanel_->clearRepairChanges();
   });
   connect(document_, &Document::verticesMoved, this, &MainWindow::scheduleValidation);
+  connect(document_, &Document::verticesMoved, problemsPanel_, &ProblemsPanel::clearRepairChanges);
   connect(document_, &Document::targetSizesChanged, this, &MainWindow::scheduleValidation);
   connect(document_, &Document::meshChanged, this, [this] {
     meshLayer_->setPartition(document_->partition());
@@ -608,6 +654,9 @@ void MainWindow::connectStepper() {
   // session, and a front session applies the open improvement run (what it did is kept).
   connect(improvePanel_, &ImprovePanel::runStarting, stepper_, &Stepper::endSession);
   connect(stepper_, &Stepper::sessionStarting, improvePanel_, &ImprovePanel::apply);
+  // Stepped runs are mesh runs too.
+  connect(improvePanel_, &ImprovePanel::runStarting, autosave_, &Autosave::saveNow);
+  connect(stepper_, &Stepper::sessionStarting, autosave_, &Autosave::saveNow);
   // Animate in the Mesher dock: a new session with the dock's options, playing at once.
   connect(mesherPanel_, &MesherPanel::animateRequested, this, [this] {
     stepper_->endSession();
@@ -707,6 +756,7 @@ void MainWindow::saveLastOptions() {
   settings.setValue("automatic", o.size.automatic);
   settings.setValue("h", o.size.h);
   settings.setValue("cleanup", o.cleanup);
+  settings.setValue("keepBoundary", o.keepBoundary);
   settings.setValue("threads", o.threads);
   settings.setValue("minAngle", o.delaunay.minAngle);
   settings.setValue("maxArea", o.delaunay.maxArea);
@@ -802,6 +852,51 @@ bool MainWindow::openFile(const QString& path) {
   addRecentFile(QFileInfo(path).absoluteFilePath());
   validateNow();
   messageLabel_->setFullText(tr("Opened %1").arg(QFileInfo(path).fileName()));
+  return true;
+}
+
+bool MainWindow::recoverCrashedSession(bool ask) {
+  const std::vector<Autosave::Orphan> orphans = Autosave::orphans(autosave_->directory());
+  if (orphans.empty()) return false;
+  const Autosave::Orphan& orphan = orphans.front();
+  const QString name =
+      orphan.originalPath.isEmpty() ? tr("Untitled") : QFileInfo(orphan.originalPath).fileName();
+  const QString when = QLocale().toString(orphan.saved, QLocale::ShortFormat);
+  if (ask) {
+    QMessageBox box(QMessageBox::Question, tr("Recover unsaved changes"),
+                    tr("FrontMesh did not close properly. Recover the unsaved changes to "
+                       "\"%1\", autosaved at %2?")
+                        .arg(name, when),
+                    QMessageBox::NoButton, this);
+    QPushButton* recover = box.addButton(tr("Recover"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.addButton(tr("Not Now"), QMessageBox::RejectRole);
+    box.setDefaultButton(recover);
+    box.exec();
+    focusView();
+    if (box.clickedButton() == discard) Autosave::discard(orphan);
+    if (box.clickedButton() != recover) return false;
+  }
+  LoadResult result = loadFile(orphan.path);
+  if (!result.file) {
+    // The file stays, for another try or by hand.
+    reportError(tr("Cannot recover"),
+                tr("The autosaved document cannot be read:\n\n%1").arg(result.error));
+    return false;
+  }
+  mesherPanel_->cancelMeshing();
+  LoadedFile& file = *result.file;
+  document_->reset(std::move(file.domain), std::move(file.mesh),
+                   file.options ? *file.options : document_->options(), orphan.originalPath);
+  document_->markUnsaved();
+  editor_->clearSelection();
+  view_->fitToData();
+  validateNow();
+  // This session keeps it from now on.
+  autosave_->saveNow();
+  Autosave::discard(orphan);
+  messageLabel_->setFullText(
+      tr("Recovered the changes to %1 autosaved at %2: save them to keep them.").arg(name, when));
   return true;
 }
 
@@ -1005,6 +1100,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 // --- meshing and images ----------------------------------------------------------------------
 
 bool MainWindow::meshNow() {
+  autosave_->saveNow();
   MeshResult result = meshDomain(document_->domain(), document_->options());
   if (!result.ok()) {
     const MeshFailure failure = MeshFailure::describe(result, document_->domain().idBase);
@@ -1089,6 +1185,9 @@ void MainWindow::updateActions() {
 void MainWindow::showCursor(double x, double y) {
   const double wpp = view_->worldPerPixel();
   cursorLabel_->setText(tr("x %1   y %2").arg(formatCoordinate(x, wpp), formatCoordinate(y, wpp)));
+  const Domain& d = document_->domain();
+  const DomainPick pick = pickDomain(d, Vec2(x, y), BoundaryEditor::kPickPixels * wpp);
+  hoverLabel_->setText(pickText(d, pick, wpp));
 }
 
 void MainWindow::scheduleValidation() {
@@ -1101,6 +1200,7 @@ void MainWindow::validateNow() {
       document_->domain().empty() ? std::vector<DomainIssue>{} : validate(document_->domain());
   boundaryLayer_->setIssues(issues_);
   problemsPanel_->setIssues(issues_, document_->domain().idBase, view_->worldPerPixel());
+  action("actionRepair")->setEnabled(hasErrors(issues_));
   int errors = 0;
   const DomainIssue* first = nullptr;
   for (const DomainIssue& issue : issues_)
@@ -1155,6 +1255,48 @@ void MainWindow::showIssue(const DomainIssue& issue) {
   messageLabel_->setFullText(roundCoordinates(
       QString::fromStdString(issue.message(document_->domain().idBase)), view_->worldPerPixel()));
   if (issue.severity == DomainIssue::Severity::Error) problemMessage_ = messageLabel_->text();
+}
+
+bool MainWindow::repair() {
+  if (validationTimer_.isActive()) validateNow();
+  const int idBase = document_->domain().idBase;
+  RepairResult result = repairDomain(document_->domain());
+  if (!result.changed()) {
+    messageLabel_->setFullText(hasErrors(issues_)
+                                   ? tr("Repair changed nothing: the errors left need a hand "
+                                        "(see Problems).")
+                                   : tr("Nothing to repair: the domain is valid."));
+    return false;
+  }
+  const int changes = static_cast<int>(result.changes.size());
+  const QString made = changes == 1 ? tr("1 change") : tr("%1 changes").arg(changes);
+  editor_->clearSelection();
+  document_->undoStack()->push(
+      new EditDomainCommand(*document_, tr("Repair (%1)").arg(made), std::move(result.domain)));
+  validateNow();
+  problemsPanel_->setRepairChanges(result.changes, idBase, view_->worldPerPixel());
+  docks_.problems->raise();
+  const int left =
+      static_cast<int>(std::count_if(result.remaining.begin(), result.remaining.end(),
+                                     [](const DomainIssue& i) { return i.isError(); }));
+  messageLabel_->setFullText(
+      left == 0 ? tr("Repaired: %1; the domain is valid.").arg(made)
+                : tr("Repaired: %1; %2 left (see Problems).")
+                      .arg(made, left == 1 ? tr("1 error") : tr("%1 errors").arg(left)));
+  return true;
+}
+
+void MainWindow::showRepairChange(const RepairChange& change) {
+  const Domain& d = document_->domain();
+  // The change's point with a small share of the domain around it: its ids are the domain's
+  // before the repair, so nothing is selected.
+  const double margin = std::max(0.02 * d.bounds().diagonal(), 1e-12);
+  BBox box;
+  box.extend(change.point);
+  view_->fitTo(box.inflated(margin));
+  editor_->clearSelection();
+  messageLabel_->setFullText(
+      roundCoordinates(QString::fromStdString(change.message(d.idBase)), view_->worldPerPixel()));
 }
 
 void MainWindow::zoomToTriangle(int triangle) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/domain/domain_issue.h"
+#include "core/domain/repair.h"
 #include "ui/layers/mesh_layer.h"
 #include "ui/stepper/stepper.h"
 
@@ -19,6 +20,7 @@ class QUndoView;
 
 namespace fm::ui {
 
+class Autosave;
 class BoundaryEditor;
 class ElidedLabel;
 class BoundaryLayer;
@@ -34,6 +36,7 @@ class ProblemsPanel;
 class QualityPanel;
 class Stepper;
 class ToolOverlayLayer;
+class VertexNumberLayer;
 class VtkView;
 
 // The editor window: the mesh view in the middle, tools on the left, the Boundary, Display,
@@ -70,6 +73,10 @@ class MainWindow : public QMainWindow {
   bool exportTo(const QString& path);
   // Meshes now on the calling thread (the command line's --mesh).
   bool meshNow();
+  // Offers (ask) or takes (!ask) the newest document autosaved by an editor that did not close
+  // properly; true when it was recovered (the document then holds it, modified).
+  bool recoverCrashedSession(bool ask);
+  Autosave& autosave() { return *autosave_; }
   // What the Display dock's "Colour by" shows.
   void setColouring(MeshLayer::Colouring colouring);
 
@@ -79,6 +86,9 @@ class MainWindow : public QMainWindow {
 
   // Validation runs shortly after each edit; this runs it now.
   void validateNow();
+  // Repairs the domain (repairDomain) as one undo step and lists what it changed in the
+  // Problems dock; false (and a message) when there was nothing it could change.
+  bool repair();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -133,16 +143,19 @@ class MainWindow : public QMainWindow {
   void showCursor(double x, double y);
   void zoomToTriangle(int triangle);
   void showIssue(const DomainIssue& issue);
+  void showRepairChange(const RepairChange& change);
   void resampleSelection(double spacing, double cornerAngle);
   void resampleWholeBoundary(double spacing);
 
   Document* document_;
+  Autosave* autosave_;
   VtkView* view_;
   GridLayer* gridLayer_;
   MeshLayer* meshLayer_;
   PartitionLayer* partitionLayer_;
   MarkerLayer* markerLayer_;
   BoundaryLayer* boundaryLayer_;
+  VertexNumberLayer* vertexNumberLayer_;
   ToolOverlayLayer* overlayLayer_;
   BoundaryEditor* editor_;
   MesherPanel* mesherPanel_;
@@ -171,6 +184,7 @@ class MainWindow : public QMainWindow {
   ElidedLabel* problemLabel_;
   QLabel* domainLabel_;
   QLabel* meshLabel_;
+  QLabel* hoverLabel_;  // the boundary vertex, segment or hole under the cursor
   QLabel* cursorLabel_;
 
   QTimer validationTimer_;

@@ -1,6 +1,7 @@
 // The editor driven like a user: QTest mouse and key events on the real VTK view.
 #include <QAbstractButton>
 #include <QAction>
+#include <QCheckBox>
 #include <QLabel>
 #include <QMessageBox>
 #include <QMimeData>
@@ -13,6 +14,7 @@
 #include <QWheelEvent>
 #include <QtTest>
 
+#include "core/io/file_io.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
 #include "ui/document/document_io.h"
@@ -349,6 +351,46 @@ class TestEditorView : public QObject {
     QVERIFY(!refused.isAccepted());
   }
 
+  // A GeoJSON outline opens from the Open dialog's filter and by drag and drop; a broken one is
+  // reported with the reader's message and the document stays as it was.
+  void geoJsonIsImportedByDropAndOpen() {
+    QVERIFY(openFilter().contains("*.geojson"));
+    QVERIFY(openFilter().section(";;", 0, 0).contains("*.geojson"));  // "All supported files"
+    QVERIFY(isOpenable("/some/where/Outline.GeoJSON"));
+    const QString outline = FRONTMESH_TEST_DATA "/real/florida_10m.geojson";
+    const size_t vertices = fm::readFile(outline.toStdString()).domain.vertices.size();
+    QVERIFY(vertices > 10);
+    auto drop = [this](const QString& path) {
+      QMimeData mime;
+      mime.setUrls({QUrl::fromLocalFile(path)});
+      const QPoint centre = window_->rect().center();
+      QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+      enter.setAccepted(false);
+      QApplication::sendEvent(window_, &enter);
+      QDropEvent dropped(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(window_, &dropped);
+      return enter.isAccepted();
+    };
+    QVERIFY(drop(outline));
+    QTRY_COMPARE(doc().domain().vertices.size(), vertices);
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("florida_10m.geojson"));
+
+    QTemporaryDir dir;
+    const QString broken = dir.filePath("broken.geojson");
+    QFile file(broken);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{\"type\": \"FeatureCollection\", \"features\": [\n  {\"type\": \n");
+    file.close();
+    QVERIFY(drop(broken));
+    auto* status = window_->findChild<QLabel*>("messageLabel");
+    QTRY_VERIFY(status->text().contains("broken.geojson"));
+    QVERIFY2(status->text().contains("Cannot open"), qPrintable(status->text()));
+    QCOMPARE(doc().domain().vertices.size(), vertices);
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("florida_10m.geojson"));
+    QVERIFY(!window_->openFile(broken));
+    QCOMPARE(doc().domain().vertices.size(), vertices);
+  }
+
   void settingsSurviveARestart() {
     QSettings().clear();
     {
@@ -360,6 +402,7 @@ class TestEditorView : public QObject {
       MeshOptions options;
       options.size.automatic = false;
       options.size.h = 0.0625;
+      options.keepBoundary = true;
       first.document().setOptions(options);
       first.close();
     }
@@ -369,6 +412,8 @@ class TestEditorView : public QObject {
     QCOMPARE(second.qualityPanel().bins(), 33);
     QCOMPARE(second.document().options().size.automatic, false);
     QCOMPARE(second.document().options().size.h, 0.0625);
+    QVERIFY(second.document().options().keepBoundary);
+    QVERIFY(second.mesherPanel().findChild<QCheckBox*>("keepBoundaryBox")->isChecked());
     QVERIFY(!second.document().isModified());
     QSettings().clear();
   }
@@ -382,6 +427,15 @@ class TestEditorView : public QObject {
     options.size.automatic = false;
     options.size.h = 0.1;
     doc().setOptions(options);
+    // The mesher splits the long segments to h itself: nothing to advise.
+    QVERIFY(advice->isHidden());
+    auto* keep = window_->mesherPanel().findChild<QCheckBox*>("keepBoundaryBox");
+    QVERIFY(keep);
+    QVERIFY(!keep->isChecked());
+    QVERIFY(!keep->toolTip().isEmpty());
+    keep->click();
+    QVERIFY(doc().options().keepBoundary);
+    // Kept as given, the mesh grades from the long segments.
     QVERIFY(!advice->isHidden());
     const int steps = doc().undoStack()->count();
     auto* button = window_->findChild<QPushButton*>("resampleToSizeButton");

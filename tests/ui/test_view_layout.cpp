@@ -288,15 +288,20 @@ class TestViewLayout : public QObject {
     QSettings().clear();
   }
 
-  // The docks' tab titles are whole in the default window (and in a 1600x1000 one).
+  // The docks' tab titles are whole: in the default window (and in a 1600x1000 one) every tab
+  // fits its column; in smaller windows the tabs scroll rather than cut their titles short.
   void dockTabsAreNotElided_data() {
     QTest::addColumn<QSize>("size");
-    QTest::newRow("default") << QSize();
-    QTest::newRow("1600x1000") << QSize(1600, 1000);
+    QTest::addColumn<bool>("allFit");
+    QTest::newRow("default") << QSize() << true;
+    QTest::newRow("1600x1000") << QSize(1600, 1000) << true;
+    QTest::newRow("1280x800") << QSize(1280, 800) << false;
+    QTest::newRow("1024x700") << QSize(1024, 700) << false;
   }
 
   void dockTabsAreNotElided() {
     QFETCH(QSize, size);
+    QFETCH(bool, allFit);
     MainWindow window(false);
     window.setInteractive(false);
     if (size.isValid()) window.resize(size);
@@ -309,13 +314,23 @@ class TestViewLayout : public QObject {
       ++bars;
       QStringList titles;
       for (int i = 0; i < bar->count(); ++i) titles << bar->tabText(i);
-      QVERIFY2(bar->width() >= bar->sizeHint().width(),
-               qPrintable(QString("%1 px for %2 px of tabs: %3")
-                              .arg(bar->width())
-                              .arg(bar->sizeHint().width())
-                              .arg(titles.join(", "))));
+      if (allFit)
+        QVERIFY2(bar->width() >= bar->sizeHint().width(),
+                 qPrintable(QString("%1 px for %2 px of tabs: %3")
+                                .arg(bar->width())
+                                .arg(bar->sizeHint().width())
+                                .arg(titles.join(", "))));
+      // Each tab as wide as its whole title.
+      for (int i = 0; i < bar->count(); ++i) {
+        const int title = bar->fontMetrics().horizontalAdvance(bar->tabText(i));
+        QVERIFY2(bar->tabRect(i).width() >= title,
+                 qPrintable(QString("\"%1\": %2 px for a %3 px title")
+                                .arg(bar->tabText(i))
+                                .arg(bar->tabRect(i).width())
+                                .arg(title)));
+      }
     }
-    QVERIFY(bars >= 3);  // the left column's, and the right column's two
+    QVERIFY(bars >= (allFit ? 3 : 2));
     QVERIFY(window.view().width() >= 0.4 * window.width());
   }
 };

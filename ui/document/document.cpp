@@ -21,6 +21,7 @@ void Document::reset(Domain domain, std::shared_ptr<const TriMesh> mesh, const M
   partition_.reset();
   options_ = options;
   optionsModified_ = false;
+  unsaved_ = false;
   const bool pathChanged = filePath != filePath_;
   filePath_ = filePath;
   undoStack_.setClean();
@@ -34,11 +35,17 @@ void Document::reset(Domain domain, std::shared_ptr<const TriMesh> mesh, const M
 
 void Document::markSaved(const QString& filePath) {
   optionsModified_ = false;
+  unsaved_ = false;
   undoStack_.setClean();
   if (filePath != filePath_) {
     filePath_ = filePath;
     emit filePathChanged(filePath_);
   }
+  updateModified();
+}
+
+void Document::markUnsaved() {
+  unsaved_ = true;
   updateModified();
 }
 

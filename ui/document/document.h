@@ -39,7 +39,7 @@ class Document : public QObject {
   QString filePath() const { return filePath_; }
   // The name to show in the title bar: the file name, or "Untitled".
   QString displayName() const;
-  bool isModified() const { return !undoStack_.isClean() || optionsModified_; }
+  bool isModified() const { return !undoStack_.isClean() || optionsModified_ || unsaved_; }
   QUndoStack* undoStack() { return &undoStack_; }
 
   // Replaces everything (New, Open): clears the undo history and marks the document unmodified.
@@ -47,6 +47,8 @@ class Document : public QObject {
              const QString& filePath);
   // After a successful save.
   void markSaved(const QString& filePath);
+  // Modified until saved, with an empty history: a document recovered after a crash.
+  void markUnsaved();
 
   // The setters commands use. Each emits its signal.
   void setDomain(Domain domain);
@@ -84,6 +86,7 @@ class Document : public QObject {
   QString filePath_;
   QUndoStack undoStack_;
   bool optionsModified_ = false;
+  bool unsaved_ = false;
   bool lastModified_ = false;
 };
 

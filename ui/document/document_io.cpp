@@ -66,10 +66,17 @@ bool isOpenable(const QString& path) {
 }
 
 QString openFilter() {
-  return tr(
-      "All supported files (*.fmproj *.poly *.node *.ele *.msh);;"
-      "FrontMesh projects (*.fmproj);;Triangle files (*.poly *.node *.ele);;"
-      "Gmsh meshes (*.msh);;All files (*)");
+  // "All supported" lists whatever the core reads, so a new reader shows up by itself.
+  const QStringList suffixes = openableSuffixes();
+  QStringList patterns;
+  for (const QString& suffix : suffixes) patterns << QStringLiteral("*.") + suffix;
+  QStringList filters{tr("All supported files (%1)").arg(patterns.join(' ')),
+                      tr("FrontMesh projects (*.fmproj)"),
+                      tr("Triangle files (*.poly *.node *.ele)"), tr("Gmsh meshes (*.msh)")};
+  if (suffixes.contains("geojson")) filters << tr("GeoJSON outlines (*.geojson)");
+  if (suffixes.contains("svg")) filters << tr("SVG drawings (*.svg)");
+  filters << tr("All files (*)");
+  return filters.join(QStringLiteral(";;"));
 }
 
 QString exportFilter() {

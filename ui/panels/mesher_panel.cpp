@@ -99,6 +99,12 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
 
   cleanup_ = new QCheckBox(tr("Clean up (smoothing and flips)"));
   cleanup_->setToolTip(tr("A light smoothing-and-flips pass after meshing"));
+  keepBoundary_ = new QCheckBox(tr("Keep boundary as given"));
+  keepBoundary_->setObjectName("keepBoundaryBox");
+  keepBoundary_->setToolTip(
+      tr("Mesh on the boundary's segments exactly as they are. Unchecked, a segment longer "
+         "than the local size is first split into equal pieces of about that size (the "
+         "domain's own vertices stay, and the pieces keep the segment's marker)"));
   threads_ = new QSpinBox;
   threads_->setRange(0, 256);
   threads_->setSpecialValueText(tr("All cores"));
@@ -175,6 +181,7 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   form->addRow(sizeLabel_, automaticSize_);
   form->addRow(QString(), sizeRow);
   form->addRow(QString(), cleanup_);
+  form->addRow(QString(), keepBoundary_);
   form->addRow(QString(), guarantee_);
   form->addRow(leafSizeLabel_, leafSize_);
   form->addRow(threadsLabel_, threads_);
@@ -196,6 +203,7 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   connect(automaticSize_, &QRadioButton::toggled, this, [this] { readOptions(); });
   connect(sizeH_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(cleanup_, &QCheckBox::toggled, this, [this] { readOptions(); });
+  connect(keepBoundary_, &QCheckBox::toggled, this, [this] { readOptions(); });
   connect(threads_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(leafSize_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(minAngle_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
@@ -241,6 +249,7 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   uniformSize_->setChecked(!options.size.automatic);
   sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
   cleanup_->setChecked(options.cleanup);
+  keepBoundary_->setChecked(options.keepBoundary);
   threads_->setValue(options.threads);
   leafSize_->setValue(
       static_cast<int>(std::clamp(std::lround(options.partition.leafTriangles), 1L, 100000000L)));
@@ -259,6 +268,7 @@ void MesherPanel::readOptions() {
   options.size.automatic = automaticSize_->isChecked();
   options.size.h = sizeH_->value();
   options.cleanup = cleanup_->isChecked();
+  options.keepBoundary = keepBoundary_->isChecked();
   options.threads = threads_->value();
   // The box holds whole triangles; a fractional leaf size from a file is kept until edited.
   if (std::lround(options.partition.leafTriangles) != leafSize_->value())
@@ -275,8 +285,8 @@ void MesherPanel::updateEnabled() {
   meshButton_->setEnabled(!running);
   cancelButton_->setEnabled(running);
   for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
-                                                    cleanup_, guarantee_, threads_, leafSize_,
-                                                    minAngle_, maxArea_, animateButton_})
+                                                    cleanup_, keepBoundary_, guarantee_, threads_,
+                                                    leafSize_, minAngle_, maxArea_, animateButton_})
     w->setEnabled(!running);
   sizeH_->setEnabled(!running && uniformSize_->isChecked());
   const Algorithm algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
@@ -286,8 +296,8 @@ void MesherPanel::updateEnabled() {
   // The Delaunay meshers take no size field and no cleanup: their points are the input's and
   // the refinement's own.
   const bool front = algorithm == Algorithm::AdvancingFront || dc;
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{automaticSize_, uniformSize_, sizeH_, cleanup_, guarantee_})
+  for (QWidget* w : std::initializer_list<QWidget*>{automaticSize_, uniformSize_, sizeH_, cleanup_,
+                                                    keepBoundary_, guarantee_})
     w->setVisible(front);
   sizeLabel_->setVisible(front);
   threads_->setVisible(dc);
@@ -313,7 +323,8 @@ void MesherPanel::updateEnabled() {
 void MesherPanel::updateSizeAdvice() {
   const MeshOptions& o = document_.options();
   const double longest = longestSegment(document_.domain());
-  const bool coarse = !o.size.automatic && o.size.h > 0 &&
+  // Only a boundary kept as given grades from its long segments; else they are split to h.
+  const bool coarse = o.keepBoundary && !o.size.automatic && o.size.h > 0 &&
                       longest > kCoarseBoundaryRatio * o.size.h && !job_->isRunning();
   if (coarse)
     sizeAdviceText_->setText(
@@ -348,6 +359,7 @@ void MesherPanel::startMeshing() {
     return;
   }
   readOptions();
+  emit meshStarting();
   job_->start(document_.domain(), document_.options());
   result_->setText(tr("Meshing\u2026"));
   result_->setVisible(true);

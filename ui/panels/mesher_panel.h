@@ -42,6 +42,8 @@ class MesherPanel : public QWidget {
  signals:
   void status(const QString& message);
   void meshingChanged(bool running);
+  // A run on the document is about to start.
+  void meshStarting();
   // A run was refused or failed; the window shows it (a message box when a user is there).
   void failed(const fm::ui::MeshFailure& failure);
   // The user asked to play the mesher step by step on the document (Animate).
@@ -69,6 +71,7 @@ class MesherPanel : public QWidget {
   QDoubleSpinBox* sizeH_;
   QLabel* sizeLabel_;
   QCheckBox* cleanup_;
+  QCheckBox* keepBoundary_;  // af and dc: the boundary's segments as given, not split to h
   QSpinBox* threads_;
   QLabel* threadsLabel_;
   QSpinBox* leafSize_;

@@ -1,7 +1,10 @@
 #include "ui/panels/problems_panel.h"
 
+#include <QAction>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 
@@ -9,21 +12,48 @@
 
 namespace fm::ui {
 
-ProblemsPanel::ProblemsPanel(QWidget* parent) : QWidget(parent) {
+ProblemsPanel::ProblemsPanel(QAction* repair, QWidget* parent) : QWidget(parent) {
   header_ = new QLabel;
+  header_->setWordWrap(true);
   list_ = new QListWidget;
   list_->setObjectName("problemsList");
   list_->setWordWrap(true);
   list_->setToolTip(tr("Click a problem to show where it is"));
+  repairHeader_ = new QLabel;
+  repairHeader_->setObjectName("repairHeader");
+  repairHeader_->setWordWrap(true);
+  repairList_ = new QListWidget;
+  repairList_->setObjectName("repairList");
+  repairList_->setWordWrap(true);
+  repairList_->setToolTip(tr("Click a change to show where the repair made it"));
+  auto* top = new QHBoxLayout;
+  top->addWidget(header_, 1);
+  if (repair) {
+    auto* button = new QToolButton;
+    button->setObjectName("repairButton");
+    button->setDefaultAction(repair);
+    button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    top->addWidget(button, 0, Qt::AlignTop);
+  }
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(header_);
-  layout->addWidget(list_, 1);
+  layout->addLayout(top);
+  layout->addWidget(list_, 2);
+  layout->addWidget(repairHeader_);
+  layout->addWidget(repairList_, 1);
+  // Takes the room the lists leave when they are hidden.
+  layout->addStretch(0);
   connect(list_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
     const int i = item->data(Qt::UserRole).toInt();
     if (i >= 0 && i < static_cast<int>(issues_.size()))
       emit issueActivated(issues_[static_cast<size_t>(i)]);
   });
+  connect(repairList_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
+    const int i = item->data(Qt::UserRole).toInt();
+    if (i >= 0 && i < static_cast<int>(changes_.size()))
+      emit repairChangeActivated(changes_[static_cast<size_t>(i)]);
+  });
   setIssues({});
+  setRepairChanges({});
 }
 
 int ProblemsPanel::count() const {
@@ -52,12 +82,33 @@ void ProblemsPanel::setIssues(const std::vector<DomainIssue>& issues, int idBase
     if (!error) item->setForeground(QColor(0x8a, 0x5a, 0x00));
     list_->addItem(item);
   }
+  // An empty list would only take room from the repair's changes.
+  list_->setVisible(!issues_.empty());
   const int warnings = static_cast<int>(issues_.size()) - errors;
   if (issues_.empty())
     header_->setText(tr("No problems: the domain can be meshed."));
   else
     header_->setText(tr("%n error(s)", nullptr, errors) + QStringLiteral(", ") +
                      tr("%n warning(s)", nullptr, warnings));
+}
+
+void ProblemsPanel::setRepairChanges(const std::vector<RepairChange>& changes, int idBase,
+                                     double worldPerPixel) {
+  changes_ = changes;
+  repairList_->clear();
+  for (size_t i = 0; i < changes_.size(); ++i) {
+    const QString text = QString::fromStdString(changes_[i].message(idBase));
+    auto* item =
+        new QListWidgetItem(worldPerPixel > 0 ? roundCoordinates(text, worldPerPixel) : text);
+    item->setData(Qt::UserRole, static_cast<int>(i));
+    repairList_->addItem(item);
+  }
+  repairHeader_->setText(
+      changes_.size() == 1
+          ? tr("The repair made 1 change (numbered as before it):")
+          : tr("The repair made %1 changes (numbered as before it):").arg(changes_.size()));
+  repairHeader_->setVisible(!changes_.empty());
+  repairList_->setVisible(!changes_.empty());
 }
 
 }  // namespace fm::ui

@@ -1,0 +1,146 @@
+// Nothing lost in the editor: a modified document is autosaved to a recovery file (only while
+// something is unsaved), and after the editor is killed the next start recovers it.
+#include <QDir>
+#include <QFile>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <csignal>
+
+#include "core/io/file_io.h"
+#include "support/test_domains.h"
+#include "ui/document/autosave.h"
+#include "ui/document/document.h"
+#include "ui/document/document_commands.h"
+
+using namespace fm;
+using namespace fm::ui;
+
+class TestRecovery : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir home_;
+
+  static QString frontmesh() {
+    return QCoreApplication::applicationDirPath() + "/../app/frontmesh";
+  }
+
+  QProcessEnvironment environment(const QString& recoveryDir) const {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    // Saved options and layouts of whoever runs the tests stay out of it.
+    env.insert("XDG_CONFIG_HOME", home_.filePath("config"));
+    env.insert("XDG_DATA_HOME", home_.filePath("data"));
+    env.insert("FRONTMESH_RECOVERY_DIR", recoveryDir);
+    env.insert("FRONTMESH_AUTOSAVE_MS", "200");
+    return env;
+  }
+
+  static QStringList recoveryFiles(const QString& dir) {
+    return QDir(dir).entryList({"session-*.fmproj"}, QDir::Files);
+  }
+
+ private slots:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+  void autosavesOnlyWhatIsUnsaved() {
+    QTemporaryDir dir;
+    Document document;
+    document.reset(test::squareMinusCircle(0.25), nullptr, {}, "/somewhere/square.poly");
+    QString recoveryFile;
+    {
+      Autosave autosave(document, dir.path(), 3600000);
+      recoveryFile = autosave.recoveryFile();
+      // Nothing unsaved: nothing written.
+      QVERIFY(autosave.saveNow().isEmpty());
+      QVERIFY(!QFile::exists(recoveryFile));
+
+      Domain edited = document.domain();
+      edited.vertices[0].position += Vec2(0.125, 0.0);
+      document.undoStack()->push(new EditDomainCommand(document, "Edit", edited));
+      QVERIFY(autosave.saveNow().isEmpty());
+      QVERIFY(QFile::exists(recoveryFile));
+      QVERIFY(sameDomain(readFile(recoveryFile.toStdString()).domain, edited));
+      // This session is alive: its file is nobody's orphan.
+      QVERIFY(Autosave::orphans(dir.path()).empty());
+
+      // Undone back to the saved state: nothing to recover.
+      document.undoStack()->undo();
+      QVERIFY(!QFile::exists(recoveryFile));
+      document.undoStack()->redo();
+      QVERIFY(autosave.saveNow().isEmpty());
+      QVERIFY(QFile::exists(recoveryFile));
+      // Saved: the same.
+      document.markSaved("/somewhere/square.fmproj");
+      QVERIFY(!QFile::exists(recoveryFile));
+
+      // Options are part of the document too.
+      MeshOptions options = document.options();
+      options.algorithm = Algorithm::DivideAndConquer;
+      document.setOptions(options);
+      QVERIFY(autosave.saveNow().isEmpty());
+      QVERIFY(QFile::exists(recoveryFile));
+      QCOMPARE(readFile(recoveryFile.toStdString()).options.algorithm, Algorithm::DivideAndConquer);
+    }
+    // A clean end takes its recovery file and its lock with it.
+    QVERIFY(!QFile::exists(recoveryFile));
+    QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+  }
+
+  void killedEditorIsRecovered() {
+    QTemporaryDir recovery;
+    const QString sample = FRONTMESH_SAMPLES "/plate_with_holes.poly";
+    QProcess editor;
+    editor.setProcessEnvironment(environment(recovery.path()));
+    // Two edits a user could make: another algorithm, and a mesh.
+    editor.start(frontmesh(), {sample, "--algorithm", "dc", "--mesh"});
+    QVERIFY(editor.waitForStarted());
+
+    // The autosave of the meshed document.
+    auto autosavedMesh = [&]() -> int {
+      const QStringList files = recoveryFiles(recovery.path());
+      if (files.size() != 1) return 0;
+      try {
+        const Project project = readFile(QDir(recovery.path()).filePath(files[0]).toStdString());
+        return project.mesh ? project.mesh->numTriangles() : 0;
+      } catch (const std::exception&) {
+        return 0;
+      }
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(autosavedMesh() > 0, 60000);
+    const int triangles = autosavedMesh();
+    QCOMPARE(editor.state(), QProcess::Running);
+
+    ::kill(static_cast<pid_t>(editor.processId()), SIGKILL);
+    QVERIFY(editor.waitForFinished(10000));
+    QCOMPARE(editor.exitStatus(), QProcess::CrashExit);
+    QCOMPARE(recoveryFiles(recovery.path()).size(), 1);
+
+    // The next start recovers it: here without asking, and exported to look at.
+    QTemporaryDir out;
+    const QString exported = out.filePath("recovered.fmproj");
+    QProcess restarted;
+    restarted.setProcessEnvironment(environment(recovery.path()));
+    restarted.start(frontmesh(), {"--recover", "--export", exported});
+    QVERIFY(restarted.waitForFinished(60000));
+    QVERIFY2(restarted.exitCode() == 0, restarted.readAllStandardError().constData());
+    const Project project = readFile(exported.toStdString());
+    QVERIFY(sameDomain(project.domain, readFile(sample.toStdString()).domain));
+    QVERIFY(project.mesh);
+    QCOMPARE(project.mesh->numTriangles(), triangles);
+    QCOMPARE(project.options.algorithm, Algorithm::DivideAndConquer);
+    // Recovered once: the orphan is gone, and the session that took it ended cleanly.
+    QVERIFY(recoveryFiles(recovery.path()).isEmpty());
+
+    // Nothing left to recover is said so.
+    QProcess again;
+    again.setProcessEnvironment(environment(recovery.path()));
+    again.start(frontmesh(), {"--recover", "--export", out.filePath("again.fmproj")});
+    QVERIFY(again.waitForFinished(60000));
+    QCOMPARE(again.exitCode(), 1);
+    QVERIFY(QString::fromLocal8Bit(again.readAllStandardError()).contains("no autosaved document"));
+  }
+};
+
+QTEST_MAIN(TestRecovery)
+#include "test_recovery.moc"

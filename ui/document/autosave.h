@@ -1,0 +1,70 @@
+#pragma once
+
+#include <QDateTime>
+#include <QLockFile>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+namespace fm::ui {
+
+class Document;
+
+// Keeps a copy of a modified document in a recovery file, so that a crash loses at most the last
+// interval's work: written every interval (60 s) and when asked (before a mesh run), only when the
+// document has changes the file does not hold yet; removed once nothing is unsaved (a save, an
+// undo back to the saved state, New, Open) and when the session ends cleanly.
+// Each session holds a lock file beside its recovery file; a recovery file whose lock no living
+// process holds was left by a session that did not end cleanly, and is offered on the next start.
+class Autosave : public QObject {
+  Q_OBJECT
+
+ public:
+  static constexpr int kDefaultIntervalMs = 60000;
+
+  // $FRONTMESH_RECOVERY_DIR, else "recovery" in the application's data folder.
+  static QString defaultDirectory();
+  // $FRONTMESH_AUTOSAVE_MS (tests set it short), else kDefaultIntervalMs.
+  static int defaultIntervalMs();
+
+  Autosave(Document& document, const QString& directory, int intervalMs, QObject* parent = nullptr);
+  // A clean end: the recovery file goes.
+  ~Autosave() override;
+
+  // Writes the recovery file if the document has changes it does not hold yet; returns an error
+  // message, or "" when it wrote or had nothing to write.
+  QString saveNow();
+  // This session's recovery file (it exists only while there is something to recover).
+  QString recoveryFile() const { return recoveryPath_; }
+  QString directory() const { return directory_; }
+
+  // A recovery file left by a session that did not end cleanly.
+  struct Orphan {
+    QString path;          // the .fmproj to read
+    QString originalPath;  // the file the document came from, "" for an untitled one
+    QDateTime saved;
+  };
+  // Newest first.
+  static std::vector<Orphan> orphans(const QString& directory);
+  // Removes an orphan's files (after recovering it, or when the user discards it).
+  static void discard(const Orphan& orphan);
+
+ signals:
+  // The last write failed (the folder is not writable, the disk is full...).
+  void failed(const QString& message);
+
+ private:
+  void removeRecoveryFile();
+
+  Document& document_;
+  QString directory_;
+  QString recoveryPath_;
+  QString infoPath_;
+  std::unique_ptr<QLockFile> lock_;
+  QTimer timer_;
+  bool pending_ = false;  // the document changed since the file was written
+};
+
+}  // namespace fm::ui
