@@ -1,10 +1,14 @@
 // Nothing lost in the editor: a modified document is autosaved to a recovery file (only while
 // something is unsaved), and after the editor is killed the next start recovers it.
+#include <QAbstractButton>
+#include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QMessageBox>
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 #include <csignal>
 
@@ -13,6 +17,7 @@
 #include "ui/document/autosave.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
+#include "ui/main_window.h"
 
 using namespace fm;
 using namespace fm::ui;
@@ -89,7 +94,7 @@ class TestRecovery : public QObject {
 
   void killedEditorIsRecovered() {
     QTemporaryDir recovery;
-    const QString sample = FRONTMESH_SAMPLES "/plate_with_holes.poly";
+    const QString sample = FRONTMESH_SAMPLES "/square_circle_hole.poly";
     QProcess editor;
     editor.setProcessEnvironment(environment(recovery.path()));
     // Two edits a user could make: another algorithm, and a mesh.
@@ -116,7 +121,26 @@ class TestRecovery : public QObject {
     QCOMPARE(editor.exitStatus(), QProcess::CrashExit);
     QCOMPARE(recoveryFiles(recovery.path()).size(), 1);
 
-    // The next start recovers it: here without asking, and exported to look at.
+    // The next start offers it; put off, it stays for the start after.
+    qputenv("FRONTMESH_RECOVERY_DIR", recovery.path().toLocal8Bit());
+    {
+      MainWindow window(false);
+      QString question;
+      QTimer::singleShot(0, &window, [&question] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        question = box->text();
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == "Not Now") b->click();
+      });
+      QVERIFY(!window.recoverCrashedSession(true));
+      QVERIFY2(question.contains("square_circle_hole.poly"), qPrintable(question));
+      QVERIFY(!window.document().isModified());
+    }
+    qunsetenv("FRONTMESH_RECOVERY_DIR");
+    QCOMPARE(recoveryFiles(recovery.path()).size(), 1);
+
+    // Recovered without asking, and exported to look at.
     QTemporaryDir out;
     const QString exported = out.filePath("recovered.fmproj");
     QProcess restarted;
@@ -131,14 +155,16 @@ class TestRecovery : public QObject {
     QCOMPARE(project.options.algorithm, Algorithm::DivideAndConquer);
     // Recovered once: the orphan is gone, and the session that took it ended cleanly.
     QVERIFY(recoveryFiles(recovery.path()).isEmpty());
+  }
 
-    // Nothing left to recover is said so.
-    QProcess again;
-    again.setProcessEnvironment(environment(recovery.path()));
-    again.start(frontmesh(), {"--recover", "--export", out.filePath("again.fmproj")});
-    QVERIFY(again.waitForFinished(60000));
-    QCOMPARE(again.exitCode(), 1);
-    QVERIFY(QString::fromLocal8Bit(again.readAllStandardError()).contains("no autosaved document"));
+  // Where no session crashed there is nothing to offer.
+  void aCleanFolderOffersNothing() {
+    QTemporaryDir recovery;
+    qputenv("FRONTMESH_RECOVERY_DIR", recovery.path().toLocal8Bit());
+    MainWindow window(false);
+    window.setInteractive(false);
+    QVERIFY(!window.recoverCrashedSession(false));
+    qunsetenv("FRONTMESH_RECOVERY_DIR");
   }
 };
 
