@@ -17,6 +17,7 @@
 #include "ui/document/autosave.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
+#include "ui/document/document_io.h"
 #include "ui/main_window.h"
 
 using namespace fm;
@@ -155,6 +156,55 @@ class TestRecovery : public QObject {
     QCOMPARE(project.options.algorithm, Algorithm::DivideAndConquer);
     // Recovered once: the orphan is gone, and the session that took it ended cleanly.
     QVERIFY(recoveryFiles(recovery.path()).isEmpty());
+  }
+
+  // The prompt's Recover takes the newest orphan into the document, modified and named after
+  // its file; Discard deletes it. (An orphan here is a recovery file without a lock, as a dead
+  // session leaves it once its stale lock is gone.)
+  void promptRecoversOrDiscards() {
+    QTemporaryDir recovery;
+    Domain edited = test::squareMinusCircle(0.25);
+    edited.vertices[0].position += Vec2(0.125, 0.0);
+    auto plantOrphan = [&](const QString& name) {
+      Document crashed;
+      crashed.reset(edited, nullptr, {}, "/somewhere/square.poly");
+      const QString base = QDir(recovery.path()).filePath(name);
+      QVERIFY(saveProject(crashed, base + ".fmproj").isEmpty());
+      QFile origin(base + ".origin");
+      QVERIFY(origin.open(QIODevice::WriteOnly));
+      origin.write("/somewhere/square.poly");
+    };
+    auto answer = [](QObject* context, const QString& button) {
+      QTimer::singleShot(0, context, [button] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box);
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == button) b->click();
+      });
+    };
+    qputenv("FRONTMESH_RECOVERY_DIR", recovery.path().toLocal8Bit());
+    {
+      MainWindow window(false);
+      plantOrphan("session-1-1");
+      answer(&window, "Recover");
+      QVERIFY(window.recoverCrashedSession(true));
+      QVERIFY(sameDomain(window.document().domain(), edited));
+      QVERIFY(window.document().isModified());
+      QCOMPARE(window.document().filePath(), QString("/somewhere/square.poly"));
+      QVERIFY(!QFile::exists(recovery.filePath("session-1-1.fmproj")));
+      // This session keeps it now, in its own file.
+      QVERIFY(QFile::exists(window.autosave().recoveryFile()));
+      QVERIFY(Autosave::orphans(recovery.path()).empty());
+
+      plantOrphan("session-2-2");
+      const Domain before = window.document().domain();
+      answer(&window, "Discard");
+      QVERIFY(!window.recoverCrashedSession(true));
+      QVERIFY(!QFile::exists(recovery.filePath("session-2-2.fmproj")));
+      QVERIFY(!QFile::exists(recovery.filePath("session-2-2.origin")));
+      QVERIFY(sameDomain(window.document().domain(), before));
+    }
+    qunsetenv("FRONTMESH_RECOVERY_DIR");
   }
 
   // Where no session crashed there is nothing to offer.
