@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   parser.addVersionOption();
   parser.addPositionalArgument(
       "FILE",
-      "A domain, mesh, outline or project to open (.poly .node .ele .msh .fmproj .geojson).",
+      "A domain, mesh, outline or project to open (.poly .node .ele .msh .fmproj .geojson .svg).",
       "[FILE]");
   const QCommandLineOption meshOption("mesh", "Mesh the file with the saved (or default) options.");
   const QCommandLineOption exportOption("export",

@@ -216,7 +216,7 @@ void MainWindow::createFileActions() {
                                tr("Start an empty domain"));
   connect(newAction, &QAction::triggered, this, &MainWindow::newDocument);
   auto* open = makeAction(this, "actionOpen", tr("&Open\u2026"), "open", QKeySequence::Open,
-                          tr("Open a domain, mesh, outline (GeoJSON) or project"));
+                          tr("Open a domain, mesh, outline (GeoJSON, SVG) or project"));
   connect(open, &QAction::triggered, this, &MainWindow::openDialog);
   auto* saveAction = makeAction(this, "actionSave", tr("&Save"), "save", QKeySequence::Save,
                                 tr("Save the project"));

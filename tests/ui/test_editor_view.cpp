@@ -351,14 +351,27 @@ class TestEditorView : public QObject {
     QVERIFY(!refused.isAccepted());
   }
 
-  // A GeoJSON outline opens from the Open dialog's filter and by drag and drop; a broken one is
-  // reported with the reader's message and the document stays as it was.
-  void geoJsonIsImportedByDropAndOpen() {
-    QVERIFY(openFilter().contains("*.geojson"));
-    QVERIFY(openFilter().section(";;", 0, 0).contains("*.geojson"));  // "All supported files"
-    QVERIFY(isOpenable("/some/where/Outline.GeoJSON"));
-    const QString outline = FRONTMESH_TEST_DATA "/real/florida_10m.geojson";
-    const size_t vertices = fm::readFile(outline.toStdString()).domain.vertices.size();
+  // A GeoJSON outline or an SVG drawing opens from the Open dialog's filter and by drag and
+  // drop; a broken one is reported with the reader's message and the document stays as it was.
+  void outlinesAreImportedByDropAndOpen_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QByteArray>("broken");
+    QTest::newRow("geojson")
+        << QString(FRONTMESH_TEST_DATA "/real/florida_10m.geojson")
+        << QByteArray("{\"type\": \"FeatureCollection\", \"features\": [\n  {\"type\": \n");
+    QTest::newRow("svg") << QString(FRONTMESH_TEST_DATA "/svg/gear.svg")
+                         << QByteArray(
+                                "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<path d=\"M 0 0 L\n");
+  }
+
+  void outlinesAreImportedByDropAndOpen() {
+    QFETCH(QString, file);
+    QFETCH(QByteArray, broken);
+    const QString suffix = QFileInfo(file).suffix();
+    QVERIFY(openFilter().contains("*." + suffix));
+    QVERIFY(openFilter().section(";;", 0, 0).contains("*." + suffix));  // "All supported files"
+    QVERIFY(isOpenable("/some/where/Outline." + suffix.toUpper()));
+    const size_t vertices = fm::readFile(file.toStdString()).domain.vertices.size();
     QVERIFY(vertices > 10);
     auto drop = [this](const QString& path) {
       QMimeData mime;
@@ -371,23 +384,23 @@ class TestEditorView : public QObject {
       QApplication::sendEvent(window_, &dropped);
       return enter.isAccepted();
     };
-    QVERIFY(drop(outline));
+    QVERIFY(drop(file));
     QTRY_COMPARE(doc().domain().vertices.size(), vertices);
-    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("florida_10m.geojson"));
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QFileInfo(file).fileName());
 
     QTemporaryDir dir;
-    const QString broken = dir.filePath("broken.geojson");
-    QFile file(broken);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write("{\"type\": \"FeatureCollection\", \"features\": [\n  {\"type\": \n");
-    file.close();
-    QVERIFY(drop(broken));
+    const QString bad = dir.filePath("broken." + suffix);
+    QFile out(bad);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(broken);
+    out.close();
+    QVERIFY(drop(bad));
     auto* status = window_->findChild<QLabel*>("messageLabel");
-    QTRY_VERIFY(status->text().contains("broken.geojson"));
+    QTRY_VERIFY(status->text().contains("broken." + suffix));
     QVERIFY2(status->text().contains("Cannot open"), qPrintable(status->text()));
     QCOMPARE(doc().domain().vertices.size(), vertices);
-    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("florida_10m.geojson"));
-    QVERIFY(!window_->openFile(broken));
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QFileInfo(file).fileName());
+    QVERIFY(!window_->openFile(bad));
     QCOMPARE(doc().domain().vertices.size(), vertices);
   }
 

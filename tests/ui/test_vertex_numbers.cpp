@@ -1,7 +1,9 @@
 // Finding a problem by its numbers: hovering a boundary vertex, segment or hole names it as the
 // file numbers it, with its coordinates to the view's scale, and the Display dock's Vertex
 // Numbers labels the vertices once the view is zoomed in to few enough of them.
+#include <QApplication>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QtTest>
 
 #include "support/editor_window.h"
@@ -34,9 +36,13 @@ class TestVertexNumbers : public QObject, private test::EditorWindow {
   QString hoverText() { return window_->findChild<QLabel*>("hoverLabel")->text(); }
   VtkView& view() { return window_->view(); }
 
+  // Sent to the view itself, not through the display's pointer, which other tests on the same
+  // display may move.
   void hover(const Vec2& world) {
-    QTest::mouseMove(&view(), view().toWidget(world).toPoint());
-    QCoreApplication::processEvents();
+    const QPointF local = view().toWidget(world);
+    QMouseEvent move(QEvent::MouseMove, local, view().mapToGlobal(local), Qt::NoButton,
+                     Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(&view(), &move);
   }
 
  private slots:
