@@ -39,10 +39,10 @@ frontmesh_core_layer(sizing DEPENDS domain)
 frontmesh_core_layer(quality DEPENDS mesh)
 frontmesh_core_layer(front DEPENDS operation sizing quality)
 frontmesh_core_layer(partition DEPENDS front PRIVATE TBB::tbb Threads::Threads)
-frontmesh_core_layer(improve DEPENDS operation quality)
+frontmesh_core_layer(improve DEPENDS operation quality PRIVATE TBB::tbb)
 frontmesh_core_layer(delaunay DEPENDS operation)
-frontmesh_core_layer(pipeline DEPENDS partition improve delaunay)
-frontmesh_core_layer(io DEPENDS pipeline PUBLIC nlohmann_json::nlohmann_json)
+frontmesh_core_layer(pipeline DEPENDS partition improve delaunay PRIVATE TBB::tbb)
+frontmesh_core_layer(io DEPENDS pipeline PUBLIC nlohmann_json::nlohmann_json PRIVATE TBB::tbb)
 
 # Runs at every build: each folder includes only the layers below it, and nothing includes Qt or
 # VTK. A failure names the file, the include and the layer it breaks.

@@ -1,5 +1,9 @@
 #include "app/cli/commands.h"
 
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
 namespace fm::cli {
 
 // Defined in the <name>_command.cpp files.
@@ -16,6 +20,13 @@ const std::vector<Command>& commands() {
       repairCommand(), improveCommand(), qualityCommand(),
   };
   return all;
+}
+
+void exitWithoutTeardown(int code) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace fm::cli

@@ -15,4 +15,9 @@ struct Command {
 
 const std::vector<Command>& commands();
 
+// Ends the process now with `code`, after flushing stdout and stderr. For a command whose output
+// files are all written: freeing a large run's meshes page by page would only cost time (about
+// a quarter of a second per million triangles).
+[[noreturn]] void exitWithoutTeardown(int code);
+
 }  // namespace fm::cli

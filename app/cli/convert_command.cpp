@@ -37,6 +37,16 @@ int runConvert(const Arguments& args) {
     options.mshVersion = MshVersion::V22;
   else if (version != "4.1")
     throw UsageError("--msh-version must be 2.2 or 4.1, not '" + version + "'");
+  if (args.has("--binary")) {
+    if (extensionOf(output) != ".msh") throw UsageError("--binary applies to a .msh output only");
+    if (options.mshVersion != MshVersion::V41) throw UsageError("--binary writes version 4.1 only");
+    options.mshBinary = true;
+  }
+  if (args.has("--threads")) {
+    options.threads = args.integer("--threads", -1);
+    if (options.threads < 0)
+      throw UsageError("option --threads expects 0 (all hardware threads) or a positive count");
+  }
   if (args.has("--colour-by")) {
     const std::string name = args.value("--colour-by");
     const auto metric = parseMetric(name);
@@ -60,7 +70,7 @@ int runConvert(const Arguments& args) {
     std::cout << ", " << project.mesh->numPoints() << " mesh points, "
               << project.mesh->numTriangles() << " triangles";
   std::cout << "\n";
-  return kExitOk;
+  exitWithoutTeardown(kExitOk);
 }
 
 }  // namespace
@@ -73,6 +83,10 @@ Command convertCommand() {
       .minPositionals = 2,
       .maxPositionals = 2,
       .options = {{"--msh-version", "2.2|4.1", "Gmsh format version of a .msh output (4.1)"},
+                  {"--binary", "", "write a .msh output as binary 4.1 (Gmsh reads it)"},
+                  {"--threads", "N",
+                   "at most N threads formatting the output (default 1; 0: all); the bytes "
+                   "are the same for any N"},
                   {"--colour-by", "METRIC",
                    "fill an .svg's triangles by radius-ratio, min-angle, max-angle or aspect"}},
       .details =

@@ -14,6 +14,7 @@
 #include "app/cli/interrupt.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
+#include "core/io/text_io.h"
 #include "core/operation/stopwatch.h"
 #include "core/pipeline/make_mesher.h"
 #include "core/pipeline/mesh_pipeline.h"
@@ -151,8 +152,14 @@ int runMesh(const Arguments& args) {
   }
   if (args.has("--force")) options.maxTriangles = 0;
   if (options.algorithm != Algorithm::DivideAndConquer &&
-      (args.has("--leaf-size") || args.has("--empty-zone") || args.has("--threads")))
-    throw UsageError("--leaf-size, --empty-zone and --threads apply to --algorithm dc only");
+      (args.has("--leaf-size") || args.has("--empty-zone")))
+    throw UsageError("--leaf-size and --empty-zone apply to --algorithm dc only");
+  WriteOptions writeOptions;
+  writeOptions.threads = options.threads;
+  if (args.has("--binary")) {
+    if (extensionOf(output) != ".msh") throw UsageError("--binary applies to a .msh output only");
+    writeOptions.mshBinary = true;
+  }
   if (options.algorithm != Algorithm::AdvancingFront && args.has("--trace"))
     throw UsageError("--trace records advancing-front steps: use it with --algorithm af");
   if (args.has("--min-angle")) {
@@ -224,7 +231,7 @@ int runMesh(const Arguments& args) {
   out.domain = project.domain;
   out.options = options;
   out.mesh = std::move(result.mesh);
-  writeFile(output, out);
+  writeFile(output, out, writeOptions);
   const double writeSeconds = secondsSince(writeStart);
 
   if (args.has("--stats")) {
@@ -260,7 +267,14 @@ int runMesh(const Arguments& args) {
     if (result.delaunay) stats["delaunay"] = delaunaySummary(*result.delaunay);
     std::cout << stats.dump() << "\n";
   }
-  return kExitOk;
+  if (traceFile.is_open()) {
+    traceFile.close();  // exitWithoutTeardown flushes only the standard streams
+    if (!traceFile) {
+      std::cerr << "frontmesh-cli mesh: cannot write the trace " << args.value("--trace") << "\n";
+      return kExitBadInput;
+    }
+  }
+  exitWithoutTeardown(kExitOk);
 }
 
 }  // namespace
@@ -294,7 +308,10 @@ Command meshCommand() {
             {"--empty-zone", "W",
              "dc: leave W local sizes empty beside each cut, for the merges (default " +
                  shortNumber(PartitionOptions{}.emptyZone) + ")"},
-            {"--threads", "N", "dc: at most N worker threads (default 0: all)"},
+            {"--threads", "N",
+             "at most N worker threads (default 0: all): dc's leaves, the cleanup and the "
+             "writing; the output is the same for any N"},
+            {"--binary", "", "write a .msh output as binary 4.1 (Gmsh reads it)"},
             {"--trace", "FILE", "write one JSON line per advancing-front step"},
             {"--max-triangles", "N",
              "refuse a run expected to make more than N triangles (default " +

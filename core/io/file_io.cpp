@@ -71,19 +71,21 @@ void writeFile(const std::string& path, const Project& project, const WriteOptio
     writeNode(path, project.domain);
   } else if (ext == ".node" || ext == ".ele") {
     if (!project.mesh) throw FormatError(path, 0, "there is no mesh to write");
-    writeTriangleMesh(path, *project.mesh, project.domain.holes, project.domain.regions);
+    writeTriangleMesh(path, *project.mesh, project.domain.holes, project.domain.regions,
+                      options.threads);
   } else if (ext == ".msh") {
+    const MshWriteOptions msh{options.mshVersion, options.mshBinary, options.threads};
     if (project.mesh && project.mesh->numTriangles() > 0)
-      writeMsh(path, *project.mesh, options.mshVersion);
+      writeMsh(path, *project.mesh, msh);
     else
-      writeMsh(path, project.domain, options.mshVersion);
+      writeMsh(path, project.domain, msh);
   } else if (ext == ".svg") {
     writeSvg(path, &project.domain, project.mesh ? &*project.mesh : nullptr, options.svg);
   } else if (ext == ".vtu") {
     if (!project.mesh) throw FormatError(path, 0, "there is no mesh to write");
-    writeVtu(path, *project.mesh);
+    writeVtu(path, *project.mesh, options.threads);
   } else if (ext == ".fmproj") {
-    writeProject(path, project);
+    writeProject(path, project, options.threads);
   } else {
     throw FormatError(
         path, 0,

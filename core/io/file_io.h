@@ -21,6 +21,8 @@ Project readFile(const std::string& path);
 
 struct WriteOptions {
   MshVersion mshVersion = MshVersion::V41;
+  bool mshBinary = false;  // binary .msh (4.1 only)
+  int threads = 1;         // threads formatting a large file (0: all); the bytes are the same
   SvgOptions svg;
 };
 

@@ -6,10 +6,11 @@
 #include "core/domain/domain.h"
 #include "core/mesh/tri_mesh.h"
 
-// Gmsh's .msh format, versions 2.2 and 4.1, ASCII.
+// Gmsh's .msh format, versions 2.2 and 4.1, ASCII; 4.1 binary too.
 //
 // Reading: points (element type 15), lines (1) and triangles (2) in the plane z = 0; any other
-// element type, a binary or partitioned file, or another version is a FormatError. Sections other
+// element type, a binary 2.2 or partitioned file, or another version is a FormatError. A binary
+// file's problems are located by byte offset (line 0) rather than by line. Sections other
 // than $MeshFormat, $PhysicalNames, $Entities, $Nodes and $Elements are skipped, as Gmsh does.
 // One element per line, as Gmsh writes them. An element's marker is its physical tag (2.2: the
 // first element tag; 4.1: the first physical tag of its entity), 0 when it has none:
@@ -40,6 +41,14 @@ struct MshContents {
 
 MshContents readMsh(const std::string& path);
 
+struct MshWriteOptions {
+  MshVersion version = MshVersion::V41;
+  bool binary = false;  // 4.1 only: little-endian, with a data size of 8
+  int threads = 1;      // threads formatting the file (0: all); the bytes are the same for any
+};
+
+void writeMsh(const std::string& path, const TriMesh& mesh, const MshWriteOptions& options);
+void writeMsh(const std::string& path, const Domain& domain, const MshWriteOptions& options);
 void writeMsh(const std::string& path, const TriMesh& mesh, MshVersion version = MshVersion::V41);
 void writeMsh(const std::string& path, const Domain& domain, MshVersion version = MshVersion::V41);
 

@@ -521,7 +521,7 @@ Project readProject(const std::string& path) {
   return project;
 }
 
-void writeProject(const std::string& path, const Project& project) {
+void writeProject(const std::string& path, const Project& project, int threads) {
   const Domain& domain = project.domain;
   for (size_t i = 0; i < domain.vertices.size(); ++i) {
     checkFinite(path, domain.vertices[i].position, "domain vertex " + std::to_string(i));
@@ -572,37 +572,46 @@ void writeProject(const std::string& path, const Project& project) {
   for (size_t i = 0; (i = options.find('\n', i)) != std::string::npos; i += 3)
     options.insert(i + 1, "  ");
   out << options;
+  TextPieces file(threads);
+  file.out() << out.text();
   if (project.mesh) {
     const TriMesh& mesh = *project.mesh;
-    out << ",\n  \"mesh\": {\n    \"points\": [";
-    separator = "\n      ";
-    for (const Vec2& p : mesh.points) {
-      out << separator << '[' << p.x() << ", " << p.y() << ']';
-      separator = ",\n      ";
-    }
-    out << (mesh.points.empty() ? "" : "\n    ") << "],\n    \"triangles\": [";
-    separator = "\n      ";
-    for (const Triangle& t : mesh.triangles) {
-      out << separator << '[' << t[0] << ", " << t[1] << ", " << t[2] << ']';
-      separator = ",\n      ";
-    }
-    out << (mesh.triangles.empty() ? "" : "\n    ") << "],\n    \"tags\": [";
+    auto separatorOf = [](size_t k) { return k == 0 ? "\n      " : ",\n      "; };
+    file.out() << ",\n  \"mesh\": {\n    \"points\": [";
+    file.formatEach(mesh.points.size(), [&](TextWriter& chunk, size_t begin, size_t end) {
+      chunk.reserve((end - begin) * 56);
+      for (size_t k = begin; k < end; ++k)
+        chunk << separatorOf(k) << '[' << mesh.points[k].x() << ", " << mesh.points[k].y() << ']';
+    });
+    file.out() << (mesh.points.empty() ? "" : "\n    ") << "],\n    \"triangles\": [";
+    file.formatEach(mesh.triangles.size(), [&](TextWriter& chunk, size_t begin, size_t end) {
+      chunk.reserve((end - begin) * 40);
+      for (size_t k = begin; k < end; ++k) {
+        const Triangle& t = mesh.triangles[k];
+        chunk << separatorOf(k) << '[' << t[0] << ", " << t[1] << ", " << t[2] << ']';
+      }
+    });
+    file.out() << (mesh.triangles.empty() ? "" : "\n    ") << "],\n    \"tags\": [";
     // 32 to a line: a big mesh's tags stay far below the readers' longest line.
-    for (size_t t = 0; t < mesh.triangles.size(); ++t)
-      out << (t == 0        ? ""
-              : t % 32 == 0 ? ",\n      "
-                            : ", ")
-          << (t < mesh.tags.size() ? mesh.tags[t] : 0);
-    out << "],\n    \"segments\": [";
+    file.formatEach(mesh.triangles.size(), [&](TextWriter& chunk, size_t begin, size_t end) {
+      chunk.reserve((end - begin) * 8);
+      for (size_t t = begin; t < end; ++t)
+        chunk << (t == 0        ? ""
+                  : t % 32 == 0 ? ",\n      "
+                                : ", ")
+              << (t < mesh.tags.size() ? mesh.tags[t] : 0);
+    });
+    TextWriter& tail = file.out();
+    tail << "],\n    \"segments\": [";
     separator = "\n      ";
     for (const Segment& s : mesh.segments) {
-      out << separator << '[' << s.a << ", " << s.b << ", " << s.marker << ']';
+      tail << separator << '[' << s.a << ", " << s.b << ", " << s.marker << ']';
       separator = ",\n      ";
     }
-    out << (mesh.segments.empty() ? "" : "\n    ") << "]\n  }";
+    tail << (mesh.segments.empty() ? "" : "\n    ") << "]\n  }";
   }
-  out << "\n}\n";
-  out.save(path);
+  file.out() << "\n}\n";
+  file.save(path);
 }
 
 }  // namespace fm

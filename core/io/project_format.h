@@ -32,7 +32,8 @@ namespace fm {
 inline constexpr int kProjectFormatVersion = 1;
 
 Project readProject(const std::string& path);
-void writeProject(const std::string& path, const Project& project);
+// threads: formatting the mesh (0: all); the file is the same for any count.
+void writeProject(const std::string& path, const Project& project, int threads = 1);
 
 // A parsed JSON file that keeps its text, so that every problem names a line and a JSON pointer.
 class JsonDocument {

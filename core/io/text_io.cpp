@@ -1,5 +1,8 @@
 #include "core/io/text_io.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -32,6 +35,8 @@ std::string readTextFile(const std::string& path) {
   if (!in) throw FormatError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   constexpr size_t kChunk = size_t{1} << 20;
   std::string text;
+  const auto fileSize = std::filesystem::file_size(path, error);
+  if (!error) text.reserve(static_cast<size_t>(fileSize) + kChunk);
   size_t lineStart = 0;  // where the line being read began
   int line = 1;
   while (in) {
@@ -89,6 +94,15 @@ bool TextReader::next() {
 
 void TextReader::require(std::string_view what) {
   if (!next()) fail("unexpected end of file, expected " + std::string(what));
+}
+
+void TextReader::seek(size_t offset) {
+  offset = std::min(offset, text_.size());
+  if (offset > position_)
+    lineNumber_ +=
+        static_cast<int>(std::count(text_.begin() + static_cast<std::ptrdiff_t>(position_),
+                                    text_.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
+  position_ = offset;
 }
 
 void TextReader::expectTokens(size_t min, size_t max, std::string_view what) const {
@@ -152,53 +166,83 @@ std::string quoted(std::string_view token) {
   return out + "'";
 }
 
-TextWriter& TextWriter::operator<<(std::string_view text) {
-  text_.append(text);
-  return *this;
+void TextWriter::reserve(size_t bytes) {
+  if (capacity_ - size_ < bytes) grow(bytes);
 }
 
-TextWriter& TextWriter::operator<<(char c) {
-  text_.push_back(c);
-  return *this;
-}
-
-TextWriter& TextWriter::operator<<(int value) {
-  return *this << static_cast<long long>(value);
-}
-
-TextWriter& TextWriter::operator<<(long long value) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  text_.append(buffer, result.ptr);
-  return *this;
-}
-
-TextWriter& TextWriter::operator<<(size_t value) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  text_.append(buffer, result.ptr);
-  return *this;
-}
-
-TextWriter& TextWriter::operator<<(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  text_.append(buffer, result.ptr);
-  return *this;
+void TextWriter::grow(size_t bytes) {
+  const size_t capacity = std::max({size_ + bytes, 2 * capacity_, size_t{1} << 12});
+  auto buffer = std::make_unique_for_overwrite<char[]>(capacity);
+  if (size_ > 0) std::memcpy(buffer.get(), buffer_.get(), size_);
+  buffer_ = std::move(buffer);
+  capacity_ = capacity;
 }
 
 void TextWriter::save(const std::string& path) const {
-  saveAtomically(path, text_);
+  saveAtomically(path, text());
+}
+
+std::vector<TextWriter> formatChunks(
+    size_t count, int threads, const std::function<void(TextWriter&, size_t, size_t)>& format) {
+  constexpr size_t kChunk = size_t{1} << 15;  // items per chunk, whatever the thread count
+  std::vector<TextWriter> chunks((count + kChunk - 1) / kChunk);
+  auto formatChunk = [&](size_t c) {
+    const size_t begin = c * kChunk, end = std::min(count, begin + kChunk);
+    format(chunks[c], begin, end);
+  };
+  if (threads == 1 || chunks.size() < 2) {
+    for (size_t c = 0; c < chunks.size(); ++c) formatChunk(c);
+    return chunks;
+  }
+  tbb::task_arena arena(threads > 0 ? threads : tbb::task_arena::automatic);
+  arena.execute(
+      [&] { tbb::parallel_for(size_t{0}, chunks.size(), [&](size_t c) { formatChunk(c); }); });
+  return chunks;
+}
+
+TextWriter& TextPieces::out() {
+  if (!open_) {
+    pieces_.emplace_back();
+    open_ = true;
+  }
+  return pieces_.back();
+}
+
+void TextPieces::formatEach(size_t count,
+                            const std::function<void(TextWriter&, size_t, size_t)>& format) {
+  for (TextWriter& chunk : formatChunks(count, threads_, format))
+    pieces_.push_back(std::move(chunk));
+  open_ = false;
+}
+
+size_t TextPieces::size() const {
+  size_t bytes = 0;
+  for (const TextWriter& piece : pieces_) bytes += piece.size();
+  return bytes;
+}
+
+void TextPieces::save(const std::string& path) const {
+  std::vector<std::string_view> pieces;
+  pieces.reserve(pieces_.size());
+  for (const TextWriter& piece : pieces_) pieces.push_back(piece.text());
+  saveAtomically(path, pieces);
 }
 
 void saveAtomically(const std::string& path, std::string_view bytes) {
+  saveAtomically(path, std::vector<std::string_view>{bytes});
+}
+
+void saveAtomically(const std::string& path, const std::vector<std::string_view>& pieces) {
   const std::string temporary = path + ".part";
   {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    std::FILE* out = std::fopen(temporary.c_str(), "wb");
     if (!out) throw FormatError(path, 0, std::string("cannot write: ") + std::strerror(errno));
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.close();
-    if (!out) {
+    std::setvbuf(out, nullptr, _IONBF, 0);  // the pieces are large: write them as they are
+    bool written = true;
+    for (std::string_view piece : pieces)
+      written = written && std::fwrite(piece.data(), 1, piece.size(), out) == piece.size();
+    written = std::fclose(out) == 0 && written;
+    if (!written) {
       std::remove(temporary.c_str());
       throw FormatError(path, 0, "cannot write (disk full?)");
     }

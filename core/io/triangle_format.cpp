@@ -27,7 +27,8 @@ NodeList readNodeSection(TextReader& in, std::string_view what) {
 
   NodeList list;
   for (int k = 0; k < count; ++k) {
-    in.require("vertex " + std::to_string(k + 1) + " of " + std::to_string(count));
+    in.requireWith(
+        [&] { return "vertex " + std::to_string(k + 1) + " of " + std::to_string(count); });
     in.expectTokens(fields, fields, "vertex line");
     const long long number = in.integer(0, "vertex number", kMaxInt * -1LL, kMaxInt);
     if (k == 0) {
@@ -106,7 +107,8 @@ PolyContents readPolyContents(const std::string& path) {
   const size_t fields = 3 + static_cast<size_t>(markers);
   int firstSegment = 0;
   for (int k = 0; k < segments; ++k) {
-    in.require("segment " + std::to_string(k + 1) + " of " + std::to_string(segments));
+    in.requireWith(
+        [&] { return "segment " + std::to_string(k + 1) + " of " + std::to_string(segments); });
     in.expectTokens(fields, fields, "segment line");
     readItemNumber(in, "segment", k, firstSegment);
     Segment s;
@@ -122,7 +124,8 @@ PolyContents readPolyContents(const std::string& path) {
   const int holes = in.count(0, "hole count");
   int firstHole = 0;
   for (int k = 0; k < holes; ++k) {
-    in.require("hole " + std::to_string(k + 1) + " of " + std::to_string(holes));
+    in.requireWith(
+        [&] { return "hole " + std::to_string(k + 1) + " of " + std::to_string(holes); });
     in.expectTokens(3, 3, "hole line");
     readItemNumber(in, "hole", k, firstHole);
     poly.domain.holes.emplace_back(in.real(1, "hole x"), in.real(2, "hole y"));
@@ -133,7 +136,8 @@ PolyContents readPolyContents(const std::string& path) {
     const int regions = in.count(0, "region count");
     int firstRegion = 0;
     for (int k = 0; k < regions; ++k) {
-      in.require("region " + std::to_string(k + 1) + " of " + std::to_string(regions));
+      in.requireWith(
+          [&] { return "region " + std::to_string(k + 1) + " of " + std::to_string(regions); });
       in.expectTokens(4, 5, "region line");
       readItemNumber(in, "region", k, firstRegion);
       Region r;
@@ -150,16 +154,19 @@ PolyContents readPolyContents(const std::string& path) {
   return poly;
 }
 
-void writeNodeSection(TextWriter& out, const std::vector<DomainVertex>& vertices, int base) {
+void writeNodeSection(TextPieces& file, const std::vector<DomainVertex>& vertices, int base) {
   bool withSize = false;
   for (const DomainVertex& v : vertices) withSize = withSize || v.targetSize > 0;
-  out << vertices.size() << " 2 " << (withSize ? 1 : 0) << " 1\n";
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    const DomainVertex& v = vertices[i];
-    out << i + base << ' ' << v.position.x() << ' ' << v.position.y();
-    if (withSize) out << ' ' << v.targetSize;
-    out << ' ' << v.marker << '\n';
-  }
+  file.out() << vertices.size() << " 2 " << (withSize ? 1 : 0) << " 1\n";
+  file.formatEach(vertices.size(), [&](TextWriter& out, size_t begin, size_t end) {
+    out.reserve((end - begin) * 56);
+    for (size_t i = begin; i < end; ++i) {
+      const DomainVertex& v = vertices[i];
+      out << i + base << ' ' << v.position.x() << ' ' << v.position.y();
+      if (withSize) out << ' ' << v.targetSize;
+      out << ' ' << v.marker << '\n';
+    }
+  });
 }
 
 void writeSegmentsHolesRegions(TextWriter& out, const std::vector<Segment>& segments,
@@ -224,7 +231,8 @@ TriangleMesh readTriangleMesh(const std::string& path) {
   const size_t fields = 4 + static_cast<size_t>(attributes);
   int firstTriangle = 0;
   for (int k = 0; k < count; ++k) {
-    in.require("triangle " + std::to_string(k + 1) + " of " + std::to_string(count));
+    in.requireWith(
+        [&] { return "triangle " + std::to_string(k + 1) + " of " + std::to_string(count); });
     in.expectTokens(fields, fields, "triangle line");
     readItemNumber(in, "triangle", k, firstTriangle);
     Triangle t;
@@ -257,23 +265,24 @@ TriangleMesh readTriangleMesh(const std::string& path) {
 }
 
 void writePoly(const std::string& path, const Domain& domain) {
-  TextWriter out;
-  out << "# FrontMesh domain: vertices (x y [target-size] marker), segments, holes, regions\n";
+  TextPieces file;
+  file.out()
+      << "# FrontMesh domain: vertices (x y [target-size] marker), segments, holes, regions\n";
   const int base = domain.idBase == 0 ? 0 : 1;
-  writeNodeSection(out, domain.vertices, base);
-  writeSegmentsHolesRegions(out, domain.segments, domain.holes, domain.regions, base);
-  out.save(path);
+  writeNodeSection(file, domain.vertices, base);
+  writeSegmentsHolesRegions(file.out(), domain.segments, domain.holes, domain.regions, base);
+  file.save(path);
 }
 
 void writeNode(const std::string& path, const Domain& domain) {
-  TextWriter out;
-  out << "# FrontMesh vertices: x y [target-size] marker\n";
-  writeNodeSection(out, domain.vertices, domain.idBase == 0 ? 0 : 1);
-  out.save(path);
+  TextPieces file;
+  file.out() << "# FrontMesh vertices: x y [target-size] marker\n";
+  writeNodeSection(file, domain.vertices, domain.idBase == 0 ? 0 : 1);
+  file.save(path);
 }
 
 void writeTriangleMesh(const std::string& path, const TriMesh& mesh, const std::vector<Vec2>& holes,
-                       const std::vector<Region>& regions) {
+                       const std::vector<Region>& regions, int threads) {
   const std::string base = withoutExtension(path);
   const std::string polyPath = base + ".poly";
   const bool withPoly = !mesh.segments.empty();
@@ -290,22 +299,25 @@ void writeTriangleMesh(const std::string& path, const TriMesh& mesh, const std::
       if (vertices[static_cast<size_t>(v)].marker == 0)
         vertices[static_cast<size_t>(v)].marker = s.marker;
 
-  TextWriter node;
-  node << "# FrontMesh mesh vertices: x y marker\n";
+  TextPieces node(threads);
+  node.out() << "# FrontMesh mesh vertices: x y marker\n";
   writeNodeSection(node, vertices, 1);
 
   bool withTags = false;
   auto tagOf = [&](size_t t) { return t < mesh.tags.size() ? mesh.tags[t] : 0; };
   for (size_t t = 0; t < mesh.triangles.size(); ++t) withTags = withTags || tagOf(t) != 0;
-  TextWriter ele;
-  ele << "# FrontMesh triangles (counter-clockwise)" << (withTags ? ": corners tag\n" : "\n");
-  ele << mesh.triangles.size() << " 3 " << (withTags ? 1 : 0) << '\n';
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    ele << t + 1 << ' ' << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1;
-    if (withTags) ele << ' ' << tagOf(t);
-    ele << '\n';
-  }
+  TextPieces ele(threads);
+  ele.out() << "# FrontMesh triangles (counter-clockwise)" << (withTags ? ": corners tag\n" : "\n");
+  ele.out() << mesh.triangles.size() << " 3 " << (withTags ? 1 : 0) << '\n';
+  ele.formatEach(mesh.triangles.size(), [&](TextWriter& out, size_t begin, size_t end) {
+    out.reserve((end - begin) * 40);
+    for (size_t t = begin; t < end; ++t) {
+      const Triangle& tri = mesh.triangles[t];
+      out << t + 1 << ' ' << tri[0] + 1 << ' ' << tri[1] + 1 << ' ' << tri[2] + 1;
+      if (withTags) out << ' ' << tagOf(t);
+      out << '\n';
+    }
+  });
 
   node.save(base + ".node");
   ele.save(base + ".ele");

@@ -49,9 +49,10 @@ void writePoly(const std::string& path, const Domain& domain);
 void writeNode(const std::string& path, const Domain& domain);
 // Writes X.node and X.ele (path may name either) and, when the mesh has segments, X.poly with an
 // empty vertex section, the segments, holes and regions. Refuses to replace an X.poly that
-// holds its own vertices (a domain file, likely the mesh's input).
+// holds its own vertices (a domain file, likely the mesh's input). threads: formatting (0: all);
+// the files are the same for any count.
 void writeTriangleMesh(const std::string& path, const TriMesh& mesh,
-                       const std::vector<Vec2>& holes = {},
-                       const std::vector<Region>& regions = {});
+                       const std::vector<Vec2>& holes = {}, const std::vector<Region>& regions = {},
+                       int threads = 1);
 
 }  // namespace fm

@@ -5,6 +5,7 @@
 
 #include "core/io/file_io.h"
 #include "support/cli_run.h"
+#include "support/test_meshes.h"
 #include "test_io_support.h"
 
 using namespace fm;
@@ -26,6 +27,54 @@ class TestIoConvert : public QObject {
   Q_OBJECT
 
  private slots:
+  // The writers format large files in chunks on several threads; the bytes must not depend on
+  // the thread count. 200 x 160 squares: 64000 triangles, 32361 points (chunks of 32768 items
+  // split the triangles and, through the coordinates' lines, the nodes).
+  void writesTheSameBytesOnAnyNumberOfThreads_data() {
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<int>("version");
+    QTest::addColumn<bool>("binary");
+    QTest::newRow("msh 4.1") << "out.msh" << int(MshVersion::V41) << false;
+    QTest::newRow("msh 4.1 binary") << "out.msh" << int(MshVersion::V41) << true;
+    QTest::newRow("msh 2.2") << "out.msh" << int(MshVersion::V22) << false;
+    QTest::newRow("ele") << "out.ele" << int(MshVersion::V41) << false;
+    QTest::newRow("vtu") << "out.vtu" << int(MshVersion::V41) << false;
+    QTest::newRow("fmproj") << "out.fmproj" << int(MshVersion::V41) << false;
+  }
+
+  void writesTheSameBytesOnAnyNumberOfThreads() {
+    QFETCH(QString, name);
+    QFETCH(int, version);
+    QFETCH(bool, binary);
+    TriMesh mesh = structuredRectangle(200, 160, 2.0, 1.6);
+    jitterInterior(mesh, 0.2, 7);  // coordinates of every length
+    for (int t = 0; t < mesh.numTriangles(); ++t) mesh.tags[static_cast<size_t>(t)] = 1 + t % 3;
+    const Project project{domainOf(mesh), mesh, MeshOptions{}};
+    QTemporaryDir dir;
+    std::string first;
+    for (int threads : {1, 2, 3, 0}) {
+      const std::string path = dir.filePath(QString::number(threads) + "_" + name).toStdString();
+      WriteOptions options;
+      options.mshVersion = MshVersion(version);
+      options.mshBinary = binary;
+      options.threads = threads;
+      writeFile(path, project, options);
+      const std::string bytes = readText(path);
+      QVERIFY(bytes.size() > 500000);
+      if (first.empty())
+        first = bytes;
+      else
+        QVERIFY2(bytes == first, qPrintable(QString("%1 threads differ").arg(threads)));
+    }
+    // And it reads back as the mesh written.
+    if (!name.endsWith(".vtu")) {
+      const Project read = readFile(dir.filePath("1_" + name).toStdString());
+      QVERIFY(read.mesh);
+      QCOMPARE(read.mesh->numTriangles(), mesh.numTriangles());
+      QCOMPARE(read.mesh->points, mesh.points);
+    }
+  }
+
   void samplePolyToMshLoadsInGmsh_data() {
     QTest::addColumn<QString>("version");
     QTest::newRow("4.1") << "4.1";

@@ -205,6 +205,122 @@ class TestIoGmsh : public QObject {
     }
   }
 
+  void binaryMeshRoundTrips() {
+    const TriMesh mesh = taggedGrid();
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("grid.msh").toStdString();
+    writeMsh(path, mesh, MshWriteOptions{MshVersion::V41, true});
+    QVERIFY(readText(path).rfind("$MeshFormat\n4.1 1 8\n", 0) == 0);
+    const MshContents read = readMsh(path);
+    QVERIFY(read.mesh);
+    QCOMPARE(read.version, MshVersion::V41);
+    QCOMPARE(read.mesh->points, mesh.points);
+    QCOMPARE(read.mesh->triangles, mesh.triangles);
+    QCOMPARE(read.mesh->tags, mesh.tags);
+    QCOMPARE(read.mesh->segments.size(), mesh.segments.size());
+    for (size_t i = 0; i < mesh.segments.size(); ++i) {
+      QCOMPARE(read.mesh->segments[i].a, mesh.segments[i].a);
+      QCOMPARE(read.mesh->segments[i].b, mesh.segments[i].b);
+      QCOMPARE(read.mesh->segments[i].marker, mesh.segments[i].marker);
+    }
+    // The same model as the ASCII file.
+    const std::string ascii = dir.filePath("ascii.msh").toStdString();
+    writeMsh(ascii, mesh, MshVersion::V41);
+    const MshContents fromAscii = readMsh(ascii);
+    QCOMPARE(read.domain.vertices.size(), fromAscii.domain.vertices.size());
+    QCOMPARE(read.domain.segments.size(), fromAscii.domain.segments.size());
+    QCOMPARE(read.domain.holes, fromAscii.domain.holes);
+  }
+
+  void binaryDomainRoundTrips() {
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(2, 0), Vec2(2, 1), Vec2(0, 1)}, 3);
+    d.addLoop({Vec2(0.5, 0.25), Vec2(0.5, 0.75), Vec2(0.75, 0.5)}, 0);
+    d.vertices[2].marker = 11;
+    d.addVertex(Vec2(1.5, 0.5));
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("domain.msh").toStdString();
+    writeMsh(path, d, MshWriteOptions{MshVersion::V41, true});
+    const Project read = readFile(path);
+    QVERIFY(!read.mesh);
+    QCOMPARE(read.domain.vertices.size(), d.vertices.size());
+    for (size_t v = 0; v < d.vertices.size(); ++v) {
+      QCOMPARE(read.domain.vertices[v].position, d.vertices[v].position);
+      QCOMPARE(read.domain.vertices[v].marker, d.vertices[v].marker);
+    }
+    QCOMPARE(read.domain.segments.size(), d.segments.size());
+  }
+
+  void refusesBinary22() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("grid.msh").toStdString();
+    QVERIFY_THROWS_EXCEPTION(FormatError,
+                             writeMsh(path, taggedGrid(), MshWriteOptions{MshVersion::V22, true}));
+    QVERIFY(!std::filesystem::exists(path));
+  }
+
+  // Cuts of a binary file short of its last newline (every 11th length, and the last 16) are
+  // refused with a FormatError; bytes set to 0xff (every 17th) are refused or (a changed
+  // coordinate, say) read as some valid mesh: never a crash, a hang or a huge allocation.
+  void rejectsDamagedBinary() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("grid.msh").toStdString();
+    writeMsh(path, taggedGrid(), MshWriteOptions{MshVersion::V41, true});
+    const std::string good = readText(path);
+    const std::string target = dir.filePath("damaged.msh").toStdString();
+    for (size_t keep = 0; keep + 1 < good.size(); keep += keep + 17 < good.size() ? 11 : 1) {
+      writeText(target, good.substr(0, keep));
+      QVERIFY_THROWS_EXCEPTION(FormatError, readMsh(target));
+    }
+    int refused = 0;
+    for (size_t at = 0; at < good.size(); at += 17) {
+      std::string bad = good;
+      if (bad[at] == '\xff') continue;
+      bad[at] = '\xff';
+      writeText(target, bad);
+      try {
+        const MshContents read = readMsh(target);
+        QVERIFY(read.mesh || !read.domain.vertices.empty());
+      } catch (const FormatError& e) {
+        QVERIFY(!e.problem().empty());
+        ++refused;
+      }
+    }
+    QVERIFY(refused > 0);
+  }
+
+  // The real gmsh reads our binary files (counts, area and groups as written), and we read its
+  // binary output.
+  void gmshReadsOurBinary_data() {
+    QTest::addColumn<bool>("zeroTags");
+    QTest::newRow("tagged") << false;
+    QTest::newRow("untagged, -save_all") << true;
+  }
+
+  void gmshReadsOurBinary() {
+    QFETCH(bool, zeroTags);
+    const TriMesh mesh = taggedGrid(zeroTags);
+    QTemporaryDir dir;
+    const std::string ours = dir.filePath("ours.msh").toStdString();
+    writeMsh(ours, mesh, MshWriteOptions{MshVersion::V41, true});
+    for (const std::string format : {"-format msh22", "-format msh41 -bin"}) {
+      const std::string theirs = dir.filePath("theirs.msh").toStdString();
+      QVERIFY(runGmsh(ours + " -0 -o " + theirs + " " + format + (zeroTags ? " -save_all" : "")));
+      if (format.find("-bin") != std::string::npos)
+        QVERIFY(readText(theirs).rfind("$MeshFormat\n4.1 1 8\n", 0) == 0);
+      const MshContents read = readMsh(theirs);
+      QVERIFY(read.mesh);
+      QCOMPARE(read.mesh->numPoints(), mesh.numPoints());
+      QCOMPARE(read.mesh->numTriangles(), mesh.numTriangles());
+      QCOMPARE(read.mesh->area(), mesh.area());
+      QCOMPARE(read.mesh->segments.size(), mesh.segments.size());
+      if (!zeroTags) {
+        QCOMPARE(histogram(read.mesh->tags), histogram(mesh.tags));
+        QCOMPARE(histogram(markersOf(read.mesh->segments)), histogram(markersOf(mesh.segments)));
+      }
+    }
+  }
+
   void refusesNegativePhysicalTags() {
     TriMesh mesh = taggedGrid();
     mesh.segments[0].marker = -2;

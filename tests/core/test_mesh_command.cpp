@@ -155,7 +155,9 @@ class TestMeshCommand : public QObject {
     QCOMPARE(runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--empty-zone", "-1"}).exitCode,
              2);
     QCOMPARE(runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--threads", "x"}).exitCode, 2);
-    QCOMPARE(runCli({"mesh", in, "-o", out, "--threads", "2"}).exitCode, 2);  // af has no threads
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--leaf-size", "100"}).exitCode, 2);  // af: no leaves
+    QCOMPARE(runCli({"mesh", in, "-o", out, "--threads", "2"}).exitCode, 0);      // af writes on 2
+    QCOMPARE(runCli({"mesh", in, "-o", out + ".ele", "--binary"}).exitCode, 2);   // .msh only
     QCOMPARE(
         runCli({"mesh", in, "-o", out, "--algorithm", "dc", "--trace", out + ".jsonl"}).exitCode,
         2);
