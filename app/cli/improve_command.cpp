@@ -19,8 +19,13 @@ namespace fm::cli {
 
 namespace {
 
-// The stages the options ask for, in the order cleanup, flips, smoothing; the light cleanup
-// when none is asked for.
+// Rounds of smoothing and flips at most, when both are asked for.
+constexpr int kAlternatingRounds = 8;
+
+// The stages the options ask for, in the order cleanup, smoothing, flips; the light cleanup
+// when none is asked for. Smoothing and flips together alternate, round after round, until a
+// round gains nothing (smoothing first: flips on a rough mesh lock in a connectivity that the
+// smoothing is then stuck with).
 ImproveOptions planFrom(const Arguments& args) {
   const bool any = args.has("--smooth") || args.has("--flips") || args.has("--cleanup");
   const int iterations = args.integer("--iterations", SmoothingOptions{}.iterations);
@@ -42,15 +47,6 @@ ImproveOptions planFrom(const Arguments& args) {
   ImproveOptions plan;
   plan.reportThreshold = threshold;
   if (args.has("--cleanup")) plan.stages.push_back(CleanupOptions{});
-  if (args.has("--flips")) {
-    const std::string name = args.value("--flips");
-    const auto criterion = parseFlipCriterion(name);
-    if (!criterion || *criterion == FlipCriterion::Valence)
-      throw UsageError("--flips must be delaunay, maxmin or minmax, not '" + name + "'");
-    FlipOptions flips;
-    flips.criterion = *criterion;
-    plan.stages.push_back(flips);
-  }
   if (args.has("--smooth")) {
     const std::string name = args.value("--smooth");
     const auto method = parseSmoothingMethod(name);
@@ -63,6 +59,16 @@ ImproveOptions planFrom(const Arguments& args) {
     smoothing.boundary = *boundary;
     plan.stages.push_back(smoothing);
   }
+  if (args.has("--flips")) {
+    const std::string name = args.value("--flips");
+    const auto criterion = parseFlipCriterion(name);
+    if (!criterion || *criterion == FlipCriterion::Valence)
+      throw UsageError("--flips must be delaunay, maxmin or minmax, not '" + name + "'");
+    FlipOptions flips;
+    flips.criterion = *criterion;
+    plan.stages.push_back(flips);
+  }
+  if (args.has("--flips") && args.has("--smooth")) plan.maxRounds = kAlternatingRounds;
   return plan;
 }
 
@@ -132,7 +138,7 @@ int runImprove(const Arguments& args) {
   } else {
     printSummary(std::cout, input, output, mesh, report);
   }
-  return kExitOk;
+  exitWithoutTeardown(kExitOk);
 }
 
 }  // namespace

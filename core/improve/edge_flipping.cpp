@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/geometry/predicates.h"
+#include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
@@ -75,12 +76,25 @@ EdgeFlipping::EdgeFlipping(TriMesh mesh, const FlipOptions& options)
     : mesh_(std::move(mesh)), options_(options) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   const int n = mesh_.numTriangles();
-  pending_.reserve(static_cast<size_t>(3 * n / 2 + 16));
-  for (int t = n - 1; t >= 0; --t)
-    for (int e = 2; e >= 0; --e) {
-      const int across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(e)];
-      if (across > t && !mesh_.isConstrained(t, e)) pending_.push_back(3 * t + e);
+  if (options_.focusBelow > 0) {
+    const std::vector<char> poor = trianglesBelow(mesh_, options_.focusBelow);
+    for (int t = n - 1; t >= 0; --t) {
+      if (!poor[static_cast<size_t>(t)]) continue;
+      for (int e = 2; e >= 0; --e) {
+        const int across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(e)];
+        if (across >= 0 && (across > t || !poor[static_cast<size_t>(across)]) &&
+            !mesh_.isConstrained(t, e))
+          pending_.push_back(3 * t + e);
+      }
     }
+  } else {
+    pending_.reserve(static_cast<size_t>(3 * n / 2 + 16));
+    for (int t = n - 1; t >= 0; --t)
+      for (int e = 2; e >= 0; --e) {
+        const int across = mesh_.neighbours[static_cast<size_t>(t)][static_cast<size_t>(e)];
+        if (across > t && !mesh_.isConstrained(t, e)) pending_.push_back(3 * t + e);
+      }
+  }
 
   if (options_.criterion == FlipCriterion::Valence) {
     const size_t np = static_cast<size_t>(mesh_.numPoints());

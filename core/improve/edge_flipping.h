@@ -26,9 +26,14 @@ struct FlipOptions {
   // Valence: a flip may lower the worse radius ratio of the two triangles to this fraction of
   // the old one, no further.
   double valenceQualityFactor = 0.8;
+  // When > 0, the loop starts from the edges of the triangles whose radius ratio is below it
+  // instead of from every edge (flips still push their quads' outer edges): the work follows
+  // the number of poor triangles, not the size of the mesh.
+  double focusBelow = 0.0;
 };
 
-// Lawson's flip loop: a stack of edges to test, every interior unconstrained edge at the start;
+// Lawson's flip loop: a stack of edges to test, every interior unconstrained edge at the start
+// (or those of the poor triangles, FlipOptions::focusBelow);
 // each flip pushes the four outer edges of its quad. One flip per step. Every criterion
 // strictly improves a bounded measure, so the loop ends; constrained edges never flip.
 //

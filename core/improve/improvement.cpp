@@ -18,7 +18,45 @@ Improvement::Improvement(TriMesh mesh, ImproveOptions options)
     : mesh_(std::move(mesh)), options_(std::move(options)) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   before_ = measureQuality(mesh_, options_.reportThreshold);
+  roundStart_ = bestQuality_ = before_;
+  if (options_.maxRounds > 1) best_ = std::make_shared<const TriMesh>(mesh_);
   startNextStage();
+}
+
+namespace {
+
+// What a round must gain, in worst plus mean radius ratio, for another round to start.
+constexpr double kRoundGain = 1e-5;
+
+double score(const QualitySnapshot& q) {
+  return q.inverted > 0 ? -1.0 : q.minRadiusRatio + q.meanRadiusRatio;
+}
+
+}  // namespace
+
+bool Improvement::startNextRound() {
+  if (options_.maxRounds <= 1 || options_.stages.empty()) return false;
+  ImproveOperation* running = stage();
+  const QualitySnapshot now =
+      running ? measureQuality(running->mesh(), options_.reportThreshold) : before_;
+  const bool gained = score(now) > score(roundStart_) + kRoundGain;
+  if (running && score(now) > score(bestQuality_)) {
+    bestQuality_ = now;
+    best_ = std::make_shared<const TriMesh>(running->mesh());
+  }
+  if (gained && ++round_ < options_.maxRounds) {
+    roundStart_ = now;
+    started_ = 0;
+    return true;
+  }
+  // Over: end on the best mesh (a round that lost is undone, back to the input if need be).
+  if (best_ && running && score(bestQuality_) > score(now)) {
+    running->releaseMesh();
+    mesh_ = *best_;
+    current_.emplace<std::monostate>();
+  }
+  best_.reset();
+  return false;
 }
 
 const ImproveOperation* Improvement::stage() const {
@@ -47,7 +85,8 @@ void Improvement::setRecording(bool on) {
 }
 
 void Improvement::startNextStage() {
-  while (started_ < options_.stages.size()) {
+  while (started_ < options_.stages.size() ||
+         (started_ == options_.stages.size() && startNextRound())) {
     const ImproveStage& next = options_.stages[started_++];
     // A stage starts from the quality the previous one left.
     stages_.push_back({stageName(next), stages_.empty() ? before_ : stages_.back().after, {}, 0});

@@ -21,6 +21,11 @@ std::string stageName(const ImproveStage& stage);
 struct ImproveOptions {
   std::vector<ImproveStage> stages;  // run in order
   double reportThreshold = kPoorRadiusRatio;
+  // More than 1: the stages run again, round after round (at most this many), while a round
+  // raises the worst plus the mean radius ratio; the run ends on the best mesh a round left.
+  // Flips and smoothing alternate this way, as Gmsh's optimiser does: each undoes what holds
+  // the other back.
+  int maxRounds = 1;
 };
 
 // Runs its stages one after the other as one operation, on a mesh of its own. Each stage's
@@ -55,6 +60,9 @@ class Improvement : public Operation {
   ImproveOperation* stage();
   void startNextStage();
   void finishStage();
+  // At the end of a round: keeps the mesh if it is the best so far, and starts another round
+  // when this one gained; false when the run is over.
+  bool startNextRound();
 
   TriMesh mesh_;  // the mesh before the first stage (and without stages); the stage has it
   ImproveOptions options_;
@@ -66,6 +74,10 @@ class Improvement : public Operation {
   std::int64_t steps_ = 0;
   std::int64_t stageFirstStep_ = 0;
   std::vector<StageReport> stages_;  // `after` and `counts` are filled when a stage finishes
+  int round_ = 0;
+  QualitySnapshot roundStart_;           // maxRounds > 1: the quality the round started from
+  std::shared_ptr<const TriMesh> best_;  // the best mesh a round left, shared by clones
+  QualitySnapshot bestQuality_;
 };
 
 // Runs every stage to the end on `mesh` (moved into the improvement and back, not copied) and

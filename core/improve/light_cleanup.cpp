@@ -7,11 +7,13 @@ ImproveOptions lightCleanupPlan(const LightCleanupOptions& options) {
   plan.reportThreshold = options.reportThreshold;
   FlipOptions flips;
   flips.criterion = options.flipCriterion;
+  flips.focusBelow = options.flipFocusBelow;
   SmoothingOptions smoothing;
   smoothing.method = SmoothingMethod::Smart;
   smoothing.iterations = options.sweeps;
   smoothing.boundary = options.boundary;
   smoothing.pinned = options.pinned;
+  smoothing.focusBelow = options.smoothFocusBelow;
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);
   if (options.sweeps > 0) plan.stages.emplace_back(std::in_place_type<SmoothingOptions>, smoothing);
   if (options.flips) plan.stages.emplace_back(std::in_place_type<FlipOptions>, flips);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/geometry/predicates.h"
+#include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
 
 namespace fm {
@@ -106,12 +107,27 @@ TriMesh withAdjacency(TriMesh mesh) {
 Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
     : mesh_(withAdjacency(std::move(mesh))), options_(options) {
   auto plan = std::make_shared<Plan>(
-      Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}});
-  std::vector<bool> pinned(static_cast<size_t>(mesh_.numPoints()), false);
-  for (int v : options.pinned)
-    if (v >= 0 && v < mesh_.numPoints()) pinned[static_cast<size_t>(v)] = true;
+      Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}, {}});
+  plan->canMove.assign(static_cast<size_t>(mesh_.numPoints()), 0);
   for (int v = 0; v < mesh_.numPoints(); ++v)
-    if (plan->mobility.movable(v) && !pinned[static_cast<size_t>(v)]) plan->order.push_back(v);
+    plan->canMove[static_cast<size_t>(v)] = plan->mobility.movable(v) ? 1 : 0;
+  for (int v : options.pinned)
+    if (v >= 0 && v < mesh_.numPoints()) plan->canMove[static_cast<size_t>(v)] = 0;
+  focused_ = options_.focusBelow > 0;
+  if (focused_) {
+    const std::vector<char> poor = trianglesBelow(mesh_, options_.focusBelow);
+    std::vector<char> listed(static_cast<size_t>(mesh_.numPoints()), 0);
+    for (size_t t = 0; t < poor.size(); ++t)
+      if (poor[t])
+        for (int v : mesh_.triangles[t]) listed[static_cast<size_t>(v)] = 1;
+    for (int v = 0; v < mesh_.numPoints(); ++v)
+      if (listed[static_cast<size_t>(v)] && plan->canMove[static_cast<size_t>(v)])
+        plan->order.push_back(v);
+    focusOrder_ = plan->order;
+  } else {
+    for (int v = 0; v < mesh_.numPoints(); ++v)
+      if (plan->canMove[static_cast<size_t>(v)]) plan->order.push_back(v);
+  }
   done_ = plan->order.empty() || options_.iterations <= 0;
 
   if (options_.method == SmoothingMethod::Spring) {
@@ -139,7 +155,7 @@ Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
 double Smoothing::progress() const {
   if (done_) return 1.0;
   const double withinSweep =
-      static_cast<double>(cursor_) / static_cast<double>(plan_->order.size());
+      static_cast<double>(cursor_) / static_cast<double>(std::max<size_t>(1, order().size()));
   return (sweep_ + withinSweep) / options_.iterations;
 }
 
@@ -270,7 +286,7 @@ Vec2 Smoothing::optimizedPosition(int v) const {
 }
 
 StepEvent Smoothing::step() {
-  const int v = plan_->order[cursor_];
+  const int v = order()[cursor_];
   const Vec2 from = mesh_.point(v);
   const bool sliding = plan_->mobility.kind(v) == VertexMobility::Kind::Sliding;
   auto place = [&](const Vec2& p) {
@@ -328,11 +344,12 @@ StepEvent Smoothing::step() {
     move.to = to;
     move.accepted = true;
     ++counts_.moves;
+    if (focused_) movedInSweep_.push_back(v);
   } else if (!accepted) {
     ++counts_.rejectedMoves;
   }
 
-  if (++cursor_ == plan_->order.size()) finishSweep();
+  if (++cursor_ == order().size()) finishSweep();
   return move;
 }
 
@@ -342,6 +359,21 @@ void Smoothing::finishSweep() {
   ++counts_.sweeps;
   if (sweep_ >= options_.iterations || std::sqrt(sweepMaxMove_) <= options_.tolerance) done_ = true;
   sweepMaxMove_ = 0.0;
+  if (focused_ && !done_) {
+    // The next sweep: the movable corners of the poor triangles around what this one moved.
+    std::vector<int> next;
+    for (int v : movedInSweep_)
+      for (const VertexStars::Corner& c : plan_->stars.star(v))
+        if (radiusRatio(mesh_.point(v), mesh_.point(c.next), mesh_.point(c.prev)) <
+            options_.focusBelow)
+          for (int w : {v, c.next, c.prev})
+            if (plan_->canMove[static_cast<size_t>(w)]) next.push_back(w);
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    focusOrder_ = std::move(next);
+    done_ = focusOrder_.empty();
+  }
+  movedInSweep_.clear();
 }
 
 }  // namespace fm

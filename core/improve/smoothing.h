@@ -51,6 +51,11 @@ struct SmoothingOptions {
   // Stop after a sweep in which no vertex moved more than this fraction of its mean edge length.
   double tolerance = 1e-4;
   int ascentSteps = 12;  // Optimize: ascent steps per vertex and sweep
+  // When > 0, a sweep visits only the vertices of triangles whose radius ratio is below it: the
+  // first sweep those of the poor triangles, each later one those of the poor triangles around
+  // the vertices the sweep before moved. The work then follows the number of poor triangles,
+  // not the size of the mesh.
+  double focusBelow = 0.0;
   SpringOptions spring;
 };
 
@@ -77,7 +82,8 @@ class Smoothing : public ImproveOperation {
   struct Plan {
     VertexStars stars;
     VertexMobility mobility;
-    std::vector<int> order;          // the movable vertices
+    std::vector<int> order;          // the movable vertices (all of them, or the first focus)
+    std::vector<char> canMove;       // per vertex: movable and not pinned
     std::vector<double> targetSize;  // Spring: per vertex
   };
 
@@ -88,6 +94,7 @@ class Smoothing : public ImproveOperation {
   double worstQuality(int v, const Vec2& at) const;
   bool keepsOrientation(int v, const Vec2& at) const;
   void finishSweep();
+  const std::vector<int>& order() const { return focused_ ? focusOrder_ : plan_->order; }
 
   TriMesh mesh_;
   SmoothingOptions options_;
@@ -96,6 +103,9 @@ class Smoothing : public ImproveOperation {
   int sweep_ = 0;
   double sweepMaxMove_ = 0.0;  // largest move of this sweep relative to the local edge length
   bool done_ = false;
+  bool focused_ = false;           // options_.focusBelow > 0
+  std::vector<int> focusOrder_;    // focused: this sweep's vertices
+  std::vector<int> movedInSweep_;  // focused: the vertices this sweep moved
   ImproveCounts counts_;
   std::vector<Vec2> velocity_;  // Spring
   // Optimize: reused by every step, so a batch run does not allocate per vertex.

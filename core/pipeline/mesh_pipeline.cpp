@@ -1,5 +1,7 @@
 #include "core/pipeline/mesh_pipeline.h"
 
+#include <tbb/task_arena.h>
+
 #include <chrono>
 #include <cstdio>
 
@@ -113,7 +115,9 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
   if (options.cleanup && !result.delaunay) {
     LightCleanupOptions cleanup;
     cleanup.pinned = plan.setup->topology->isolatedVertices;  // the mesh keeps them exactly
-    result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel);
+    // Its measurements run on the run's threads (the same numbers for any count).
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] { result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel); });
     result.seconds.cleanup = clock.lap();
     // The mesh is whole after a cancelled cleanup, only not as smooth.
     if (cancel.cancelled()) result.status = MeshResult::Status::Cancelled;

@@ -23,6 +23,15 @@ std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
   return values;
 }
 
+std::vector<char> trianglesBelow(const TriMesh& mesh, double threshold) {
+  std::vector<char> below(mesh.triangles.size(), 0);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    below[t] = radiusRatio(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])) < threshold;
+  }
+  return below;
+}
+
 std::optional<std::pair<double, double>> naturalRange(Metric metric) {
   switch (metric) {
     case Metric::RadiusRatio:

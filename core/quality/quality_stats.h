@@ -19,6 +19,10 @@ using TargetSizeAt = std::function<double(const Vec2&)>;
 std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
                                   const TargetSizeAt& targetAt = {});
 
+// Per triangle: 1 when its radius ratio is below `threshold` (the poor triangles a local
+// improvement starts from), else 0.
+std::vector<char> trianglesBelow(const TriMesh& mesh, double threshold);
+
 // The range a metric's values fall in by construction (radius ratio [0, 1], min angle [0, 60],
 // max angle [60, 180]); none for the unbounded aspect and size ratios.
 std::optional<std::pair<double, double>> naturalRange(Metric metric);

@@ -172,6 +172,29 @@ class TestFlips : public QObject {
     VERIFY_IMPROVED(bigFlipping.mesh(), bigDomain);
   }
 
+  // Started from the edges of the poor triangles only, the max-min loop makes the same flips as
+  // from every edge on a mesh whose poor triangles are the ones to mend, and tests fewer edges.
+  void focusedFlipsStartFromThePoorTriangles() {
+    TriMesh mesh = test::structuredRectangle(30, 30);
+    test::jitterInterior(mesh, 0.15, 3);
+    FlipOptions all;
+    all.criterion = FlipCriterion::MaxMinAngle;
+    FlipOptions focused = all;
+    focused.focusBelow = 0.7;  // the grid's right triangles have 0.83
+    EdgeFlipping everywhere(mesh, all), poorOnly(mesh, focused);
+    const double startAll = everywhere.progress(), startFocused = poorOnly.progress();
+    QCOMPARE(startAll, 0.0);
+    QCOMPARE(startFocused, 0.0);
+    std::int64_t stepsAll = runToEnd(everywhere).steps, stepsFocused = runToEnd(poorOnly).steps;
+    QVERIFY(stepsFocused < stepsAll);
+    QVERIFY(poorOnly.counts().flips > 0);
+    const QualitySnapshot a = measureQuality(everywhere.mesh()),
+                          b = measureQuality(poorOnly.mesh());
+    QVERIFY(b.minAngle >= measureQuality(mesh).minAngle);
+    QCOMPARE(b.minRadiusRatio, a.minRadiusRatio);
+    VERIFY_IMPROVED(poorOnly.mesh(), test::domainOf(mesh));
+  }
+
   void qualityFlipsImproveTheirAngle() {
     TriMesh maxmin = jittered(test::structuredRectangle(20, 20), 13);
     TriMesh minmax = maxmin;

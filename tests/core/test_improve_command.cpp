@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTextStream>
 #include <QtTest>
+#include <algorithm>
 
 #include "core/improve/improve_report.h"
 #include "core/io/file_io.h"
@@ -68,7 +69,7 @@ class TestImproveCommand : public QObject {
     QCOMPARE(after["inverted"].toInt(), 0);
     QVERIFY(stats["flips"].toInt() > 0);
     QVERIFY(stats["moves"].toInt() > 0);
-    QCOMPARE(stats["sweeps"].toInt(), 5);
+    QCOMPARE(stats["sweeps"].toInt() % 5, 0);  // 5 per round of smoothing and flips
     QVERIFY(stats["seconds"].toObject().contains("improve"));
 
     const Project read = readFile(out.toStdString());
@@ -89,18 +90,34 @@ class TestImproveCommand : public QObject {
                 "optimize", "--iterations", "2", "--threshold", "0.8", "--stats"});
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
+    // Rounds of smoothing then flips, each stage from where the previous one left the mesh,
+    // and the run ends on the best of them.
     const QJsonArray stages = stats["stages"].toArray();
-    QCOMPARE(stages.size(), 2);
-    const QJsonObject flips = stages[0].toObject(), smoothing = stages[1].toObject();
-    QCOMPARE(flips["name"].toString(), QString("delaunay flips"));
-    QCOMPARE(smoothing["name"].toString(), QString("optimize smoothing"));
-    QCOMPARE(flips["before"].toObject(), stats["before"].toObject());
-    QCOMPARE(smoothing["after"].toObject(), stats["after"].toObject());
-    QCOMPARE(smoothing["before"].toObject(), flips["after"].toObject());
-    QVERIFY(flips["flips"].toInt() > 0);
-    QCOMPARE(flips["moves"].toInt(), 0);
-    QCOMPARE(smoothing["moves"].toInt(), stats["moves"].toInt());
-    QCOMPARE(smoothing["sweeps"].toInt(), 2);
+    QVERIFY(stages.size() >= 2 && stages.size() % 2 == 0);
+    QCOMPARE(stages[0].toObject()["before"].toObject(), stats["before"].toObject());
+    auto score = [](const QJsonObject& q) {
+      return q["min_radius_ratio"].toDouble() + q["mean_radius_ratio"].toDouble();
+    };
+    double best = score(stats["before"].toObject());
+    int moves = 0, flips = 0;
+    for (int i = 0; i < stages.size(); ++i) {
+      const QJsonObject stage = stages[i].toObject();
+      QCOMPARE(stage["name"].toString(),
+               QString(i % 2 == 0 ? "optimize smoothing" : "delaunay flips"));
+      if (i > 0) QCOMPARE(stage["before"].toObject(), stages[i - 1].toObject()["after"].toObject());
+      if (i % 2 == 0) {
+        QCOMPARE(stage["sweeps"].toInt(), 2);
+        QCOMPARE(stage["flips"].toInt(), 0);
+      } else {
+        QCOMPARE(stage["moves"].toInt(), 0);
+      }
+      moves += stage["moves"].toInt();
+      flips += stage["flips"].toInt();
+      best = std::max(best, score(stage["after"].toObject()));
+    }
+    QCOMPARE(stats["moves"].toInt(), moves);
+    QCOMPARE(stats["flips"].toInt(), flips);
+    QCOMPARE(score(stats["after"].toObject()), best);
 
     // The count below the threshold is the input's own, counted here.
     const QJsonObject before = stats["before"].toObject();
@@ -112,6 +129,44 @@ class TestImproveCommand : public QObject {
                            original_.point(tri[2])) < 0.8;
     }
     QCOMPARE(before["below_threshold"].toInt(), below);
+  }
+
+  // Flips and smoothing together alternate until a round gains nothing, so the pair ends at
+  // least as good as the better of the two alone (in the worst and the mean radius ratio): on
+  // the jittered mesh, flips first and one smoothing after used to end far below the smoothing
+  // alone.
+  void flipsAndSmoothingEndAtLeastAsGoodAsEitherAlone_data() {
+    QTest::addColumn<QString>("flips");
+    QTest::addColumn<QString>("smooth");
+    QTest::newRow("delaunay + optimize") << "delaunay"
+                                         << "optimize";
+    QTest::newRow("delaunay + smart") << "delaunay"
+                                      << "smart";
+    QTest::newRow("maxmin + optimize") << "maxmin"
+                                       << "optimize";
+  }
+
+  void flipsAndSmoothingEndAtLeastAsGoodAsEitherAlone() {
+    QFETCH(QString, flips);
+    QFETCH(QString, smooth);
+    auto quality = [&](const QStringList& options) {
+      const CliRun run =
+          runCli(QStringList{"improve", input_, "-o", path("alone.ele"), "--stats"} + options);
+      if (run.exitCode != 0) qWarning("%s", qPrintable(run.err));
+      return QJsonDocument::fromJson(run.out.toUtf8()).object()["after"].toObject();
+    };
+    const QJsonObject flipped = quality({"--flips", flips});
+    const QJsonObject smoothed = quality({"--smooth", smooth});
+    const QJsonObject both = quality({"--flips", flips, "--smooth", smooth});
+    QVERIFY(!both.isEmpty());
+    for (const char* key : {"min_radius_ratio", "mean_radius_ratio"}) {
+      const double alone = std::max(flipped[key].toDouble(), smoothed[key].toDouble());
+      QVERIFY2(
+          both[key].toDouble() >= alone - 1e-12,
+          qPrintable(
+              QString("%1: %2 together, %3 alone").arg(key).arg(both[key].toDouble()).arg(alone)));
+    }
+    QCOMPARE(both["inverted"].toInt(), 0);
   }
 
   void printsATableWithoutStats() {

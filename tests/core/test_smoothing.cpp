@@ -1,8 +1,10 @@
 #include <QtTest>
+#include <set>
 
 #include "core/geometry/predicates.h"
 #include "core/improve/improve_report.h"
 #include "core/improve/smoothing.h"
+#include "core/quality/triangle_quality.h"
 #include "support/test_meshes.h"
 
 using namespace fm;
@@ -332,6 +334,38 @@ class TestSmoothing : public QObject {
     QCOMPARE(steps, 2 * interior);
     QCOMPARE(smoothing.counts().sweeps, std::int64_t(2));
     QCOMPARE(smoothing.counts().moves + smoothing.counts().rejectedMoves, std::int64_t(steps));
+  }
+
+  // Focused on the triangles below 0.5, the first sweep visits exactly their movable corners,
+  // and each later one only corners of poor triangles around what the sweep before moved.
+  void focusedSweepsVisitOnlyThePoorNeighbourhoods() {
+    TriMesh mesh = test::structuredRectangle(16, 16);
+    test::jitterInterior(mesh, 0.3, 5);
+    SmoothingOptions options;
+    options.iterations = 4;
+    options.tolerance = 0;
+    options.focusBelow = 0.5;
+    const std::vector<bool> interior = test::interiorVertices(mesh);
+    std::set<int> firstSweep;
+    for (const Triangle& t : mesh.triangles)
+      if (radiusRatio(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2])) < 0.5)
+        for (int v : t)
+          if (interior[static_cast<size_t>(v)]) firstSweep.insert(v);
+    QVERIFY2(!firstSweep.empty() && firstSweep.size() < size_t(15 * 15) / 2,
+             qPrintable(QString::number(firstSweep.size())));
+    Smoothing smoothing(mesh, options);
+    std::vector<int> visited;
+    while (!smoothing.done() && smoothing.counts().sweeps == 0)
+      visited.push_back(std::get<VertexMove>(smoothing.step()).vertex);
+    QCOMPARE(std::set<int>(visited.begin(), visited.end()), firstSweep);
+    QCOMPARE(visited.size(), firstSweep.size());
+    runToEnd(smoothing);
+    const QualitySnapshot before = measureQuality(mesh), after = measureQuality(smoothing.mesh());
+    QVERIFY(after.minRadiusRatio >= before.minRadiusRatio);
+    QVERIFY(after.belowThreshold < before.belowThreshold);
+    QVERIFY(smoothing.counts().moves + smoothing.counts().rejectedMoves <
+            std::int64_t(4 * 15 * 15));
+    VERIFY_IMPROVED(smoothing.mesh(), test::domainOf(mesh));
   }
 
   void stopsWhenConverged() {
