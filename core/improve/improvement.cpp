@@ -32,6 +32,13 @@ double score(const QualitySnapshot& q) {
   return q.inverted > 0 ? -1.0 : q.minRadiusRatio + q.meanRadiusRatio;
 }
 
+// a is at least as good as b in the worst and in the mean radius ratio, and better in one.
+bool dominates(const QualitySnapshot& a, const QualitySnapshot& b) {
+  return a.inverted <= b.inverted && a.minRadiusRatio >= b.minRadiusRatio &&
+         a.meanRadiusRatio >= b.meanRadiusRatio &&
+         (a.minRadiusRatio > b.minRadiusRatio || a.meanRadiusRatio > b.meanRadiusRatio);
+}
+
 }  // namespace
 
 bool Improvement::startNextRound() {
@@ -40,17 +47,15 @@ bool Improvement::startNextRound() {
   const QualitySnapshot now =
       running ? measureQuality(running->mesh(), options_.reportThreshold) : before_;
   const bool gained = score(now) > score(roundStart_) + kRoundGain;
-  if (running && score(now) > score(bestQuality_)) {
-    bestQuality_ = now;
-    best_ = std::make_shared<const TriMesh>(running->mesh());
-  }
   if (gained && ++round_ < options_.maxRounds) {
     roundStart_ = now;
     started_ = 0;
     return true;
   }
-  // Over: end on the best mesh (a round that lost is undone, back to the input if need be).
-  if (best_ && running && score(bestQuality_) > score(now)) {
+  // Over: end on the best mesh (what came after it is undone, back to the input if need be).
+  if (best_ && running &&
+      !(now.minRadiusRatio >= bestQuality_.minRadiusRatio &&
+        now.meanRadiusRatio >= bestQuality_.meanRadiusRatio)) {
     running->releaseMesh();
     mesh_ = *best_;
     current_.emplace<std::monostate>();
@@ -114,6 +119,12 @@ void Improvement::finishStage() {
   finished.after = finished.steps > 0 ? measureQuality(running.mesh(), options_.reportThreshold)
                                       : finished.before;
   finished_ += finished.counts;
+  // Rounds: the best mesh is one no later stage beats in both the worst and the mean radius
+  // ratio, so the run ends at least as good as its first stage alone.
+  if (options_.maxRounds > 1 && finished.steps > 0 && dominates(finished.after, bestQuality_)) {
+    bestQuality_ = finished.after;
+    best_ = std::make_shared<const TriMesh>(running.mesh());
+  }
 }
 
 StepEvent Improvement::step() {

@@ -22,7 +22,8 @@ struct ImproveOptions {
   std::vector<ImproveStage> stages;  // run in order
   double reportThreshold = kPoorRadiusRatio;
   // More than 1: the stages run again, round after round (at most this many), while a round
-  // raises the worst plus the mean radius ratio; the run ends on the best mesh a round left.
+  // raises the worst plus the mean radius ratio; the run ends on the best mesh a stage left,
+  // one that no later stage beat in both the worst and the mean radius ratio.
   // Flips and smoothing alternate this way, as Gmsh's optimiser does: each undoes what holds
   // the other back.
   int maxRounds = 1;

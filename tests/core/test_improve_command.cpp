@@ -91,14 +91,10 @@ class TestImproveCommand : public QObject {
     QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     const QJsonObject stats = QJsonDocument::fromJson(run.out.toUtf8()).object();
     // Rounds of smoothing then flips, each stage from where the previous one left the mesh,
-    // and the run ends on the best of them.
+    // and the run ends at least as good as the first smoothing, in the worst and the mean.
     const QJsonArray stages = stats["stages"].toArray();
     QVERIFY(stages.size() >= 2 && stages.size() % 2 == 0);
     QCOMPARE(stages[0].toObject()["before"].toObject(), stats["before"].toObject());
-    auto score = [](const QJsonObject& q) {
-      return q["min_radius_ratio"].toDouble() + q["mean_radius_ratio"].toDouble();
-    };
-    double best = score(stats["before"].toObject());
     int moves = 0, flips = 0;
     for (int i = 0; i < stages.size(); ++i) {
       const QJsonObject stage = stages[i].toObject();
@@ -113,11 +109,13 @@ class TestImproveCommand : public QObject {
       }
       moves += stage["moves"].toInt();
       flips += stage["flips"].toInt();
-      best = std::max(best, score(stage["after"].toObject()));
     }
     QCOMPARE(stats["moves"].toInt(), moves);
     QCOMPARE(stats["flips"].toInt(), flips);
-    QCOMPARE(score(stats["after"].toObject()), best);
+    const QJsonObject first = stages[0].toObject()["after"].toObject();
+    const QJsonObject after = stats["after"].toObject();
+    for (const char* key : {"min_radius_ratio", "mean_radius_ratio"})
+      QVERIFY(after[key].toDouble() >= first[key].toDouble());
 
     // The count below the threshold is the input's own, counted here.
     const QJsonObject before = stats["before"].toObject();
