@@ -18,7 +18,50 @@ Improvement::Improvement(TriMesh mesh, ImproveOptions options)
     : mesh_(std::move(mesh)), options_(std::move(options)) {
   if (!mesh_.hasAdjacency()) mesh_.buildAdjacency();
   before_ = measureQuality(mesh_, options_.reportThreshold);
+  roundStart_ = bestQuality_ = before_;
+  if (options_.maxRounds > 1) best_ = std::make_shared<const TriMesh>(mesh_);
   startNextStage();
+}
+
+namespace {
+
+// What a round must gain, in worst plus mean radius ratio, for another round to start.
+constexpr double kRoundGain = 1e-5;
+
+double score(const QualitySnapshot& q) {
+  return q.inverted > 0 ? -1.0 : q.minRadiusRatio + q.meanRadiusRatio;
+}
+
+// a is at least as good as b in the worst and in the mean radius ratio, and better in one.
+bool dominates(const QualitySnapshot& a, const QualitySnapshot& b) {
+  return a.inverted <= b.inverted && a.minRadiusRatio >= b.minRadiusRatio &&
+         a.meanRadiusRatio >= b.meanRadiusRatio &&
+         (a.minRadiusRatio > b.minRadiusRatio || a.meanRadiusRatio > b.meanRadiusRatio);
+}
+
+}  // namespace
+
+bool Improvement::startNextRound() {
+  if (options_.maxRounds <= 1 || options_.stages.empty()) return false;
+  ImproveOperation* running = stage();
+  const QualitySnapshot now =
+      running ? measureQuality(running->mesh(), options_.reportThreshold) : before_;
+  const bool gained = score(now) > score(roundStart_) + kRoundGain;
+  if (gained && ++round_ < options_.maxRounds) {
+    roundStart_ = now;
+    started_ = 0;
+    return true;
+  }
+  // Over: end on the best mesh (what came after it is undone, back to the input if need be).
+  if (best_ && running &&
+      !(now.minRadiusRatio >= bestQuality_.minRadiusRatio &&
+        now.meanRadiusRatio >= bestQuality_.meanRadiusRatio)) {
+    running->releaseMesh();
+    mesh_ = *best_;
+    current_.emplace<std::monostate>();
+  }
+  best_.reset();
+  return false;
 }
 
 const ImproveOperation* Improvement::stage() const {
@@ -47,7 +90,8 @@ void Improvement::setRecording(bool on) {
 }
 
 void Improvement::startNextStage() {
-  while (started_ < options_.stages.size()) {
+  while (started_ < options_.stages.size() ||
+         (started_ == options_.stages.size() && startNextRound())) {
     const ImproveStage& next = options_.stages[started_++];
     // A stage starts from the quality the previous one left.
     stages_.push_back({stageName(next), stages_.empty() ? before_ : stages_.back().after, {}, 0});
@@ -75,6 +119,12 @@ void Improvement::finishStage() {
   finished.after = finished.steps > 0 ? measureQuality(running.mesh(), options_.reportThreshold)
                                       : finished.before;
   finished_ += finished.counts;
+  // Rounds: the best mesh is one no later stage beats in both the worst and the mean radius
+  // ratio, so the run ends at least as good as its first stage alone.
+  if (options_.maxRounds > 1 && finished.steps > 0 && dominates(finished.after, bestQuality_)) {
+    bestQuality_ = finished.after;
+    best_ = std::make_shared<const TriMesh>(running.mesh());
+  }
 }
 
 StepEvent Improvement::step() {
