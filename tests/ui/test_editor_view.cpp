@@ -463,6 +463,11 @@ class TestEditorView : public QObject {
     doc().undoStack()->undo();
     QCOMPARE(doc().domain().segments.size(), size_t(4));
     QVERIFY(!advice->isHidden());
+    // Ruppert takes no h: nothing to advise about it.
+    MeshOptions ruppert = doc().options();
+    ruppert.algorithm = Algorithm::Ruppert;
+    doc().setOptions(ruppert);
+    QVERIFY(advice->isHidden());
   }
 
   void unsavedChangesArePrompted() {

@@ -325,8 +325,11 @@ void MesherPanel::updateEnabled() {
 void MesherPanel::updateSizeAdvice() {
   const MeshOptions& o = document_.options();
   const double longest = longestSegment(document_.domain());
-  // Only a boundary kept as given grades from its long segments; else they are split to h.
-  const bool coarse = o.keepBoundary && !o.size.automatic && o.size.h > 0 &&
+  // Only the front meshers take h, and only a boundary kept as given grades from its long
+  // segments; else they are split to h.
+  const bool front =
+      o.algorithm == Algorithm::AdvancingFront || o.algorithm == Algorithm::DivideAndConquer;
+  const bool coarse = front && o.keepBoundary && !o.size.automatic && o.size.h > 0 &&
                       longest > kCoarseBoundaryRatio * o.size.h && !job_->isRunning();
   if (coarse)
     sizeAdviceText_->setText(
