@@ -1,7 +1,7 @@
 file(GLOB FRONTMESH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
 add_executable(frontmesh-cli ${FRONTMESH_CLI_SOURCES})
-target_link_libraries(frontmesh-cli PRIVATE frontmesh_core)
+target_link_libraries(frontmesh-cli PRIVATE frontmesh_core TBB::tbb)
 target_compile_options(frontmesh-cli PRIVATE ${FRONTMESH_WARNINGS})
 
 include(GNUInstallDirs)

@@ -1,4 +1,6 @@
 // frontmesh-cli mesh: validate a domain, mesh it, optionally clean up, write the mesh.
+#include <tbb/global_control.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -6,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -184,6 +187,12 @@ int runMesh(const Arguments& args) {
        options.algorithm == Algorithm::DivideAndConquer) &&
       (args.has("--min-angle") || args.has("--max-area")))
     options.minAngleGuarantee = true;
+
+  // --threads bounds every parallel part of the run: meshing, cleanup, writing, the statistics.
+  std::optional<tbb::global_control> threadLimit;
+  if (options.threads > 0)
+    threadLimit.emplace(tbb::global_control::max_allowed_parallelism,
+                        static_cast<size_t>(options.threads));
 
   MeshPlan plan = planMesh(project.domain, options);
   std::ofstream traceFile;

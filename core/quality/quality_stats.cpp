@@ -1,5 +1,9 @@
 #include "core/quality/quality_stats.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,16 +13,27 @@ namespace fm {
 std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
                                   const TargetSizeAt& targetAt) {
   std::vector<double> values(mesh.triangles.size());
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    const Vec2& a = mesh.point(tri[0]);
-    const Vec2& b = mesh.point(tri[1]);
-    const Vec2& c = mesh.point(tri[2]);
-    double target = std::numeric_limits<double>::quiet_NaN();
-    if (metric == Metric::SizeRatio && targetAt) target = targetAt((a + b + c) / 3.0);
-    values[t] = metric == Metric::SizeRatio && !(target > 0)
-                    ? std::numeric_limits<double>::quiet_NaN()
-                    : evaluate(metric, a, b, c, target);
+  auto evaluateRange = [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t) {
+      const Triangle& tri = mesh.triangles[t];
+      const Vec2& a = mesh.point(tri[0]);
+      const Vec2& b = mesh.point(tri[1]);
+      const Vec2& c = mesh.point(tri[2]);
+      double target = std::numeric_limits<double>::quiet_NaN();
+      if (metric == Metric::SizeRatio && targetAt) target = targetAt((a + b + c) / 3.0);
+      values[t] = metric == Metric::SizeRatio && !(target > 0)
+                      ? std::numeric_limits<double>::quiet_NaN()
+                      : evaluate(metric, a, b, c, target);
+    }
+  };
+  // Each value on its own: the same on any number of threads. The size field may not be safe
+  // to call from several threads, so the size ratio stays on this one.
+  if (metric == Metric::SizeRatio) {
+    evaluateRange(0, values.size());
+  } else {
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, values.size(), 1 << 14),
+        [&](const tbb::blocked_range<size_t>& r) { evaluateRange(r.begin(), r.end()); });
   }
   return values;
 }
@@ -131,7 +146,7 @@ QualitySummary summarizeQuality(const std::vector<double>& values, double thresh
   }
   s.count = static_cast<int>(sorted.size());
   if (sorted.empty()) return s;
-  std::sort(sorted.begin(), sorted.end());
+  tbb::parallel_sort(sorted.begin(), sorted.end());  // sorted is sorted: the same on any threads
   double sum = 0;
   for (double v : sorted) sum += v;
   s.min = sorted.front();
