@@ -1,5 +1,9 @@
 #include "app/cli/commands.h"
 
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
 namespace fm::cli {
 
 // Defined in the <name>_command.cpp files.
@@ -18,6 +22,13 @@ const std::vector<Command>& commands() {
       simplifyCommand(), improveCommand(), refineCommand(), qualityCommand(),
   };
   return all;
+}
+
+void exitWithoutTeardown(int code) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
 }
 
 }  // namespace fm::cli
