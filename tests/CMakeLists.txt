@@ -20,7 +20,11 @@ function(frontmesh_add_tests dir)
       FRONTMESH_CLI="$<TARGET_FILE:frontmesh-cli>")
     add_dependencies(${name} frontmesh-cli)
     add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES LABELS ${dir} TIMEOUT 600)
+    # A scratch folder of its own (QDir::tempPath() follows TMPDIR): tests write files by fixed
+    # names, and two runs of the suite at once must not share them.
+    set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch/${name})
+    file(MAKE_DIRECTORY ${scratch})
+    set_tests_properties(${name} PROPERTIES LABELS ${dir} TIMEOUT 600 ENVIRONMENT "TMPDIR=${scratch}")
   endforeach()
 endfunction()
 
