@@ -1,5 +1,7 @@
 #include "core/io/step_trace.h"
 
+#include <climits>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -89,9 +91,23 @@ StepTrace readStepTrace(const std::string& path) {
   std::string text;
   int lineNumber = 0;
   bool header = false;
-  auto edges = [](const json& j) {
+  // JSON numbers as integers: a float, or an integer out of range, is an error (nlohmann's own
+  // conversion of 6e124 to int is undefined behaviour).
+  auto wide = [&](const json& v) -> std::int64_t {
+    if (!v.is_number_integer() ||
+        (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX)))
+      throw FormatError(path, lineNumber, "expected an integer, not " + v.dump());
+    return v.get<std::int64_t>();
+  };
+  auto integer = [&](const json& v) -> int {
+    const std::int64_t x = wide(v);
+    if (x < INT_MIN || x > INT_MAX)
+      throw FormatError(path, lineNumber, "integer " + v.dump() + " is out of range");
+    return static_cast<int>(x);
+  };
+  auto edges = [&](const json& j) {
     std::vector<DirectedEdge> out;
-    for (const json& e : j) out.emplace_back(e.at(0).get<int>(), e.at(1).get<int>());
+    for (const json& e : j) out.emplace_back(integer(e.at(0)), integer(e.at(1)));
     return out;
   };
   while (std::getline(in, text)) {
@@ -104,7 +120,7 @@ StepTrace readStepTrace(const std::string& path) {
         if (line.value("format", "") != kFormat)
           throw FormatError(path, lineNumber,
                             std::string("the first line must be the \"") + kFormat + "\" header");
-        if (line.at("version").get<int>() != kVersion)
+        if (integer(line.at("version")) != kVersion)
           throw FormatError(path, lineNumber, "unsupported trace version");
         for (const json& p : line.at("points"))
           trace.points.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
@@ -123,17 +139,17 @@ StepTrace readStepTrace(const std::string& path) {
             error.kind = static_cast<OperationError::Kind>(k);
         error.where =
             Vec2(line.at("where").at(0).get<double>(), line.at("where").at(1).get<double>());
-        error.vertices = line.at("vertices").get<std::vector<int>>();
+        for (const json& v : line.at("vertices")) error.vertices.push_back(integer(v));
         trace.error = std::move(error);
         continue;
       }
       FrontStep s;
-      s.step = line.at("step").get<std::int64_t>();
+      s.step = wide(line.at("step"));
       if (s.step != static_cast<std::int64_t>(trace.steps.size()))
         throw FormatError(path, lineNumber,
                           "step " + std::to_string(s.step) + " where step " +
                               std::to_string(trace.steps.size()) + " was expected");
-      s.base = {line.at("base").at(0).get<int>(), line.at("base").at(1).get<int>()};
+      s.base = {integer(line.at("base").at(0)), integer(line.at("base").at(1))};
       s.opt = Vec2(line.at("opt").at(0).get<double>(), line.at("opt").at(1).get<double>());
       s.radii = line.at("radii").get<std::vector<double>>();
       for (const json& c : line.at("candidates")) {
@@ -141,19 +157,19 @@ StepTrace readStepTrace(const std::string& path) {
         if (!verdict)
           throw FormatError(path, lineNumber,
                             "unknown verdict \"" + c.at("verdict").get<std::string>() + "\"");
-        s.candidates.push_back({c.at("vertex").get<int>(),
+        s.candidates.push_back({integer(c.at("vertex")),
                                 Vec2(c.at("x").get<double>(), c.at("y").get<double>()), *verdict,
                                 c.at("score").get<double>()});
       }
-      s.chosen = line.at("chosen").get<int>();
+      s.chosen = integer(line.at("chosen"));
       s.apex =
           Vec2(line.at("chosen_xy").at(0).get<double>(), line.at("chosen_xy").at(1).get<double>());
       s.newVertex = line.at("new_vertex").get<bool>();
       s.fallback = line.value("fallback", false);
-      s.triangle = line.at("triangle").get<std::array<int, 3>>();
+      for (size_t k = 0; k < 3; ++k) s.triangle[k] = integer(line.at("triangle").at(k));
       s.removed = edges(line.at("removed"));
       s.added = edges(line.at("added"));
-      s.frontSize = line.value("front_size", std::int64_t{0});
+      if (const auto f = line.find("front_size"); f != line.end()) s.frontSize = wide(*f);
       trace.steps.push_back(std::move(s));
     } catch (const json::exception& e) {
       throw FormatError(path, lineNumber, std::string("malformed trace line: ") + e.what());
