@@ -324,8 +324,7 @@ class SvgReader {
     const std::string* value = t.find(key);
     if (!value) return fallback;
     Numbers numbers(*value, *this, t.line);
-    const double v = numbers.number(key);  // a unit after it ("px") is ignored
-    return v;
+    return numbers.number(key);  // a unit after it ("px") is ignored
   }
 
   // --- elements -------------------------------------------------------------------------------

@@ -19,8 +19,10 @@
 #include "core/pipeline/mesh_pipeline.h"
 #include "support/delaunay_checks.h"
 #include "support/random_domains.h"
+#include "support/test_files.h"
 
 using namespace fm;
+using fm::test::polyFiles;
 using fm::testing::constrainedDelaunayViolation;
 using fm::testing::emptyCircleViolation;
 
@@ -91,13 +93,6 @@ Domain scaled(const Domain& domain, double factor) {
     if (r.maxArea > 0) r.maxArea *= factor * factor;
   }
   return d;
-}
-
-QStringList polyFiles(const QString& dir) {
-  QStringList paths;
-  for (const QString& name : QDir(dir).entryList({"*.poly"}, QDir::Files))
-    paths << dir + "/" + name;
-  return paths;
 }
 
 }  // namespace

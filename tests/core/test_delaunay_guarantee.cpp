@@ -13,8 +13,10 @@
 #include "support/cli_run.h"
 #include "support/random_domains.h"
 #include "support/refinement_checks.h"
+#include "support/test_files.h"
 
 using namespace fm;
+using fm::test::polyFiles;
 using fm::testing::refinementProblem;
 
 namespace {
@@ -48,13 +50,6 @@ double kept(const TriMesh& a, const TriMesh& b) {
   int same = 0;
   for (const Triangle& c : a.triangles) same += inB.count(key(a, c)) ? 1 : 0;
   return double(same) / std::max(1, a.numTriangles());
-}
-
-QStringList polyFiles(const QString& dir) {
-  QStringList paths;
-  for (const QString& name : QDir(dir).entryList({"*.poly"}, QDir::Files))
-    paths << dir + "/" + name;
-  return paths;
 }
 
 }  // namespace

@@ -21,8 +21,10 @@
 #include "support/delaunay_checks.h"
 #include "support/random_domains.h"
 #include "support/refinement_checks.h"
+#include "support/test_files.h"
 
 using namespace fm;
+using fm::test::polyFiles;
 using fm::testing::refinementProblem;
 
 namespace {
@@ -35,13 +37,6 @@ MeshResult ruppert(const Domain& domain, double minAngle, double maxArea = 0.0,
   options.delaunay.maxArea = maxArea;
   options.delaunay.steinerBudget = budget;
   return meshDomain(domain, options);
-}
-
-QStringList polyFiles(const QString& dir) {
-  QStringList paths;
-  for (const QString& name : QDir(dir).entryList({"*.poly"}, QDir::Files))
-    paths << dir + "/" + name;
-  return paths;
 }
 
 Domain scaled(const Domain& domain, double factor) {

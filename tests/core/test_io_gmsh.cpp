@@ -15,6 +15,19 @@ using namespace fm::test;
 
 namespace {
 
+// The mesh read back is the one written: points, triangles, tags and segments.
+void compareMeshes(const TriMesh& got, const TriMesh& want) {
+  QCOMPARE(got.points, want.points);
+  QCOMPARE(got.triangles, want.triangles);
+  QCOMPARE(got.tags, want.tags);
+  QCOMPARE(got.segments.size(), want.segments.size());
+  for (size_t i = 0; i < want.segments.size(); ++i) {
+    QCOMPARE(got.segments[i].a, want.segments[i].a);
+    QCOMPARE(got.segments[i].b, want.segments[i].b);
+    QCOMPARE(got.segments[i].marker, want.segments[i].marker);
+  }
+}
+
 // Runs gmsh quietly; true when it exits with 0.
 bool runGmsh(const std::string& arguments) {
   const std::string command = "gmsh " + arguments + " > /dev/null 2>&1";
@@ -164,15 +177,8 @@ class TestIoGmsh : public QObject {
     writeMsh(path, mesh, MshVersion(version));
     const MshContents read = readMsh(path);
     QVERIFY(read.mesh);
-    QCOMPARE(read.mesh->points, mesh.points);
-    QCOMPARE(read.mesh->triangles, mesh.triangles);
-    QCOMPARE(read.mesh->tags, mesh.tags);
-    QCOMPARE(read.mesh->segments.size(), mesh.segments.size());
-    for (size_t i = 0; i < mesh.segments.size(); ++i) {
-      QCOMPARE(read.mesh->segments[i].a, mesh.segments[i].a);
-      QCOMPARE(read.mesh->segments[i].b, mesh.segments[i].b);
-      QCOMPARE(read.mesh->segments[i].marker, mesh.segments[i].marker);
-    }
+    compareMeshes(*read.mesh, mesh);
+    if (QTest::currentTestFailed()) return;
     // The domain: the 14 boundary edges and the 3-edge constraint.
     QCOMPARE(read.domain.segments.size(), size_t(17));
     QCOMPARE(read.domain.vertices.size(), size_t(4 + 4 + 3 + 3 + 1 + 1));
@@ -214,15 +220,8 @@ class TestIoGmsh : public QObject {
     const MshContents read = readMsh(path);
     QVERIFY(read.mesh);
     QCOMPARE(read.version, MshVersion::V41);
-    QCOMPARE(read.mesh->points, mesh.points);
-    QCOMPARE(read.mesh->triangles, mesh.triangles);
-    QCOMPARE(read.mesh->tags, mesh.tags);
-    QCOMPARE(read.mesh->segments.size(), mesh.segments.size());
-    for (size_t i = 0; i < mesh.segments.size(); ++i) {
-      QCOMPARE(read.mesh->segments[i].a, mesh.segments[i].a);
-      QCOMPARE(read.mesh->segments[i].b, mesh.segments[i].b);
-      QCOMPARE(read.mesh->segments[i].marker, mesh.segments[i].marker);
-    }
+    compareMeshes(*read.mesh, mesh);
+    if (QTest::currentTestFailed()) return;
     // The same model as the ASCII file.
     const std::string ascii = dir.filePath("ascii.msh").toStdString();
     writeMsh(ascii, mesh, MshVersion::V41);
