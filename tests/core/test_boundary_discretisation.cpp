@@ -1,7 +1,7 @@
 // The boundary's discretisation before meshing: long segments split to the local size, the
 // domain's vertices first, the markers passed to the pieces, and the slivers of a coarse polygon
 // gone.
-#include <QtTest>
+#include <QTest>
 #include <algorithm>
 #include <cmath>
 

@@ -3,7 +3,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 #include "core/io/file_io.h"
 #include "support/cli_run.h"

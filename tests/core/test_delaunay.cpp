@@ -3,7 +3,7 @@
 // outline and random domain, and the degenerate inputs (collinear runs, cocircular grids,
 // points 1 ulp apart, tiny and huge coordinates).
 #include <QDir>
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 #include <memory>
 

@@ -4,7 +4,7 @@
 #include <QDir>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QtTest>
+#include <QTest>
 #include <set>
 
 #include "core/io/file_io.h"

@@ -1,7 +1,7 @@
 // Divide and conquer: conforming meshes of the samples and the random set, the same mesh for any
 // thread count, a well-formed partition event stream, and the empty zone's effect on the merge
 // zones (seed 000, slide 27).
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 #include <map>
 #include <numbers>

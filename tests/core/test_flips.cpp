@@ -1,4 +1,4 @@
-#include <QtTest>
+#include <QTest>
 
 #include "core/geometry/predicates.h"
 #include "core/improve/edge_flipping.h"

@@ -1,4 +1,4 @@
-#include <QtTest>
+#include <QTest>
 
 #include "core/domain/validate.h"
 #include "core/mesh/verify_topology.h"

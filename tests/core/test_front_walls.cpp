@@ -1,7 +1,7 @@
 // The advancing front restricted to a box (the walls divide and conquer builds on): triangles
 // stay strictly inside, what cannot advance is exposed, obstacles are never crossed, and a second
 // run from the exposed edges completes a conforming mesh.
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 #include <map>
 #include <numbers>

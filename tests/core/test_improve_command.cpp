@@ -3,8 +3,8 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QTextStream>
-#include <QtTest>
 #include <algorithm>
 
 #include "core/improve/improve_report.h"

@@ -1,4 +1,4 @@
-#include <QtTest>
+#include <QTest>
 
 #include "core/improve/improve_report.h"
 #include "core/quality/triangle_quality.h"

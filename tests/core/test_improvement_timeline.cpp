@@ -1,7 +1,7 @@
 // An Improvement owns its mesh and clones: a clone taken mid-run is an independent copy whose
 // steps are the original's, so a StepTimeline seeks an improvement back and forth and lands on
 // the mesh a straight run makes; the batch path moves the mesh in and out.
-#include <QtTest>
+#include <QTest>
 #include <map>
 #include <random>
 

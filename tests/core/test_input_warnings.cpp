@@ -1,6 +1,6 @@
 // Warnings about valid input that bounds the mesh's quality: sharp corners, vertices near other
 // segments, length jumps. Located, shown by check, and never a reason to refuse meshing.
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 
 #include "core/domain/input_warnings.h"

@@ -1,6 +1,6 @@
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 #include <cstdlib>
 
 #include "core/io/file_io.h"

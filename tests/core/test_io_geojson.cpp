@@ -1,6 +1,6 @@
 // The GeoJSON reader: polygons and multipolygons with holes, projected about the centroid, loops
 // named from the properties; the real outlines read as their .poly, mesh and conform.
-#include <QtTest>
+#include <QTest>
 #include <filesystem>
 #include <fstream>
 

@@ -4,7 +4,7 @@
 // what the file claims.
 #include <sys/resource.h>
 
-#include <QtTest>
+#include <QTest>
 
 #include "core/io/file_io.h"
 #include "core/io/text_io.h"

@@ -1,4 +1,4 @@
-#include <QtTest>
+#include <QTest>
 
 #include "core/io/file_io.h"
 #include "core/io/project_format.h"

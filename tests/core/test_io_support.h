@@ -2,7 +2,7 @@
 
 // Shared by the io test suites: files in temporary directories, and the damaged variants of a
 // good file that every reader must reject with a located FormatError.
-#include <QtTest>
+#include <QTest>
 #include <fstream>
 #include <functional>
 #include <sstream>

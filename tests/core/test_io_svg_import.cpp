@@ -1,6 +1,6 @@
 // The SVG reader: paths with every command, shapes, transforms, holes by nesting, curves within
 // the tolerance, located errors; real icons read, validate and mesh.
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 #include <filesystem>
 #include <fstream>

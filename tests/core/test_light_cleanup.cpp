@@ -1,4 +1,4 @@
-#include <QtTest>
+#include <QTest>
 
 #include "core/improve/light_cleanup.h"
 #include "support/test_meshes.h"

@@ -1,5 +1,5 @@
 // makeMesher: the one way from a domain and options to a mesher, with the options checked once.
-#include <QtTest>
+#include <QTest>
 #include <stdexcept>
 
 #include "core/mesh/verify_topology.h"

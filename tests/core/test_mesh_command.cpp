@@ -1,4 +1,7 @@
-#include <QtTest>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
 #include <cmath>
 #include <csignal>
 #include <fstream>

@@ -1,6 +1,6 @@
 // OperationError: a kind to test on, and a message whose vertex ids count as the input file
 // does (renumbered after a mesher that ran on local ids).
-#include <QtTest>
+#include <QTest>
 
 #include "core/operation/operation_error.h"
 

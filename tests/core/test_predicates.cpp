@@ -1,6 +1,6 @@
 #include <gmpxx.h>
 
-#include <QtTest>
+#include <QTest>
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -1,6 +1,6 @@
 // repairDomain on constructed defects (duplicates, zero length, crossing, overlap, spike, gap):
 // each change reported with where, the result valid and meshable; a valid domain never changes.
-#include <QtTest>
+#include <QTest>
 #include <filesystem>
 
 #include "core/domain/repair.h"

@@ -1,5 +1,5 @@
 #include <QDir>
-#include <QtTest>
+#include <QTest>
 #include <algorithm>
 #include <cmath>
 

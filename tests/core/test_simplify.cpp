@@ -1,6 +1,6 @@
 // Simplify: Douglas-Peucker within the tolerance, corners and marker changes kept, never a
 // crossing; real outlines and every sample stay valid and mesh.
-#include <QtTest>
+#include <QTest>
 #include <cmath>
 #include <filesystem>
 

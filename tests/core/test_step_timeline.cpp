@@ -1,6 +1,6 @@
 // The step controls' model and the front debugger's core: rewinding an operation through kept
 // snapshots, replaying a trace, the front checks, and front states saved as domains.
-#include <QtTest>
+#include <QTest>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

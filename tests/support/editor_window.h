@@ -7,7 +7,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QStandardPaths>
-#include <QtTest>
+#include <QTest>
 
 #include "core/mesh/tri_mesh.h"
 #include "ui/main_window.h"

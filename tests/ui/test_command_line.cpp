@@ -9,7 +9,7 @@
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 #include "core/io/file_io.h"
 #include "core/quality/triangle_quality.h"

@@ -1,6 +1,6 @@
 // The document model, its undoable commands and the boundary edits, without widgets.
 #include <QSignalSpy>
-#include <QtTest>
+#include <QTest>
 
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"

@@ -2,7 +2,7 @@
 // file, history and modified state are what they were before.
 #include <QFile>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 #include "support/editor_window.h"
 #include "ui/document/document.h"

@@ -5,7 +5,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QStandardPaths>
-#include <QtTest>
+#include <QTest>
 
 #include "ui/document/document.h"
 #include "ui/editor/boundary_editor.h"

@@ -17,8 +17,8 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QUndoStack>
-#include <QtTest>
 
 #include "core/improve/improvement.h"
 #include "core/mesh/verify_topology.h"

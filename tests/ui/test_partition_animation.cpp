@@ -12,7 +12,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTemporaryDir>
-#include <QtTest>
+#include <QTest>
 
 #include "core/domain/domain_topology.h"
 #include "core/mesh/verify_topology.h"

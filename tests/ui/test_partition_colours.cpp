@@ -6,8 +6,8 @@
 #include <QComboBox>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTest>
 #include <QUndoStack>
-#include <QtTest>
 #include <map>
 #include <set>
 

@@ -8,9 +8,10 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableWidget>
-#include <QtTest>
+#include <QTest>
 #include <random>
 #include <set>
 

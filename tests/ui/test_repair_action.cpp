@@ -2,8 +2,8 @@
 // errors as one undo step and lists each change it made, numbered as the file numbers them.
 #include <QLabel>
 #include <QListWidget>
+#include <QTest>
 #include <QToolButton>
-#include <QtTest>
 
 #include "core/domain/validate.h"
 #include "support/editor_window.h"

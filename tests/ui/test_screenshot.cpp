@@ -3,7 +3,7 @@
 // missing baseline is written into tests/ui/baselines/ for a human to look at and commit; a
 // mismatch leaves the rendered image and a difference image next to the test binary.
 #include <QImage>
-#include <QtTest>
+#include <QTest>
 
 #include "support/editor_window.h"
 #include "support/image_compare.h"

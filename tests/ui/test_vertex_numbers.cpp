@@ -4,7 +4,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QMouseEvent>
-#include <QtTest>
+#include <QTest>
 
 #include "support/editor_window.h"
 #include "ui/document/document.h"

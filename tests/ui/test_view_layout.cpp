@@ -9,7 +9,7 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTabBar>
-#include <QtTest>
+#include <QTest>
 #include <algorithm>
 #include <memory>
 

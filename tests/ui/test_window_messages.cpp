@@ -6,8 +6,8 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QTest>
 #include <QTimer>
-#include <QtTest>
 
 #include "support/editor_window.h"
 #include "ui/document/document.h"
