@@ -1,6 +1,7 @@
 // frontmesh: the interactive editor.
 //   frontmesh [FILE] [--mesh] [--steps N|end] [--algorithm af|dc] [--leaf-size N]
 //             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH] [--recover]
+//   frontmesh FILE --compare A,B [--view-box X0,Y0,X1,Y1] [--screenshot PNG] [--size WxH]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
 #include <QApplication>
@@ -10,12 +11,17 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QWindow>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <vector>
 
+#include "core/geometry/bbox.h"
 #include "core/pipeline/mesh_options.h"
+#include "ui/compare/compare_side.h"
+#include "ui/compare/compare_window.h"
 #include "ui/document/document.h"
 #include "ui/main_window.h"
 #include "ui/stepper/step_controller.h"
@@ -73,6 +79,36 @@ int usage(const QString& message) {
   return 2;
 }
 
+// --compare: the compare view of the opened file's domain; with a screenshot, written and exit
+// (1 when a side failed, its error on stderr).
+int compare(fm::ui::MainWindow& window, const std::vector<fm::ui::CompareSideOptions>& sides,
+            const fm::BBox& box, const QSize& size, bool headless, const QString& screenshot,
+            QApplication& app) {
+  auto* view = new fm::ui::CompareWindow(window.document(), &window);
+  view->setSides(sides[0], sides[1]);
+  view->showBox(box);
+  view->resize(size.isValid() ? size : QSize(1280, 800));
+  view->show();
+  settle(*view);
+  if (!headless) {
+    view->meshBoth();
+    return app.exec();
+  }
+  const bool ok = view->meshAndWait();
+  for (int i = 0; i < 2; ++i)
+    if (!view->side(i).mesh())
+      std::fprintf(stderr, "frontmesh: --compare: %s: %s\n",
+                   view->side(i).label().toLocal8Bit().constData(),
+                   view->side(i).error().toLocal8Bit().constData());
+  settle(*view);
+  if (!view->exportImage(screenshot)) {
+    std::fprintf(stderr, "frontmesh: %s: cannot write the screenshot\n",
+                 screenshot.toLocal8Bit().constData());
+    return 1;
+  }
+  return ok ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,8 +154,18 @@ int main(int argc, char** argv) {
       "recover",
       "Recover the document autosaved by an editor that did not close properly, without asking "
       "(instead of FILE).");
+  const QCommandLineOption compareOption(
+      "compare",
+      "Mesh the file with two meshers side by side (View > Compare): A,B among af, "
+      "af-min-angle, dc, cdt, ruppert, hybrid; ruppert and af-min-angle take @DEGREES "
+      "(default 30). With --screenshot, the compare view is the image.",
+      "A,B");
+  const QCommandLineOption viewBoxOption(
+      "view-box", "With --compare: the world box both views show, e.g. -0.1,-0.3,1.1,0.3.",
+      "X0,Y0,X1,Y1");
   parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption,
-                     algorithmOption, leafSizeOption, colourOption, recoverOption});
+                     algorithmOption, leafSizeOption, colourOption, recoverOption, compareOption,
+                     viewBoxOption});
   parser.process(app);
 
   const QStringList files = parser.positionalArguments();
@@ -164,6 +210,40 @@ int main(int argc, char** argv) {
     if (!colouring) return usage("--colour-by takes quality, flat or partition");
   }
 
+  fm::BBox viewBox;
+  if (parser.isSet(viewBoxOption)) {
+    if (!parser.isSet(compareOption)) return usage("--view-box goes with --compare");
+    const QStringList parts = parser.value(viewBoxOption).split(QLatin1Char(','));
+    std::vector<double> v;
+    for (const QString& part : parts) {
+      bool ok = false;
+      v.push_back(part.toDouble(&ok));
+      if (!ok || !std::isfinite(v.back())) v.clear();
+      if (v.empty()) break;
+    }
+    if (v.size() != 4 || parts.size() != 4 || !(v[2] > v[0]) || !(v[3] > v[1]))
+      return usage("--view-box takes X0,Y0,X1,Y1 with X1 > X0 and Y1 > Y0");
+    viewBox.extend(fm::Vec2(v[0], v[1]));
+    viewBox.extend(fm::Vec2(v[2], v[3]));
+  }
+  std::vector<fm::ui::CompareSideOptions> compareSides;
+  if (parser.isSet(compareOption)) {
+    const QStringList names = parser.value(compareOption).split(QLatin1Char(','));
+    if (names.size() != 2) return usage("--compare takes two meshers, e.g. --compare af,ruppert");
+    for (const QString& name : names) {
+      QString error;
+      const auto side = fm::ui::parseCompareSide(name, &error);
+      if (!side) return usage("--compare: " + error);
+      compareSides.push_back(*side);
+    }
+    if (files.isEmpty()) return usage("--compare needs a FILE");
+    for (const QCommandLineOption* other :
+         {&meshOption, &stepsOption, &exportOption, &algorithmOption, &leafSizeOption,
+          &colourOption, &recoverOption})
+      if (parser.isSet(*other))
+        return usage(QString("--compare and --%1 cannot be combined").arg(other->names().front()));
+  }
+
   // Figures are made with the default layout, whatever the user's saved one is.
   fm::ui::MainWindow window(!parser.isSet(screenshotOption));
   window.setInteractive(!headless);
@@ -180,6 +260,9 @@ int main(int argc, char** argv) {
   }
   const QString file = files.isEmpty() ? defaultSample() : files.front();
   if (!recovered && !file.isEmpty() && !window.openFile(file) && headless) return 1;
+  if (!compareSides.empty())
+    return compare(window, compareSides, viewBox, size, headless, parser.value(screenshotOption),
+                   app);
   if (algorithm || leafSize > 0) {
     fm::MeshOptions options = window.document().options();
     if (algorithm) options.algorithm = *algorithm;

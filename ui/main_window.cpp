@@ -37,6 +37,7 @@
 #include "core/domain/validate.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
+#include "ui/compare/compare_window.h"
 #include "ui/document/autosave.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
@@ -323,6 +324,9 @@ void MainWindow::createViewActions() {
   auto* zoomOut =
       makeAction(this, "actionZoomOut", tr("Zoom &Out"), "zoom-out", QKeySequence::ZoomOut, {});
   connect(zoomOut, &QAction::triggered, view_, &VtkView::zoomOut);
+  auto* compare = makeAction(this, "actionCompare", tr("&Compare\u2026"), nullptr, {},
+                             tr("Mesh the domain with two meshers side by side"));
+  connect(compare, &QAction::triggered, this, [this] { CompareWindow::showFor(*document_, this); });
 
   auto bindLayer = [this](QAction* a, auto apply) {
     connect(a, &QAction::toggled, this, apply);
@@ -514,6 +518,8 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(action("actionFit"));
   viewMenu_->addAction(action("actionZoomIn"));
   viewMenu_->addAction(action("actionZoomOut"));
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(action("actionCompare"));
   viewMenu_->addSeparator();
   for (const char* name :
        {"actionShowMesh", "actionShowEdges", "actionShowMeshVertices", "actionShowColourBar",

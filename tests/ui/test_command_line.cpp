@@ -116,6 +116,30 @@ class TestCommandLine : public QObject {
     QCOMPARE(image.size(), QSize(1000, 640));
   }
 
+  // The compare view alone is the image, at the asked size.
+  void compareScreenshot() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("compare.png");
+    const Run run = frontmesh({FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,ruppert@25",
+                               "--screenshot", png, "--size", "900x560"});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    QCOMPARE(QImage(png).size(), QSize(900, 560));
+  }
+
+  // A side that cannot mesh: its error on stderr, exit 1, and the image still written.
+  void compareFailureExitsWithTheError() {
+    QTemporaryDir dir;
+    const QString png = dir.filePath("compare.png");
+    const Run run =
+        frontmesh({FRONTMESH_TEST_DATA "/bowtie.poly", "--compare", "af,cdt", "--screenshot", png});
+    QCOMPARE(run.exitCode, 1);
+    QVERIFY2(run.err.contains("--compare: Advancing front: Cannot mesh") &&
+                 run.err.contains("--compare: Constrained Delaunay: Cannot mesh") &&
+                 run.err.contains("segments 1 and 3 cross at (0.5, 0.5)"),
+             qPrintable(run.err));
+    QVERIFY(!QImage(png).isNull());
+  }
+
   void helpAndVersionNeedNoDisplay() {
     const Run help = frontmesh({"--help"}, false);
     QVERIFY2(help.exitCode == 0, qPrintable(help.err));
@@ -157,6 +181,22 @@ class TestCommandLine : public QObject {
     QTest::newRow("mesh without file")
         << QStringList{"--mesh", "--screenshot", "/tmp/x.png"} << 2 << "--mesh needs a FILE";
     QTest::newRow("two files") << QStringList{"a.poly", "b.poly"} << 2 << "only one FILE";
+    QTest::newRow("compare: unknown mesher")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,delaunay",
+                       "--screenshot", "/tmp/x.png"}
+        << 2 << "'delaunay' is not a mesher to compare; the choices are af, af-min-angle";
+    QTest::newRow("compare: one mesher")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af"} << 2
+        << "--compare takes two meshers";
+    QTest::newRow("compare: angle where none is taken")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af@20,ruppert"} << 2
+        << "only ruppert and af-min-angle take @DEGREES";
+    QTest::newRow("compare: angle out of range")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,ruppert@40"} << 2
+        << "the minimum angle must be a number of degrees";
+    QTest::newRow("compare with mesh")
+        << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,cdt", "--mesh"} << 2
+        << "--compare and --mesh cannot be combined";
   }
   void failuresExitWithAMessage() {
     QFETCH(QStringList, arguments);

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <QWidget>
 #include <optional>
 
 #include "core/quality/quality_stats.h"
+#include "ui/panels/overlaid_histogram.h"
 
 namespace fm::ui {
 
@@ -11,7 +11,7 @@ namespace fm::ui {
 // (grey) and after it (blue, translucent, so the grey shows where the run emptied a bin). With no
 // "before" it shows the current mesh alone. A dashed line marks the poor-quality threshold. Bar
 // heights are proportional to the square root of the counts.
-class BeforeAfterHistogram : public QWidget {
+class BeforeAfterHistogram : public OverlaidHistogram {
   Q_OBJECT
 
  public:
@@ -19,20 +19,14 @@ class BeforeAfterHistogram : public QWidget {
 
   void setBefore(std::optional<QualityHistogram> before);
   void setAfter(QualityHistogram after);
-  void setThreshold(double threshold);
   const std::optional<QualityHistogram>& before() const { return before_; }
   const QualityHistogram& after() const { return after_; }
 
-  QSize sizeHint() const override { return {280, 170}; }
-  QSize minimumSizeHint() const override { return {160, 90}; }
-
- protected:
-  void paintEvent(QPaintEvent* event) override;
-
  private:
+  void updateSeries();
+
   std::optional<QualityHistogram> before_;
   QualityHistogram after_;
-  double threshold_ = 0.5;
 };
 
 }  // namespace fm::ui
