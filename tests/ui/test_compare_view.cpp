@@ -2,6 +2,7 @@
 // core's quality measures, linked cameras, a failure shown in its side, the document untouched.
 #include <QComboBox>
 #include <QImage>
+#include <QLabel>
 #include <QTest>
 #include <algorithm>
 #include <numeric>
@@ -148,6 +149,11 @@ class TestCompareView : public QObject, fm::test::EditorWindow {
   void invalidDomainIsShownInEachSide() {
     QVERIFY(window_->openFile(FRONTMESH_TEST_DATA "/bowtie.poly"));
     const size_t vertices = window_->document().domain().vertices.size();
+    // Until meshed again, the meshes shown are said to be of the domain before.
+    auto* notice = compare_->findChild<QLabel*>("compareNotice");
+    QVERIFY(notice);
+    QVERIFY2(notice->text().contains("The domain has changed"), qPrintable(notice->text()));
+    QVERIFY(compare_->side(0).meshLayer().mesh());
     QVERIFY(!compare_->meshAndWait());
     for (int i = 0; i < 2; ++i) {
       QVERIFY(!compare_->side(i).mesh());
@@ -158,6 +164,7 @@ class TestCompareView : public QObject, fm::test::EditorWindow {
                QStringLiteral("\u2014"));
     }
     QVERIFY(compare_->histogram().series().empty());
+    QVERIFY2(notice->text().contains("bowtie.poly"), qPrintable(notice->text()));
     QVERIFY(!window_->document().hasMesh());
     QCOMPARE(window_->document().domain().vertices.size(), vertices);
   }

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLocale>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "core/delaunay/delaunay_options.h"
 #include "ui/document/mesh_failure.h"
@@ -113,6 +114,10 @@ CompareSide::CompareSide(const QColor& colour, QWidget* parent)
   connect(sizeMode_, &QComboBox::currentIndexChanged, this, edited);
   connect(sizeH_, &QDoubleSpinBox::editingFinished, this, edited);
   connect(minAngle_, &QDoubleSpinBox::editingFinished, this, edited);
+  connect(job_, &MeshJob::progressChanged, this, [this](double fraction) {
+    if (job_->isRunning())
+      showStatus(tr("Meshing\u2026 %1%").arg(std::lround(100.0 * fraction)), false);
+  });
   connect(job_, &MeshJob::finished, this, &CompareSide::onFinished);
   updateEnabled();
 }
