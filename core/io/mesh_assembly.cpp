@@ -11,6 +11,7 @@
 #include "core/geometry/predicates.h"
 #include "core/io/format_error.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/half_edge_buckets.h"
 
 namespace fm {
 
@@ -110,65 +111,41 @@ TriMesh assembleMesh(ElementLists& lists,
     lists.markedPoints[i] = v;
   }
 
-  // Half-edges grouped by their undirected edge: at most two per edge, in opposite directions.
-  struct HalfEdge {
-    std::uint64_t key;
-    int triangle;
-    int from;
-    int to;
+  // At most two half-edges per edge, in opposite directions.
+  const HalfEdgeBuckets buckets(mesh.triangles, mesh.numPoints());
+  auto edgeText = [&](int h) {
+    return pointText(mesh.point(buckets.from(h))) + "-" + pointText(mesh.point(buckets.to(h)));
   };
-  std::vector<HalfEdge> halfEdges;
-  halfEdges.reserve(3 * mesh.triangles.size());
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    const Triangle& tri = mesh.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      halfEdges.push_back({undirectedEdgeKey(a, b), t, a, b});
+  std::vector<int> boundary;
+  buckets.forEachEdge([&](std::span<const int> edge) {
+    if (edge.size() > 2) {
+      fail(Kind::TriangleElement, static_cast<size_t>(edge[2] / 3),
+           "edge " + edgeText(edge[0]) + " is shared by more than two triangles", edge[0] / 3);
     }
-  }
-  std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key < y.key || (x.key == y.key && x.triangle < y.triangle);
+    if (edge.size() == 2 && buckets.from(edge[1]) == buckets.from(edge[0])) {
+      fail(Kind::TriangleElement, static_cast<size_t>(edge[1] / 3),
+           "triangle overlaps another: both lie on the same side of edge " + edgeText(edge[0]),
+           edge[0] / 3);
+    }
+    if (edge.size() == 1) boundary.push_back(edge[0]);
   });
-  auto edgeText = [&](const HalfEdge& h) {
-    return pointText(mesh.point(h.from)) + "-" + pointText(mesh.point(h.to));
-  };
-  std::vector<HalfEdge> boundary;
-  for (size_t i = 0; i < halfEdges.size();) {
-    size_t j = i + 1;
-    while (j < halfEdges.size() && halfEdges[j].key == halfEdges[i].key) ++j;
-    const HalfEdge& first = halfEdges[i];
-    if (j - i > 2) {
-      fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 2].triangle),
-           "edge " + edgeText(first) + " is shared by more than two triangles", first.triangle);
-    }
-    if (j - i == 2 && halfEdges[i + 1].from == first.from) {
-      fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 1].triangle),
-           "triangle overlaps another: both lie on the same side of edge " + edgeText(first),
-           first.triangle);
-    }
-    if (j - i == 1) boundary.push_back(first);
-    i = j;
-  }
 
   std::vector<std::uint64_t> segmentKeys;
   for (size_t s = 0; s < lists.segments.size(); ++s) {
     const Segment& seg = lists.segments[s];
     const int a = mapped(seg.a), b = mapped(seg.b);
-    const std::uint64_t key = undirectedEdgeKey(a, b);
-    const bool isEdge =
-        a >= 0 && b >= 0 && a != b &&
-        std::binary_search(halfEdges.begin(), halfEdges.end(), HalfEdge{key, -1, 0, 0},
-                           [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
-    if (!isEdge) fail(Kind::LineElement, s, "segment is not an edge of the triangles");
-    segmentKeys.push_back(key);
+    if (a < 0 || b < 0 || buckets.edge(a, b).empty())
+      fail(Kind::LineElement, s, "segment is not an edge of the triangles");
+    segmentKeys.push_back(undirectedEdgeKey(a, b));
     mesh.segments.push_back({a, b, seg.marker});
   }
   std::sort(segmentKeys.begin(), segmentKeys.end());
   // A line listed twice (say, in two physical groups) is one segment: the first marker wins.
   dropRepeatedSegments(mesh.segments);
-  for (const HalfEdge& h : boundary)
-    if (!std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.key))
-      mesh.segments.push_back({h.from, h.to, 0});
+  for (int h : boundary)
+    if (!std::binary_search(segmentKeys.begin(), segmentKeys.end(),
+                            undirectedEdgeKey(buckets.from(h), buckets.to(h))))
+      mesh.segments.push_back({buckets.from(h), buckets.to(h), 0});
 
   mesh.buildAdjacency();
   return mesh;

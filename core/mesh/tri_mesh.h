@@ -62,7 +62,8 @@ class TriMesh {
     return (constrainedEdges[static_cast<size_t>(t)] >> edge) & 1u;
   }
 
-  // Rebuilds neighbours and constrainedEdges from triangles and segments in O(n).
+  // Rebuilds neighbours and constrainedEdges from triangles and segments in O(n)
+  // (HalfEdgeBuckets).
   void buildAdjacency();
   bool hasAdjacency() const { return neighbours.size() == triangles.size(); }
 

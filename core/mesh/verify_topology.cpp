@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/domain/domain_issue.h"
 #include "core/domain/domain_topology.h"
 #include "core/geometry/predicates.h"
+#include "core/mesh/half_edge_buckets.h"
 
 namespace fm {
 
@@ -149,63 +151,33 @@ class Verifier {
     return it != byPosition_.end() && it->position == p ? it->vertex : -1;
   }
 
-  // Half-edge h = 3t + i runs along edge i of triangle t. Buckets by the smaller end vertex,
-  // sorted by the larger, put the (at most two) half-edges of an edge side by side.
+  // Half-edge h = 3t + i runs along edge i of triangle t (HalfEdgeBuckets).
   void buildEdges() {
     const size_t numHalfEdges = 3 * static_cast<size_t>(numTriangles());
     twin_.assign(numHalfEdges, -1);
     nonManifold_.assign(numHalfEdges, false);
-    bucketStart_.assign(static_cast<size_t>(numPoints()) + 1, 0);
-    for (int t = 0; t < numTriangles(); ++t) {
-      if (!valid_[static_cast<size_t>(t)]) continue;
-      for (int i = 0; i < 3; ++i) {
-        const int h = 3 * t + i;
-        ++bucketStart_[static_cast<size_t>(std::min(from(h), to(h))) + 1];
-      }
-    }
-    std::partial_sum(bucketStart_.begin(), bucketStart_.end(), bucketStart_.begin());
-    bucket_.resize(static_cast<size_t>(bucketStart_.back()));
-    std::vector<int> fill(bucketStart_.begin(), bucketStart_.end() - 1);
-    for (int t = 0; t < numTriangles(); ++t) {
-      if (!valid_[static_cast<size_t>(t)]) continue;
-      for (int i = 0; i < 3; ++i) {
-        const int h = 3 * t + i;
-        bucket_[static_cast<size_t>(fill[static_cast<size_t>(std::min(from(h), to(h)))]++)] = h;
-      }
-    }
-    auto larger = [&](int h) { return std::max(from(h), to(h)); };
-    for (int v = 0; v < numPoints(); ++v) {
-      const auto first = bucket_.begin() + bucketStart_[static_cast<size_t>(v)];
-      const auto last = bucket_.begin() + bucketStart_[static_cast<size_t>(v) + 1];
-      std::sort(first, last, [&](int g, int h) {
-        return larger(g) < larger(h) || (larger(g) == larger(h) && g < h);
-      });
-      for (auto i = first; i != last;) {
-        auto j = i + 1;
-        while (j != last && larger(*j) == larger(*i)) ++j;
-        const long count = j - i;
-        if (count == 1) {
-          boundary_.push_back(*i);
-        } else if (count == 2 && from(*i) == to(*(i + 1))) {
-          twin_[static_cast<size_t>(*i)] = *(i + 1);
-          twin_[static_cast<size_t>(*(i + 1))] = *i;
-        } else {
-          std::vector<int> triangles;
-          for (auto k = i; k != j; ++k) {
-            nonManifold_[static_cast<size_t>(*k)] = true;
-            triangles.push_back(*k / 3);
-          }
-          const int a = v, b = larger(*i);
-          add(Kind::NonManifoldEdge,
-              "edge " + std::to_string(a) + "-" + std::to_string(b) + " has " +
-                  std::to_string(count) + " triangles" +
-                  (count == 2 ? " running the same way" : "") + " at " +
-                  formatPoint(0.5 * (point(a) + point(b))),
-              0.5 * (point(a) + point(b)), triangles, {a, b});
+    edges_.emplace(mesh_.triangles, numPoints(), &valid_);
+    edges_->forEachEdge([&](std::span<const int> edge) {
+      const size_t count = edge.size();
+      if (count == 1) {
+        boundary_.push_back(edge[0]);
+      } else if (count == 2 && from(edge[0]) == to(edge[1])) {
+        twin_[static_cast<size_t>(edge[0])] = edge[1];
+        twin_[static_cast<size_t>(edge[1])] = edge[0];
+      } else {
+        std::vector<int> triangles;
+        for (int h : edge) {
+          nonManifold_[static_cast<size_t>(h)] = true;
+          triangles.push_back(h / 3);
         }
-        i = j;
+        const int a = edges_->lower(edge[0]), b = edges_->upper(edge[0]);
+        add(Kind::NonManifoldEdge,
+            "edge " + std::to_string(a) + "-" + std::to_string(b) + " has " +
+                std::to_string(count) + " triangles" + (count == 2 ? " running the same way" : "") +
+                " at " + formatPoint(0.5 * (point(a) + point(b))),
+            0.5 * (point(a) + point(b)), triangles, {a, b});
       }
-    }
+    });
   }
 
   // Around each vertex, the triangles linked through shared edges form fans. A closed fan must
@@ -332,17 +304,6 @@ class Verifier {
     return 3 * (twin / 3) + (twin % 3 + 2) % 3;
   }
 
-  // The half-edges of the mesh edge u-v (none if it is no edge).
-  void halfEdgesOf(int u, int v, std::vector<int>& out) const {
-    out.clear();
-    const int lo = std::min(u, v), hi = std::max(u, v);
-    for (int i = bucketStart_[static_cast<size_t>(lo)];
-         i < bucketStart_[static_cast<size_t>(lo) + 1]; ++i) {
-      const int h = bucket_[static_cast<size_t>(i)];
-      if (std::max(from(h), to(h)) == hi) out.push_back(h);
-    }
-  }
-
   // Position along a segment: the coordinate that changes along it, signed so it grows from a
   // to b. Exact.
   struct Axis {
@@ -379,13 +340,12 @@ class Verifier {
       return m;
     };
 
-    std::vector<int> group;
     for (size_t s = 0; s < numSegments; ++s) {
       if (!sides[s]) continue;
       const Segment& seg = domain_.segments[s];
       const int start = lookUp(seg.a), goal = lookUp(seg.b);
       if (start < 0 || goal < 0) continue;
-      walkSegment(static_cast<int>(s), start, goal, group);
+      walkSegment(static_cast<int>(s), start, goal);
     }
     for (int d : topo.isolatedVertices) lookUp(d);
     std::sort(onSegment_.begin(), onSegment_.end());
@@ -444,7 +404,7 @@ class Verifier {
   }
 
   // Follows mesh edges from start to goal along domain segment s, marking them with s.
-  void walkSegment(int s, int start, int goal, std::vector<int>& group) {
+  void walkSegment(int s, int start, int goal) {
     const Segment& seg = domain_.segments[static_cast<size_t>(s)];
     const Vec2 &a = domain_.point(seg.a), &b = domain_.point(seg.b);
     const Axis axis = axisOf(a, b);
@@ -478,8 +438,7 @@ class Verifier {
             point(at), {}, {at}, s);
         return;
       }
-      halfEdgesOf(at, best, group);
-      for (int h : group) onSegment_.emplace_back(h, s);
+      for (int h : edges_->edge(at, best)) onSegment_.emplace_back(h, s);
       at = best;
     }
   }
@@ -496,7 +455,7 @@ class Verifier {
   std::vector<Placed> byPosition_;  // used mesh vertices sorted by position
   std::vector<int> twin_, boundary_;
   std::vector<std::pair<int, int>> onSegment_;  // (half-edge, domain segment it lies on)
-  std::vector<int> bucketStart_, bucket_;
+  std::optional<HalfEdgeBuckets> edges_;        // of the valid triangles
   std::vector<int> cornerStart_, corners_;
 };
 
