@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/read_options.h"
 #include "core/domain/domain_topology.h"
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
@@ -45,7 +46,7 @@ std::string counted(size_t n, const char* singular, const char* plural) {
 
 int runCheck(const Arguments& args) {
   const std::string input = args.positionals().at(0);
-  const Project project = readFile(input);
+  const Project project = readFile(input, readOptions(args));
   const Domain& domain = project.domain;
   const std::vector<DomainIssue> issues = validate(domain);
   size_t errors = 0, warnings = 0;
@@ -122,7 +123,7 @@ Command checkCommand() {
       .summary = "validate a domain (and its mesh, if the file has one)",
       .minPositionals = 1,
       .maxPositionals = 1,
-      .options = {{"--json", "", "print the findings as one JSON object"}},
+      .options = {{"--json", "", "print the findings as one JSON object"}, projectionOption()},
       .details =
           "Prints each issue as 'FILE: error|warning: MESSAGE', naming the segments, vertices,\n"
           "holes or regions involved (numbered as in the file) and the point. Errors: crossing or\n"

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "app/cli/commands.h"
+#include "app/cli/read_options.h"
 #include "core/io/file_io.h"
 #include "core/io/text_io.h"
 
@@ -56,7 +57,7 @@ int runConvert(const Arguments& args) {
     options.svg.colourBy = metric;
   }
 
-  const Project project = readFile(input);
+  const Project project = readFile(input, readOptions(args));
   if (!project.mesh && (extensionOf(output) == ".ele" || extensionOf(output) == ".vtu")) {
     std::cerr << "frontmesh-cli convert: " << input << " holds a domain and no mesh; "
               << extensionOf(output)
@@ -88,14 +89,15 @@ Command convertCommand() {
                    "at most N threads formatting the output (default 1; 0: all); the bytes "
                    "are the same for any N"},
                   {"--colour-by", "METRIC",
-                   "fill an .svg's triangles by radius-ratio, min-angle, max-angle or aspect"}},
+                   "fill an .svg's triangles by radius-ratio, min-angle, max-angle or aspect"},
+                  projectionOption()},
       .details =
           "Reads .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj and\n"
-          ".geojson (Polygon and MultiPolygon, holes too, lon/lat projected about the centroid\n"
-          "to km: outer loops marker 1, holes marker 2) and .svg (paths, polygons, polylines,\n"
-          "rects, circles and ellipses as closed loops, transforms applied, curves flattened to\n"
-          "a thousandth of the drawing, y upwards; loops inside an odd number of others are\n"
-          "holes);\n"
+          ".geojson (Polygon and MultiPolygon, holes too, lon/lat projected to km about the\n"
+          "centroid, or to UTM with --projection utm: outer loops marker 1, holes marker 2)\n"
+          "and .svg (paths, polygons, polylines, rects, circles and ellipses as closed loops,\n"
+          "transforms applied, curves flattened to a thousandth of the drawing, y upwards;\n"
+          "loops inside an odd number of others are holes);\n"
           "writes .poly (the domain), .node/.ele (the mesh; with an .poly of its segments),\n"
           ".msh (the mesh, or the domain's segments), .vtu (the mesh, for ParaView), .svg (a\n"
           "figure) and .fmproj (everything).\n"

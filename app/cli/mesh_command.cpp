@@ -15,6 +15,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/improve_report_json.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/read_options.h"
 #include "core/io/file_io.h"
 #include "core/io/step_trace.h"
 #include "core/io/text_io.h"
@@ -112,7 +113,7 @@ int runMesh(const Arguments& args) {
   if (output.empty()) throw UsageError("'mesh' needs an output file: -o OUT");
 
   const auto readStart = std::chrono::steady_clock::now();
-  Project project = readFile(input);
+  Project project = readFile(input, readOptions(args));
   const double readSeconds = secondsSince(readStart);
 
   MeshOptions options = project.options;
@@ -344,7 +345,8 @@ Command meshCommand() {
             {"--force", "", "mesh however many triangles the sizes ask for"},
             {"--stats", "",
              "one JSON object: counts, seconds per phase, quality, cleanup report; ruppert: "
-             "Steiner points and the triangles left below the angle bound with their cause"}},
+             "Steiner points and the triangles left below the angle bound with their cause"},
+            projectionOption()},
            "Mesh vertices 0..n-1 are the domain's vertices. With af and dc a segment longer than\n"
            "the local size (1.5 times it or more) is split into the nearest number of equal\n"
            "pieces, whose new vertices follow the domain's and take the segment's marker;\n"

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/read_options.h"
 #include "core/domain/repair.h"
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
@@ -22,7 +23,7 @@ int runRepair(const Arguments& args) {
   if (!(tolerance >= 0) || !std::isfinite(tolerance))
     throw UsageError("option --tolerance expects a distance of at least 0");
 
-  Project project = readFile(input);
+  Project project = readFile(input, readOptions(args));
   const int base = project.domain.idBase;
   const RepairResult result = repairDomain(project.domain, tolerance);
   if (args.has("--json")) {
@@ -81,7 +82,8 @@ Command repairCommand() {
       .maxPositionals = 1,
       .options = {{"--output", "OUT", "the repaired domain to write, by extension", "-o"},
                   {"--tolerance", "T", "join loose ends closer than T (default 0: no gaps closed)"},
-                  {"--json", "", "print the changes and what is left as one JSON object"}},
+                  {"--json", "", "print the changes and what is left as one JSON object"},
+                  projectionOption()},
       .details =
           "Merges coincident vertices, removes zero-length and repeated segments, splits\n"
           "crossing segments at their crossing and segments at the vertices inside them,\n"

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/read_options.h"
 #include "core/domain/simplify.h"
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
@@ -25,7 +26,7 @@ int runSimplify(const Arguments& args) {
   if (!(options.keepAngle >= 0 && options.keepAngle <= 180))
     throw UsageError("option --keep-angle expects degrees from 0 to 180");
 
-  Project project = readFile(input);
+  Project project = readFile(input, readOptions(args));
   const int base = project.domain.idBase;
   if (const std::vector<DomainIssue> issues = validate(project.domain); hasErrors(issues)) {
     for (const DomainIssue& i : issues)
@@ -72,7 +73,8 @@ Command simplifyCommand() {
       .options = {{"--output", "OUT", "the simplified domain to write, by extension", "-o"},
                   {"--tolerance", "T", "the largest distance of a removed vertex from its chord"},
                   {"--keep-angle", "DEG", "keep corners sharper than DEG degrees (default 0)"},
-                  {"--json", "", "print the counts as one JSON object"}},
+                  {"--json", "", "print the counts as one JSON object"},
+                  projectionOption()},
       .details =
           "Douglas-Peucker on every loop and chain of segments. Chain ends, branch points,\n"
           "vertices where the segment marker changes or with a target size, and corners\n"

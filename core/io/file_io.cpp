@@ -32,7 +32,7 @@ const std::vector<std::string>& writableExtensions() {
   return kWritable;
 }
 
-Project readFile(const std::string& path) {
+Project readFile(const std::string& path, const ReadOptions& options) {
   const std::string ext = extensionOf(path);
   Project project;
   if (ext == ".poly") {
@@ -54,7 +54,7 @@ Project readFile(const std::string& path) {
   } else if (ext == ".fmproj") {
     project = readProject(path);
   } else if (ext == ".geojson") {
-    project.domain = readGeoJson(path).domain;
+    project.domain = readGeoJson(path, options.geojson).domain;
   } else if (ext == ".svg") {
     project.domain = readSvg(path).domain;
   } else {

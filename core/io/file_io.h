@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/io/format_error.h"
+#include "core/io/geojson_format.h"
 #include "core/io/gmsh_format.h"
 #include "core/io/project.h"
 #include "core/io/svg_export.h"
@@ -14,10 +15,14 @@ namespace fm {
 const std::vector<std::string>& readableExtensions();
 const std::vector<std::string>& writableExtensions();
 
-// Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1 ASCII), .fmproj,
-// .geojson (GeoJSON polygons, projected to kilometres: readGeoJson).
+struct ReadOptions {
+  GeoJsonOptions geojson;  // how a .geojson is projected
+};
+
+// Reads by extension: .poly, .node, .ele (with its .node), .msh (2.2 or 4.1), .fmproj, .geojson
+// (GeoJSON polygons, projected to kilometres: readGeoJson) and .svg (readSvg).
 // Throws FormatError on anything it cannot read completely and consistently.
-Project readFile(const std::string& path);
+Project readFile(const std::string& path, const ReadOptions& options = {});
 
 struct WriteOptions {
   MshVersion mshVersion = MshVersion::V41;

@@ -15,6 +15,7 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr double kEarthRadiusKm = 6371.0;
+constexpr double kUtmReach = 60.0;  // degrees of longitude from the central meridian
 
 struct Ring {
   std::vector<Vec2> lonLat;
@@ -139,13 +140,35 @@ class GeoJsonReader {
     out.originLat = latSum / static_cast<double>(count);
     const double degree = M_PI / 180.0;
     const double scaleX = kEarthRadiusKm * std::cos(out.originLat * degree);
+    const UtmZone zone = options_.utmZone.value_or(utmZoneAt(out.originLon, out.originLat));
+    const bool utm = options_.projection == GeoProjection::Utm;
+    if (utm) {
+      out.projection = "UTM zone " + utmZoneName(zone);
+      for (const Ring& r : rings_)
+        for (const Vec2& p : r.lonLat) {
+          double dLon = p.x() - utmCentralMeridian(zone);
+          dLon -= 360.0 * std::floor((dLon + 180.0) / 360.0);
+          if (std::abs(dLon) > kUtmReach)
+            document_.fail(
+                "", "longitude " + std::to_string(p.x()) + " is " + std::to_string(std::abs(dLon)) +
+                        " degrees from the central meridian of UTM zone " + utmZoneName(zone) +
+                        ", too far for a transverse Mercator projection (the "
+                        "equirectangular one takes it)");
+        }
+    } else {
+      out.projection = "equirectangular about (" + std::to_string(out.originLon) + ", " +
+                       std::to_string(out.originLat) + ")";
+    }
+    auto toPlane = [&](const Vec2& p) -> Vec2 {
+      if (utm) return utmProject(p.x(), p.y(), zone) / 1000.0;
+      return {scaleX * (p.x() - out.originLon) * degree,
+              kEarthRadiusKm * (p.y() - out.originLat) * degree};
+    };
     Domain& d = out.domain;
     d.idBase = 1;  // as Triangle files usually count, so a converted .poly reads the same ids
     for (const Ring& r : rings_) {
       std::vector<Vec2> loop;
-      for (const Vec2& p : r.lonLat)
-        loop.push_back({scaleX * (p.x() - out.originLon) * degree,
-                        kEarthRadiusKm * (p.y() - out.originLat) * degree});
+      for (const Vec2& p : r.lonLat) loop.push_back(toPlane(p));
       const int marker = r.hole ? 2 : 1;
       const int first = static_cast<int>(d.vertices.size());
       for (const Vec2& p : loop) d.addVertex(p, 0.0, marker);

@@ -4,12 +4,20 @@
 #include <vector>
 
 #include "core/domain/domain.h"
+#include "core/io/map_projection.h"
 
 namespace fm {
+
+enum class GeoProjection {
+  Equirectangular,  // about the vertices' centroid
+  Utm,              // Universal Transverse Mercator, WGS84
+};
 
 struct GeoJsonOptions {
   // Rings with fewer distinct vertices are left out (a ring of 3 is a triangle).
   int minRingVertices = 3;
+  GeoProjection projection = GeoProjection::Equirectangular;
+  std::optional<UtmZone> utmZone;  // Utm: the zone; none: the zone of the vertices' centroid
 };
 
 // A loop of the domain read, named from its feature's properties.
@@ -24,13 +32,16 @@ struct GeoJsonLoop {
 struct GeoJsonContents {
   Domain domain;
   std::vector<GeoJsonLoop> loops;
-  double originLon = 0, originLat = 0;  // the projection's centre, degrees
+  double originLon = 0, originLat = 0;  // the vertices' centroid, degrees
+  std::string projection;               // "equirectangular about (lon, lat)" or "UTM zone 33N"
 };
 
 // Reads the Polygon and MultiPolygon geometries of a GeoJSON file (a FeatureCollection, a
 // Feature or a bare geometry; other geometry types are skipped) as a domain in a local planar
-// frame: lon/lat projected equirectangularly about the centroid of the vertices, in kilometres
-// (x = R (lon - lon0) cos lat0, y = R (lat - lat0), R = 6371). Each polygon's outer ring is a loop
+// frame, in kilometres: lon/lat projected equirectangularly about the centroid of the vertices
+// (x = R (lon - lon0) cos lat0, y = R (lat - lat0), R = 6371), or by option to UTM easting and
+// northing (utmProject, divided by 1000; a vertex more than 60 degrees of longitude from the
+// zone's central meridian is an error). Each polygon's outer ring is a loop
 // with marker 1 and each hole a loop with marker 2 and a hole point inside it; a ring's closing
 // vertex and repeated consecutive vertices are dropped, nothing else is changed (defects stay,
 // for repair). Throws FormatError naming the JSON path of anything malformed, or when the file

@@ -156,6 +156,78 @@ class TestIoGeoJson : public QObject {
     QCOMPARE(repaired, 1);  // greece_10m
   }
 
+  // UTM easting and northing against PROJ 9.1 (cs2cs EPSG:4326 to EPSG:32633, zone 33N), to a
+  // millimetre: on the central meridian, on the equator 3 degrees off it, at 60 N 3 degrees off,
+  // at Rome, and south of the equator (negative northings in a north zone).
+  void utmMatchesProj() {
+    const char* ring = R"({"type": "Polygon", "coordinates": [[[15, 45], [18, 0], [13, -10],
+                          [12, 60], [12.5, 41.9], [15, 45]]]})";
+    GeoJsonOptions options;
+    options.projection = GeoProjection::Utm;
+    options.utmZone = parseUtmZone("33N");
+    const GeoJsonContents read =
+        readGeoJson(writeText("fm_geo_utm.geojson", ring).toStdString(), options);
+    QCOMPARE(read.projection, std::string("UTM zone 33N"));
+    const Vec2 expected[] = {{500000.0000, 4982950.4002},
+                             {833978.5569, 0.0000},
+                             {280766.8612, -1106077.1297},
+                             {332705.1789, 6655205.4836},
+                             {292624.8753, 4641695.8779}};
+    QCOMPARE(read.domain.vertices.size(), std::size(expected));
+    for (size_t i = 0; i < std::size(expected); ++i) {
+      const Vec2 km = read.domain.point(static_cast<int>(i));
+      QVERIFY2((1000.0 * km - expected[i]).norm() < 1e-3,
+               qPrintable(QString("vertex %1: %2 %3")
+                              .arg(i)
+                              .arg(1000 * km.x(), 0, 'f', 4)
+                              .arg(1000 * km.y(), 0, 'f', 4)));
+    }
+    // South zones add the false northing (cs2cs to EPSG:32733).
+    options.utmZone = parseUtmZone("33S");
+    const Vec2 south =
+        readGeoJson(writeText("fm_geo_utm.geojson", ring).toStdString(), options).domain.point(2);
+    QVERIFY((1000.0 * south - Vec2(280766.8612, 8893922.8703)).norm() < 1e-3);
+
+    // Without a zone, the centroid's; Chile's lies in 19S.
+    options.utmZone.reset();
+    const GeoJsonContents chile =
+        readGeoJson(FRONTMESH_TEST_DATA "/real/chile_110m.geojson", options);
+    QCOMPARE(chile.projection, std::string("UTM zone 19S"));
+    QVERIFY(!hasErrors(validate(chile.domain)));
+  }
+
+  void utmRefusesWhatItCannotProject() {
+    QVERIFY(!parseUtmZone("61N"));
+    QVERIFY(!parseUtmZone("0"));
+    QVERIFY(!parseUtmZone("33X"));
+    QVERIFY(!parseUtmZone(""));
+    QCOMPARE(parseUtmZone("7s")->number, 7);
+    QVERIFY(parseUtmZone("7s")->south);
+    // 100 degrees east of zone 33's meridian.
+    const char* far = R"({"type": "Polygon", "coordinates": [[[15, 0], [16, 0], [115, 1],
+                         [15, 0]]]})";
+    GeoJsonOptions options;
+    options.projection = GeoProjection::Utm;
+    options.utmZone = parseUtmZone("33N");
+    try {
+      readGeoJson(writeText("fm_geo_far.geojson", far).toStdString(), options);
+      QFAIL("a vertex 100 degrees from the central meridian was projected");
+    } catch (const FormatError& e) {
+      QVERIFY2(std::string(e.what()).find("too far") != std::string::npos, e.what());
+    }
+    test::CliRun r =
+        test::runCli({"convert", writeText("fm_geo_cli.geojson", kCollection),
+                      QDir::tempPath() + "/fm_geo_utm.poly", "--projection", "mercator"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--projection"), qPrintable(r.err));
+    r = test::runCli({"convert", writeText("fm_geo_cli.geojson", kCollection),
+                      QDir::tempPath() + "/fm_geo_utm.poly", "--projection", "utm:32N"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    // Zone 32's meridian is 9 E: the square's west side (9 E) lies near easting 500 km.
+    const Domain utm = readFile((QDir::tempPath() + "/fm_geo_utm.poly").toStdString()).domain;
+    QVERIFY(std::abs(utm.point(0).x() - 500.0) < 1e-9);
+  }
+
   void commandLineConvertsAndMeshes() {
     const QString in = writeText("fm_geo_cli.geojson", kCollection);
     const QString poly = QDir::tempPath() + "/fm_geo_cli.poly";
