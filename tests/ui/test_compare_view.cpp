@@ -3,6 +3,8 @@
 #include <QComboBox>
 #include <QImage>
 #include <QLabel>
+#include <QLocale>
+#include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
 #include <numeric>
@@ -126,6 +128,15 @@ class TestCompareView : public QObject, fm::test::EditorWindow {
     FM_VERIFY_GOLDEN("compare_view", compare_->image());
   }
 
+  // Export PNG writes the whole view, at the window's size.
+  void exportWritesTheWholeView() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("compare.png");
+    QVERIFY(compare_->exportImage(path));
+    QCOMPARE(QImage(path).size(), compare_->size());
+    QVERIFY(!compare_->exportImage(dir.filePath("missing/folder/compare.png")));
+  }
+
   // Another mesher chosen on one side: that side meshes again, the other keeps its mesh.
   void changedSideMeshesAgain() {
     const std::shared_ptr<const fm::TriMesh> kept = compare_->side(0).mesh();
@@ -142,6 +153,27 @@ class TestCompareView : public QObject, fm::test::EditorWindow {
     QCOMPARE(compare_->side(0).mesh(), kept);
     QCOMPARE(compare_->table().horizontalHeaderItem(1)->text(),
              QStringLiteral("Constrained Delaunay"));
+  }
+
+  // A size that would make far too many triangles fails the front's side only: its error shows
+  // there, the other side keeps its mesh and figures.
+  void oneSideFailsTheOtherStands() {
+    fm::ui::CompareSideOptions tiny{CompareChoice::AdvancingFront};
+    tiny.automaticSize = false;
+    tiny.h = 1e-5;
+    compare_->setSides(tiny, compare_->side(1).options());
+    QVERIFY(!compare_->meshAndWait());
+    QVERIFY(!compare_->side(0).mesh());
+    QVERIFY2(compare_->side(0).error().contains("more than the limit"),
+             qPrintable(compare_->side(0).error()));
+    QVERIFY(compare_->side(1).mesh());
+    QCOMPARE(compare_->table().item(CompareTable::Triangles, 0)->text(), QStringLiteral("\u2014"));
+    QCOMPARE(compare_->table().item(CompareTable::Triangles, 1)->text(),
+             QLocale().toString(compare_->side(1).mesh()->numTriangles()));
+    QCOMPARE(compare_->histogram().series().size(), size_t{1});
+    QVERIFY(!window_->document().hasMesh());
+    compare_->setSides({CompareChoice::AdvancingFront}, compare_->side(1).options());
+    QVERIFY(compare_->meshAndWait());
   }
 
   // An invalid domain: each side says why, the table shows no figures, nothing crashes and the

@@ -52,7 +52,7 @@ CompareSide::CompareSide(const QColor& colour, QWidget* parent)
       tr("Automatic: sizes follow the boundary's spacing; uniform: one target edge length h"));
   sizeH_ = new QDoubleSpinBox;
   sizeH_->setObjectName("compareSizeH");
-  sizeH_->setDecimals(4);
+  sizeH_->setDecimals(6);
   sizeH_->setRange(1e-6, 1e6);
   sizeH_->setSingleStep(0.01);
   sizeH_->setValue(0.05);
