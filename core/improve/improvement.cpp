@@ -44,8 +44,8 @@ bool dominates(const QualitySnapshot& a, const QualitySnapshot& b) {
 bool Improvement::startNextRound() {
   if (options_.maxRounds <= 1 || options_.stages.empty()) return false;
   ImproveOperation* running = stage();
-  const QualitySnapshot now =
-      running ? measureQuality(running->mesh(), options_.reportThreshold) : before_;
+  // The round's last stage has just finished and measured the mesh.
+  const QualitySnapshot now = running && !stages_.empty() ? stages_.back().after : before_;
   const bool gained = score(now) > score(roundStart_) + kRoundGain;
   if (gained && ++round_ < options_.maxRounds) {
     roundStart_ = now;
@@ -59,6 +59,7 @@ bool Improvement::startNextRound() {
     running->releaseMesh();
     mesh_ = *best_;
     current_.emplace<std::monostate>();
+    final_ = bestQuality_;
   }
   best_.reset();
   return false;
@@ -108,6 +109,8 @@ void Improvement::startNextStage() {
     if (!stage()->done()) return;
     finishStage();
   }
+  // Over: the last stage measured what it left, unless a round went back to the best mesh.
+  if (!final_) final_ = stages_.empty() ? before_ : stages_.back().after;
 }
 
 void Improvement::finishStage() {
@@ -148,7 +151,7 @@ double Improvement::progress() const {
 ImproveReport Improvement::report() const {
   ImproveReport report;
   report.before = before_;
-  report.after = measureQuality(mesh(), options_.reportThreshold);
+  report.after = final_ ? *final_ : measureQuality(mesh(), options_.reportThreshold);
   report.counts = finished_;
   report.steps = steps_;
   report.stages = stages_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -79,6 +80,7 @@ class Improvement : public Operation {
   QualitySnapshot roundStart_;           // maxRounds > 1: the quality the round started from
   std::shared_ptr<const TriMesh> best_;  // the best mesh a round left, shared by clones
   QualitySnapshot bestQuality_;
+  std::optional<QualitySnapshot> final_;  // once done: the quality of the mesh it ends with
 };
 
 // Runs every stage to the end on `mesh` (moved into the improvement and back, not copied) and
