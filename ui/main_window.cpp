@@ -449,7 +449,7 @@ void MainWindow::createDocks() {
   connect(mesherPanel_, &MesherPanel::resampleBoundaryRequested, this,
           &MainWindow::resampleWholeBoundary);
   // A mesher that brings the editor down takes no unsaved work with it.
-  connect(mesherPanel_, &MesherPanel::meshStarting, autosave_, &Autosave::saveNow);
+  connect(mesherPanel_, &MesherPanel::meshStarting, autosave_, &Autosave::saveInBackground);
   connect(action("actionMesh"), &QAction::triggered, mesherPanel_, &MesherPanel::startMeshing);
   connect(action("actionCancelMesh"), &QAction::triggered, mesherPanel_,
           &MesherPanel::cancelMeshing);
@@ -655,8 +655,8 @@ void MainWindow::connectStepper() {
   connect(improvePanel_, &ImprovePanel::runStarting, stepper_, &Stepper::endSession);
   connect(stepper_, &Stepper::sessionStarting, improvePanel_, &ImprovePanel::apply);
   // Stepped runs are mesh runs too.
-  connect(improvePanel_, &ImprovePanel::runStarting, autosave_, &Autosave::saveNow);
-  connect(stepper_, &Stepper::sessionStarting, autosave_, &Autosave::saveNow);
+  connect(improvePanel_, &ImprovePanel::runStarting, autosave_, &Autosave::saveInBackground);
+  connect(stepper_, &Stepper::sessionStarting, autosave_, &Autosave::saveInBackground);
   // Animate in the Mesher dock: a new session with the dock's options, playing at once.
   connect(mesherPanel_, &MesherPanel::animateRequested, this, [this] {
     stepper_->endSession();

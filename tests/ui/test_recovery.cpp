@@ -3,14 +3,18 @@
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QMessageBox>
 #include <QProcess>
+#include <QSemaphore>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
 #include <csignal>
+#include <thread>
 
 #include "core/io/file_io.h"
 #include "support/test_domains.h"
@@ -91,6 +95,61 @@ class TestRecovery : public QObject {
     // A clean end takes its recovery file and its lock with it.
     QVERIFY(!QFile::exists(recoveryFile));
     QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
+  }
+
+  // The UI thread only takes a snapshot: the file is written on another thread, as the document
+  // was when asked, and what changes meanwhile is written next time.
+  void autosaveWritesOnAWorkerThread() {
+    QTemporaryDir dir;
+    Document document;
+    document.reset(test::squareMinusCircle(0.25), nullptr, {}, "/somewhere/square.poly");
+    Autosave autosave(document, dir.path(), 3600000);
+    // A write that holds until released (5 s at most): on the UI thread, saveInBackground would
+    // wait for it.
+    QSemaphore release;
+    std::thread::id writerThread;
+    autosave.setWriter([&](const ProjectSnapshot& snapshot, const QString& path) {
+      writerThread = std::this_thread::get_id();
+      release.tryAcquire(1, 5000);
+      return saveProject(snapshot, path);
+    });
+    Domain edited = document.domain();
+    edited.vertices[0].position += Vec2(0.125, 0.0);
+    document.undoStack()->push(new EditDomainCommand(document, "Edit", edited));
+    QElapsedTimer clock;
+    clock.start();
+    autosave.saveInBackground();
+    const qint64 returnedMs = clock.elapsed();
+    const bool wasWriting = autosave.writing();
+    Domain later = edited;
+    later.vertices[0].position += Vec2(0.0625, 0.0);
+    document.undoStack()->push(new EditDomainCommand(document, "Edit", later));
+    release.release();
+    QVERIFY(autosave.waitForWrite().isEmpty());
+    QVERIFY2(returnedMs < 2500, qPrintable(QString("returned after %1 ms").arg(returnedMs)));
+    QVERIFY(wasWriting);
+    QVERIFY(!autosave.writing());
+    QVERIFY(writerThread != std::thread::id());
+    QVERIFY(writerThread != std::this_thread::get_id());
+    QVERIFY(sameDomain(readFile(autosave.recoveryFile().toStdString()).domain, edited));
+    release.release();
+    QVERIFY(autosave.saveNow().isEmpty());
+    QVERIFY(sameDomain(readFile(autosave.recoveryFile().toStdString()).domain, later));
+
+    // A failed background write is reported on the UI thread, and its changes stay pending.
+    QSignalSpy failures(&autosave, &Autosave::failed);
+    autosave.setWriter([](const ProjectSnapshot&, const QString&) { return QString("disk full"); });
+    later.vertices[0].position += Vec2(0.0625, 0.0);
+    document.undoStack()->push(new EditDomainCommand(document, "Edit", later));
+    autosave.saveInBackground();
+    QTRY_COMPARE(failures.size(), 1);
+    QCOMPARE(failures.at(0).at(0).toString(), QString("disk full"));
+    QVERIFY(!autosave.writing());
+    autosave.setWriter([](const ProjectSnapshot& snapshot, const QString& path) {
+      return saveProject(snapshot, path);
+    });
+    QVERIFY(autosave.saveNow().isEmpty());
+    QVERIFY(sameDomain(readFile(autosave.recoveryFile().toStdString()).domain, later));
   }
 
   void killedEditorIsRecovered() {

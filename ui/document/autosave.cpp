@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <algorithm>
+#include <chrono>
 
 #include "ui/document/document.h"
 #include "ui/document/document_io.h"
@@ -61,8 +62,11 @@ Autosave::Autosave(Document& document, const QString& directory, int intervalMs,
   connect(&document_, &Document::modifiedChanged, this, [this](bool modified) {
     if (!modified) removeRecoveryFile();
   });
+  writer_ = [](const ProjectSnapshot& snapshot, const QString& path) {
+    return saveProject(snapshot, path);
+  };
   timer_.setInterval(intervalMs);
-  connect(&timer_, &QTimer::timeout, this, [this] { saveNow(); });
+  connect(&timer_, &QTimer::timeout, this, [this] { saveInBackground(); });
   timer_.start();
 }
 
@@ -70,28 +74,81 @@ Autosave::~Autosave() {
   removeRecoveryFile();
 }
 
+void Autosave::setWriter(Writer writer) {
+  waitForWrite();
+  writer_ = std::move(writer);
+}
+
 QString Autosave::saveNow() {
+  waitForWrite();
   if (!pending_ || !document_.isModified()) return {};
-  if (!lock_)
-    return tr("Cannot autosave: the recovery folder %1 cannot be written")
-        .arg(QDir::toNativeSeparators(directory_));
-  QString error = saveProject(document_, recoveryPath_);
-  if (error.isEmpty()) {
-    QFile info(infoPath_);
-    if (info.open(QIODevice::WriteOnly | QIODevice::Truncate))
-      info.write(document_.filePath().toUtf8());
-    else
-      error = tr("%1: cannot write").arg(infoPath_);
-  }
-  if (!error.isEmpty()) {
+  if (!lock_) {
+    const QString error = tr("Cannot autosave: the recovery folder %1 cannot be written")
+                              .arg(QDir::toNativeSeparators(directory_));
     emit failed(error);
     return error;
   }
+  startWrite();
+  return waitForWrite();
+}
+
+void Autosave::saveInBackground() {
+  if (write_.valid()) {
+    if (write_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    finishWrite();
+  }
+  if (!pending_ || !document_.isModified()) return;
+  if (!lock_) {
+    emit failed(tr("Cannot autosave: the recovery folder %1 cannot be written")
+                    .arg(QDir::toNativeSeparators(directory_)));
+    return;
+  }
+  startWrite();
+}
+
+void Autosave::startWrite() {
+  // What the file will hold: changes from now on are pending again.
   pending_ = false;
-  return {};
+  const int id = ++writeId_;
+  write_ = std::async(std::launch::async, [this, id, snapshot = snapshotOf(document_),
+                                           origin = document_.filePath().toUtf8(), writer = writer_,
+                                           project = recoveryPath_, infoPath = infoPath_] {
+    QString error = writer(snapshot, project);
+    if (error.isEmpty()) {
+      QFile info(infoPath);
+      if (info.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        info.write(origin);
+      else
+        error = tr("%1: cannot write").arg(infoPath);
+    }
+    // Reported on the UI thread, unless a wait took the result first (this object outlives the
+    // write: its end waits for it). The result is there a moment after this returns.
+    QMetaObject::invokeMethod(
+        this,
+        [this, id] {
+          if (id == writeId_ && write_.valid()) finishWrite();
+        },
+        Qt::QueuedConnection);
+    return error;
+  });
+}
+
+QString Autosave::waitForWrite() {
+  return write_.valid() ? finishWrite() : QString();
+}
+
+QString Autosave::finishWrite() {
+  const QString error = write_.get();
+  if (!error.isEmpty()) {
+    pending_ = true;
+    emit failed(error);
+  }
+  return error;
 }
 
 void Autosave::removeRecoveryFile() {
+  // A write going on would bring the file back: it ends first (its result no longer matters).
+  if (write_.valid()) write_.get();
   QFile::remove(recoveryPath_);
   QFile::remove(infoPath_);
   // The next change is written again.

@@ -19,12 +19,16 @@ QString tr(const char* text) {
   return QCoreApplication::translate("DocumentIo", text);
 }
 
-Project projectOf(const Document& document) {
+Project projectOf(const ProjectSnapshot& snapshot) {
   Project project;
-  project.domain = document.domain();
-  if (document.mesh()) project.mesh = *document.mesh();
-  project.options = document.options();
+  project.domain = snapshot.domain;
+  if (snapshot.mesh) project.mesh = *snapshot.mesh;
+  project.options = snapshot.options;
   return project;
+}
+
+Project projectOf(const Document& document) {
+  return projectOf(snapshotOf(document));
 }
 
 // Writes with `write` to a temporary file next to `path` (same suffix, so writers that go by
@@ -109,9 +113,17 @@ LoadResult loadFile(const QString& path) {
   return result;
 }
 
-QString saveProject(const Document& document, const QString& path) {
-  const Project project = projectOf(document);
+ProjectSnapshot snapshotOf(const Document& document) {
+  return {document.domain(), document.mesh(), document.options()};
+}
+
+QString saveProject(const ProjectSnapshot& snapshot, const QString& path) {
+  const Project project = projectOf(snapshot);
   return writeAtomically(path, [&](const QString& temp) { return writeWithCore(temp, project); });
+}
+
+QString saveProject(const Document& document, const QString& path) {
+  return saveProject(snapshotOf(document), path);
 }
 
 QString exportFile(const Document& document, const QString& path) {

@@ -28,9 +28,20 @@ struct LoadResult {
 
 LoadResult loadFile(const QString& path);
 
+// What a project file holds, taken from a document cheaply (the mesh is shared, not copied), so
+// that another thread can write it while the document goes on changing.
+struct ProjectSnapshot {
+  Domain domain;
+  std::shared_ptr<const TriMesh> mesh;
+  MeshOptions options;
+};
+ProjectSnapshot snapshotOf(const Document& document);
+
 // Writes a project (.fmproj) through a temporary file that replaces the target only once it is
 // complete, so a failed save never destroys the previous file. Returns an error message or "".
+// The snapshot overload touches no document nor widget: it may run on any thread.
 QString saveProject(const Document& document, const QString& path);
+QString saveProject(const ProjectSnapshot& snapshot, const QString& path);
 
 // Writes by extension: .fmproj .poly .node .ele .msh .svg (core writers), .vtu (VTK's XML
 // writer, with the per-triangle quality and tags). Returns an error message or "".

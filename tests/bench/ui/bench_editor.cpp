@@ -1,0 +1,248 @@
+// The editor on a large mesh, in the real window: the unit square minus a circle of radius 0.25
+// at a uniform size giving about N triangles (1M by default), written once as .msh and .ele
+// into a work folder (kept, so that later runs skip the meshing). Times, the median of several
+// runs each, opening each file (read to the first rendered frame), the Quality dock's refresh
+// (its histogram, summary and worst list), its worst list alone, a change of the metric and of
+// the mesh's colouring (each to its rendered frame), and the core's parts of the refresh; prints
+// one table with the machine's load before and after. Run under xvfb-run; llvmpipe renders on
+// the CPU.
+//
+//   bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR]
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QWindow>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "bench/ui/frame_timer.h"
+#include "core/io/file_io.h"
+#include "core/pipeline/mesh_pipeline.h"
+#include "core/quality/quality_stats.h"
+#include "support/test_domains.h"
+#include "ui/document/document.h"
+#include "ui/document/document_io.h"
+#include "ui/layers/mesh_layer.h"
+#include "ui/main_window.h"
+#include "ui/panels/quality_panel.h"
+#include "ui/style/quality_colours.h"
+#include "ui/style/theme.h"
+#include "ui/view/vtk_surface_format.h"
+#include "ui/view/vtk_view.h"
+
+namespace {
+
+using fm::bench::FrameTimer;
+using fm::bench::median;
+
+std::string load() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  char buffer[64] = "?";
+  if (f) {
+    if (!std::fgets(buffer, sizeof buffer, f)) buffer[0] = '\0';
+    std::fclose(f);
+  }
+  std::string s(buffer);
+  while (!s.empty() && s.back() == '\n') s.pop_back();
+  return s;
+}
+
+// The median of `runs` timings of `work` (ms), each after `before` (untimed).
+double medianMs(int runs, const std::function<void()>& work,
+                const std::function<void()>& before = {}) {
+  std::vector<double> ms;
+  QElapsedTimer clock;
+  for (int i = 0; i < runs; ++i) {
+    if (before) before();
+    clock.restart();
+    work();
+    ms.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+  }
+  return median(ms);
+}
+
+struct Row {
+  std::string what;
+  double ms;
+  double targetMs;  // 0: none (a part of a row above)
+};
+
+// The mesh files, made once: .msh and the .node/.ele pair.
+bool makeFiles(const QString& base, double h, long triangles) {
+  if (QFileInfo::exists(base + ".msh") && QFileInfo::exists(base + ".ele")) return true;
+  std::fprintf(stderr, "bench_editor: meshing about %ld triangles into %s.{msh,ele}\n", triangles,
+               qPrintable(base));
+  fm::MeshOptions options;
+  options.size.automatic = false;
+  options.size.h = h;
+  fm::Project project;
+  project.domain = fm::test::squareMinusCircle(h);
+  fm::MeshResult result = fm::meshDomain(project.domain, options);
+  if (!result.ok()) {
+    std::fprintf(stderr, "bench_editor: meshing failed\n");
+    return false;
+  }
+  project.mesh = std::move(result.mesh);
+  project.options = options;
+  fm::writeFile((base + ".msh").toStdString(), project);
+  fm::writeFile((base + ".ele").toStdString(), project);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fm::ui::useVtkSurfaceFormat();
+  QApplication app(argc, argv);
+  fm::ui::applyLightTheme(app);
+
+  long triangles = 1000000;
+  int runs = 5;
+  int width = 1600, height = 1000;
+  QString work = QDir::temp().filePath("frontmesh-bench-editor");
+  for (int i = 1; i < argc; ++i) {
+    const bool value = i + 1 < argc;
+    if (value && !std::strcmp(argv[i], "--triangles"))
+      triangles = std::stol(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--runs"))
+      runs = std::max(1, std::stoi(argv[++i]));
+    else if (value && !std::strcmp(argv[i], "--size"))
+      std::sscanf(argv[++i], "%dx%d", &width, &height);
+    else if (value && !std::strcmp(argv[i], "--work"))
+      work = QString::fromLocal8Bit(argv[++i]);
+    else {
+      std::fprintf(stderr,
+                   "usage: bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR]\n");
+      return 2;
+    }
+  }
+  const std::string loadBefore = load();
+  const double area = 1.0 - std::numbers::pi * 0.0625;
+  // A uniform mesh of equilateral triangles of side h has area / (0.433 h^2) of them.
+  const double h = std::sqrt(area / (0.4330127 * static_cast<double>(triangles)));
+  if (!QDir().mkpath(work)) {
+    std::fprintf(stderr, "bench_editor: cannot make %s\n", qPrintable(work));
+    return 1;
+  }
+  const QString base = QDir(work).filePath(QStringLiteral("square-circle-%1").arg(triangles));
+  if (!makeFiles(base, h, triangles)) return 1;
+
+  fm::ui::MainWindow window(false);
+  window.setInteractive(false);
+  window.resize(width, height);
+  window.show();
+  QElapsedTimer wait;
+  wait.start();
+  while (wait.elapsed() < 5000 && !(window.windowHandle() && window.windowHandle()->isExposed()))
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+  fm::ui::VtkView& view = window.view();
+  fm::ui::QualityPanel& quality = window.qualityPanel();
+  FrameTimer frames(view);
+  FrameTimer chartFrames(quality.chartView());
+
+  std::vector<Row> rows;
+  for (const char* suffix : {"msh", "ele"}) {
+    const QString path = base + "." + suffix;
+    rows.push_back({std::string("open .") + suffix + " (read to first frame)",
+                    medianMs(runs,
+                             [&] {
+                               if (!window.openFile(path)) std::exit(1);
+                               frames.frame();
+                             }),
+                    1000});
+    rows.push_back({std::string("  the file read alone (loadFile)"),
+                    medianMs(runs,
+                             [&] {
+                               if (!fm::ui::loadFile(path).file) std::exit(1);
+                             }),
+                    0});
+  }
+  const fm::TriMesh& mesh = *window.document().mesh();
+  const int shown = mesh.numTriangles();
+  frames.frames(3);
+  rows.push_back({"frame of the unchanged view", frames.frames(runs).frameMs, 0});
+
+  rows.push_back({"quality refresh (histogram, summary, worst list, chart frame)",
+                  medianMs(runs,
+                           [&] {
+                             quality.refresh();
+                             chartFrames.frame();
+                           }),
+                  100});
+  const fm::Metric metric = quality.metric();
+  std::vector<double> values;
+  rows.push_back({"  qualityValues (core)",
+                  medianMs(runs, [&] { values = fm::qualityValues(mesh, metric); }), 0});
+  rows.push_back(
+      {"  summarizeQuality (core)",
+       medianMs(runs, [&] { (void)fm::summarizeQuality(values, fm::defaultThreshold(metric)); }),
+       0});
+  rows.push_back({"  qualityHistogram (core)",
+                  medianMs(runs,
+                           [&] {
+                             (void)fm::qualityHistogram(values, metric, quality.bins(),
+                                                        fm::ui::metricRange(metric));
+                           }),
+                  0});
+  int worst = quality.worstCount();
+  rows.push_back({"worst-triangle list (20 rows)",
+                  medianMs(runs,
+                           [&] {
+                             // Alternating the count redoes the list each time.
+                             worst = worst == 20 ? 21 : 20;
+                             quality.setWorstCount(worst);
+                           }),
+                  100});
+
+  bool minAngle = false;
+  rows.push_back({"metric change (dock, mesh colours, frame)",
+                  medianMs(runs,
+                           [&] {
+                             minAngle = !minAngle;
+                             quality.setMetric(minAngle ? fm::Metric::MinAngle
+                                                        : fm::Metric::RadiusRatio);
+                             frames.frame();
+                           }),
+                  100});
+  if (quality.metric() != fm::Metric::RadiusRatio) quality.setMetric(fm::Metric::RadiusRatio);
+  // As the Display dock's "Colour by" does.
+  auto colourBy = [&](fm::ui::MeshLayer::Colouring c) { window.setColouring(c); };
+  for (auto [c, name] :
+       {std::pair{fm::ui::MeshLayer::Colouring::Flat, "colour by flat (to its frame)"},
+        std::pair{fm::ui::MeshLayer::Colouring::Quality, "colour by quality (to its frame)"}}) {
+    const auto other = c == fm::ui::MeshLayer::Colouring::Flat
+                           ? fm::ui::MeshLayer::Colouring::Quality
+                           : fm::ui::MeshLayer::Colouring::Flat;
+    rows.push_back({name,
+                    medianMs(
+                        runs,
+                        [&] {
+                          colourBy(c);
+                          frames.frame();
+                        },
+                        [&] {
+                          colourBy(other);
+                          frames.frame();
+                        }),
+                    100});
+  }
+
+  std::printf("bench_editor: %d triangles (h %.6g), view %dx%d, median of %d runs\n", shown, h,
+              view.width(), view.height(), runs);
+  std::printf("load before: %s   after: %s\n", loadBefore.c_str(), load().c_str());
+  std::printf("%-64s %10s %10s\n", "", "median ms", "target ms");
+  for (const Row& row : rows) {
+    if (row.targetMs > 0)
+      std::printf("%-64s %10.1f %10.0f %s\n", row.what.c_str(), row.ms, row.targetMs,
+                  row.ms <= row.targetMs ? "ok" : "OVER");
+    else
+      std::printf("%-64s %10.1f\n", row.what.c_str(), row.ms);
+  }
+  return 0;
+}
