@@ -11,6 +11,7 @@
 #include "core/geometry/predicates.h"
 #include "core/io/format_error.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/half_edges.h"
 
 namespace fm {
 
@@ -111,26 +112,15 @@ TriMesh assembleMesh(ElementLists& lists,
   }
 
   // Half-edges grouped by their undirected edge: at most two per edge, in opposite directions.
-  struct HalfEdge {
-    std::uint64_t key;
-    int triangle;
-    int from;
-    int to;
+  const std::vector<HalfEdge> halfEdges = sortedHalfEdges(mesh.triangles);
+  auto from = [&](const HalfEdge& h) {
+    return mesh.triangle(h.triangle)[static_cast<size_t>((h.edge + 1) % 3)];
   };
-  std::vector<HalfEdge> halfEdges;
-  halfEdges.reserve(3 * mesh.triangles.size());
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    const Triangle& tri = mesh.triangle(t);
-    for (int i = 0; i < 3; ++i) {
-      const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      halfEdges.push_back({undirectedEdgeKey(a, b), t, a, b});
-    }
-  }
-  std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.key < y.key || (x.key == y.key && x.triangle < y.triangle);
-  });
+  auto to = [&](const HalfEdge& h) {
+    return mesh.triangle(h.triangle)[static_cast<size_t>((h.edge + 2) % 3)];
+  };
   auto edgeText = [&](const HalfEdge& h) {
-    return pointText(mesh.point(h.from)) + "-" + pointText(mesh.point(h.to));
+    return pointText(mesh.point(from(h))) + "-" + pointText(mesh.point(to(h)));
   };
   std::vector<HalfEdge> boundary;
   for (size_t i = 0; i < halfEdges.size();) {
@@ -141,7 +131,7 @@ TriMesh assembleMesh(ElementLists& lists,
       fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 2].triangle),
            "edge " + edgeText(first) + " is shared by more than two triangles", first.triangle);
     }
-    if (j - i == 2 && halfEdges[i + 1].from == first.from) {
+    if (j - i == 2 && from(halfEdges[i + 1]) == from(first)) {
       fail(Kind::TriangleElement, static_cast<size_t>(halfEdges[i + 1].triangle),
            "triangle overlaps another: both lie on the same side of edge " + edgeText(first),
            first.triangle);
@@ -157,7 +147,7 @@ TriMesh assembleMesh(ElementLists& lists,
     const std::uint64_t key = undirectedEdgeKey(a, b);
     const bool isEdge =
         a >= 0 && b >= 0 && a != b &&
-        std::binary_search(halfEdges.begin(), halfEdges.end(), HalfEdge{key, -1, 0, 0},
+        std::binary_search(halfEdges.begin(), halfEdges.end(), HalfEdge{key, -1, 0},
                            [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
     if (!isEdge) fail(Kind::LineElement, s, "segment is not an edge of the triangles");
     segmentKeys.push_back(key);
@@ -168,7 +158,7 @@ TriMesh assembleMesh(ElementLists& lists,
   dropRepeatedSegments(mesh.segments);
   for (const HalfEdge& h : boundary)
     if (!std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.key))
-      mesh.segments.push_back({h.from, h.to, 0});
+      mesh.segments.push_back({from(h), to(h), 0});
 
   mesh.buildAdjacency();
   return mesh;

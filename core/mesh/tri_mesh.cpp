@@ -5,6 +5,7 @@
 
 #include "core/geometry/vec2.h"
 #include "core/mesh/edge_key.h"
+#include "core/mesh/half_edges.h"
 
 namespace fm {
 
@@ -13,43 +14,29 @@ void TriMesh::buildAdjacency() {
   neighbours.assign(n, {-1, -1, -1});
   constrainedEdges.assign(n, 0);
 
-  // Sort all half-edges by their undirected key; twins then sit next to each other.
-  struct HalfEdge {
-    std::uint64_t undirected;
-    int triangle;
-    int edge;
-  };
-  std::vector<HalfEdge> halfEdges;
-  halfEdges.reserve(3 * n);
-  for (size_t t = 0; t < n; ++t) {
-    const Triangle& tri = triangles[t];
-    for (int i = 0; i < 3; ++i) {
-      const int a = tri[(i + 1) % 3], b = tri[(i + 2) % 3];
-      halfEdges.push_back({undirectedEdgeKey(a, b), static_cast<int>(t), i});
-    }
-  }
-  std::sort(halfEdges.begin(), halfEdges.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.undirected < y.undirected || (x.undirected == y.undirected && x.triangle < y.triangle);
-  });
+  // All half-edges by their undirected key; twins then sit next to each other.
+  const std::vector<HalfEdge> halfEdges = sortedHalfEdges(triangles);
   for (size_t i = 0; i + 1 < halfEdges.size(); ++i) {
     const HalfEdge& x = halfEdges[i];
     const HalfEdge& y = halfEdges[i + 1];
-    if (x.undirected != y.undirected) continue;
+    if (x.key != y.key) continue;
     // A non-manifold edge (three or more triangles) pairs its first two only;
     // verifyTopology reports it.
-    if (i + 2 < halfEdges.size() && halfEdges[i + 2].undirected == x.undirected) continue;
-    if (i > 0 && halfEdges[i - 1].undirected == x.undirected) continue;
+    if (i + 2 < halfEdges.size() && halfEdges[i + 2].key == x.key) continue;
+    if (i > 0 && halfEdges[i - 1].key == x.key) continue;
     neighbours[static_cast<size_t>(x.triangle)][static_cast<size_t>(x.edge)] = y.triangle;
     neighbours[static_cast<size_t>(y.triangle)][static_cast<size_t>(y.edge)] = x.triangle;
   }
 
-  std::vector<std::uint64_t> segmentKeys;
-  segmentKeys.reserve(segments.size());
-  for (const Segment& s : segments) segmentKeys.push_back(undirectedEdgeKey(s.a, s.b));
-  std::sort(segmentKeys.begin(), segmentKeys.end());
-  for (const HalfEdge& h : halfEdges) {
-    if (std::binary_search(segmentKeys.begin(), segmentKeys.end(), h.undirected))
-      constrainedEdges[static_cast<size_t>(h.triangle)] |= static_cast<std::uint8_t>(1u << h.edge);
+  // The half-edges along each segment (found by key among the sorted ones) are constrained.
+  for (const Segment& seg : segments) {
+    const HalfEdge probe{undirectedEdgeKey(seg.a, seg.b), 0, 0};
+    auto range =
+        std::equal_range(halfEdges.begin(), halfEdges.end(), probe,
+                         [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
+    for (auto h = range.first; h != range.second; ++h)
+      constrainedEdges[static_cast<size_t>(h->triangle)] |=
+          static_cast<std::uint8_t>(1u << h->edge);
   }
 }
 
