@@ -21,6 +21,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/quality/quality_stats.h"
 #include "ui/style/colours.h"
 #include "ui/style/quality_colours.h"
 #include "ui/view/vtk_helpers.h"
@@ -396,10 +397,15 @@ void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriang
   const int nt = mesh.numTriangles();
   growKeeping(points_->GetData(), np);
   growKeeping(vertexIds_, np);
+  // Straight into the arrays (points_ holds doubles).
+  double* xyz = np > 0 ? static_cast<double*>(points_->GetVoidPointer(0)) : nullptr;
+  int* vertexIds = np > 0 ? vertexIds_->GetPointer(0) : nullptr;
   for (int i = firstPoint; i < np; ++i) {
     const Vec2& p = mesh.point(i);
-    points_->SetPoint(i, p.x(), p.y(), 0.0);
-    vertexIds_->SetValue(i, i);
+    xyz[3 * i] = p.x();
+    xyz[3 * i + 1] = p.y();
+    xyz[3 * i + 2] = 0.0;
+    vertexIds[i] = i;
     bounds_.extend(p);
   }
   growKeeping(connectivity_, 3 * static_cast<vtkIdType>(nt));
@@ -421,10 +427,17 @@ void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriang
 
 void MeshLayer::updateScalars(int firstTriangle) {
   growKeeping(scalars_, shownTriangles_);
-  if (source_ && shownTriangles_ > 0) {
+  if (source_ && shownTriangles_ > firstTriangle) {
     float* values = scalars_->GetPointer(0);
-    for (int t = firstTriangle; t < shownTriangles_; ++t)
-      values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
+    if (firstTriangle == 0 && colouring_ == Colouring::Quality &&
+        source_->numTriangles() == shownTriangles_) {
+      // A whole mesh's quality (a million triangles: tens of ms on one core) on all cores.
+      const std::vector<double> quality = qualityValues(*source_, metric_);
+      std::copy(quality.begin(), quality.end(), values);
+    } else {
+      for (int t = firstTriangle; t < shownTriangles_; ++t)
+        values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
+    }
   }
   scalars_->Modified();
   if (firstTriangle < freshFrom_) updateFresh();
