@@ -4,8 +4,7 @@
 #include <cstdint>
 
 #include "core/geometry/vec2.h"
-#include "core/mesh/edge_key.h"
-#include "core/mesh/half_edges.h"
+#include "core/mesh/half_edge_buckets.h"
 
 namespace fm {
 
@@ -13,31 +12,17 @@ void TriMesh::buildAdjacency() {
   const size_t n = triangles.size();
   neighbours.assign(n, {-1, -1, -1});
   constrainedEdges.assign(n, 0);
-
-  // All half-edges by their undirected key; twins then sit next to each other.
-  const std::vector<HalfEdge> halfEdges = sortedHalfEdges(triangles);
-  for (size_t i = 0; i + 1 < halfEdges.size(); ++i) {
-    const HalfEdge& x = halfEdges[i];
-    const HalfEdge& y = halfEdges[i + 1];
-    if (x.key != y.key) continue;
-    // A non-manifold edge (three or more triangles) pairs its first two only;
-    // verifyTopology reports it.
-    if (i + 2 < halfEdges.size() && halfEdges[i + 2].key == x.key) continue;
-    if (i > 0 && halfEdges[i - 1].key == x.key) continue;
-    neighbours[static_cast<size_t>(x.triangle)][static_cast<size_t>(x.edge)] = y.triangle;
-    neighbours[static_cast<size_t>(y.triangle)][static_cast<size_t>(y.edge)] = x.triangle;
-  }
-
-  // The half-edges along each segment (found by key among the sorted ones) are constrained.
-  for (const Segment& seg : segments) {
-    const HalfEdge probe{undirectedEdgeKey(seg.a, seg.b), 0, 0};
-    auto range =
-        std::equal_range(halfEdges.begin(), halfEdges.end(), probe,
-                         [](const HalfEdge& x, const HalfEdge& y) { return x.key < y.key; });
-    for (auto h = range.first; h != range.second; ++h)
-      constrainedEdges[static_cast<size_t>(h->triangle)] |=
-          static_cast<std::uint8_t>(1u << h->edge);
-  }
+  const HalfEdgeBuckets buckets(triangles, numPoints());
+  buckets.forEachEdge([&](std::span<const int> edge) {
+    // A non-manifold edge (three or more triangles) pairs none; verifyTopology reports it.
+    if (edge.size() != 2) return;
+    const int g = edge[0], h = edge[1];
+    neighbours[static_cast<size_t>(g / 3)][static_cast<size_t>(g % 3)] = h / 3;
+    neighbours[static_cast<size_t>(h / 3)][static_cast<size_t>(h % 3)] = g / 3;
+  });
+  for (const Segment& s : segments)
+    for (int h : buckets.edge(s.a, s.b))
+      constrainedEdges[static_cast<size_t>(h / 3)] |= static_cast<std::uint8_t>(1u << (h % 3));
 }
 
 BBox TriMesh::bounds() const {
