@@ -26,6 +26,7 @@
 #include "core/pipeline/mesh_pipeline.h"
 #include "core/quality/quality_stats.h"
 #include "support/test_domains.h"
+#include "ui/document/autosave.h"
 #include "ui/document/document.h"
 #include "ui/document/document_io.h"
 #include "ui/layers/mesh_layer.h"
@@ -232,6 +233,31 @@ int main(int argc, char** argv) {
                         }),
                     100});
   }
+
+  // The autosave of the modified document: what the UI thread spends, and the whole write.
+  fm::ui::Autosave& autosave = window.autosave();
+  const fm::MeshOptions saved = window.document().options();
+  bool changed = false;
+  auto modify = [&] {
+    // An options change is a change the recovery file does not hold yet.
+    changed = !changed;
+    fm::MeshOptions options = saved;
+    if (changed) options.size.h *= 1.01;
+    window.document().setOptions(options);
+  };
+  rows.push_back({"autosave: the UI thread's part (snapshot, write started)",
+                  medianMs(
+                      runs, [&] { autosave.saveInBackground(); },
+                      [&] {
+                        autosave.waitForWrite();
+                        modify();
+                      }),
+                  100});
+  autosave.waitForWrite();
+  rows.push_back({"  the whole write, waited for (saveNow)",
+                  medianMs(
+                      runs, [&] { autosave.saveNow(); }, modify),
+                  0});
 
   std::printf("bench_editor: %d triangles (h %.6g), view %dx%d, median of %d runs\n", shown, h,
               view.width(), view.height(), runs);
