@@ -37,6 +37,7 @@ HybridMesher::HybridMesher(const HybridMesher& other)
       pinned_(other.pinned_),
       dirichlet_(other.dirichlet_),
       phase_(other.phase_),
+      lastStepPhase_(other.lastStepPhase_),
       round_(other.round_),
       pass_(other.pass_),
       sweep_(other.sweep_),
@@ -63,6 +64,7 @@ const TriMesh& HybridMesher::mesh() const {
 }
 
 StepEvent HybridMesher::step() {
+  if (phase_ != Phase::Done) lastStepPhase_ = phase_;
   switch (phase_) {
     case Phase::Triangulate:
       return triangulateStep();

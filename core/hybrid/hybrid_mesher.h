@@ -41,6 +41,9 @@ struct HybridReport {
 // domain's; the triangles' tags are the regions' attributes.
 class HybridMesher : public Operation {
  public:
+  // The run's phases in order; a round is Insert, Smooth, Reconnect.
+  enum class Phase { Triangulate, Insert, Smooth, Reconnect, Done };
+
   HybridMesher(std::shared_ptr<const Domain> domain, std::shared_ptr<const DomainTopology> topology,
                const HybridOptions& options = {});
   HybridMesher(const HybridMesher& other);
@@ -61,10 +64,13 @@ class HybridMesher : public Operation {
   const HybridReport& report() const { return report_; }
   // The round under way (1-based; 0 while the boundary is triangulated).
   int round() const { return round_; }
+  // The phase the last step() was in (Triangulate before the first), and the one the next is.
+  Phase lastStepPhase() const { return lastStepPhase_; }
+  Phase phase() const { return phase_; }
+  // The sweep of the round the last Smooth step made (1-based).
+  int sweep() const { return sweep_; }
 
  private:
-  enum class Phase { Triangulate, Insert, Smooth, Reconnect, Done };
-
   StepEvent triangulateStep();
   StepEvent insertStep();
   StepEvent smoothStep();
@@ -87,6 +93,7 @@ class HybridMesher : public Operation {
   std::vector<char> pinned_;     // per vertex: on a segment or a domain vertex (never moves)
   std::vector<char> dirichlet_;  // per vertex: its size is boundary data (on a segment)
   Phase phase_ = Phase::Triangulate;
+  Phase lastStepPhase_ = Phase::Triangulate;
   int round_ = 0;
   int pass_ = 0;  // centroid pass within the round
   int sweep_ = 0;

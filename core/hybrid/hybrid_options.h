@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace fm {
 
 // What the front-Delaunay hybrid (seed 002) aims for and how long it may take.
@@ -20,5 +22,9 @@ struct HybridOptions {
   double relaxation = 0.8;
   int maxRounds = 100;  // a run that has not converged by then stops with an error
 };
+
+// Empty when the options make sense; otherwise what is wrong with them, naming the field as the
+// project file does.
+std::string hybridOptionsProblem(const HybridOptions& options);
 
 }  // namespace fm

@@ -256,6 +256,7 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
   return {{"algorithm", std::string(algorithmName(options.algorithm))},
           {"size",
            {{"automatic", options.size.automatic},
+            {"hybrid", options.size.hybrid},
             {"h", options.size.h},
             {"sources", std::move(sources)}}},
           {"front",
@@ -273,6 +274,14 @@ OrderedJson meshOptionsToJson(const MeshOptions& options) {
            {{"min_angle", options.delaunay.minAngle},
             {"max_area", options.delaunay.maxArea},
             {"steiner_budget", options.delaunay.steinerBudget}}},
+          {"hybrid",
+           {{"area_factor", options.hybrid.areaFactor},
+            {"insertions_per_round", options.hybrid.insertionsPerRound},
+            {"sweeps_per_round", options.hybrid.sweepsPerRound},
+            {"tolerance", options.hybrid.tolerance},
+            {"relaxed_after", options.hybrid.relaxedAfter},
+            {"relaxation", options.hybrid.relaxation},
+            {"max_rounds", options.hybrid.maxRounds}}},
           {"min_angle_guarantee", options.minAngleGuarantee},
           {"cleanup", options.cleanup},
           {"keep_boundary", options.keepBoundary},
@@ -290,6 +299,7 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
   if (const Json* size = document.member(json, pointer, "size")) {
     const std::string at = child(pointer, "size");
     document.read(*size, at, "automatic", options.size.automatic);
+    document.read(*size, at, "hybrid", options.size.hybrid);
     document.read(*size, at, "h", options.size.h);
     if (const Json* sources = document.member(*size, at, "sources")) {
       const std::string list = child(at, "sources");
@@ -332,6 +342,17 @@ MeshOptions meshOptionsFromJson(const Json& json, const std::string& pointer,
     if (budget != std::floor(budget) || std::abs(budget) > 9e15)
       document.fail(child(at, "steiner_budget"), "expected an integer count");
     options.delaunay.steinerBudget = static_cast<std::int64_t>(budget);
+  }
+  if (const Json* hybrid = document.member(json, pointer, "hybrid")) {
+    const std::string at = child(pointer, "hybrid");
+    HybridOptions& h = options.hybrid;
+    document.read(*hybrid, at, "area_factor", h.areaFactor);
+    document.read(*hybrid, at, "insertions_per_round", h.insertionsPerRound);
+    document.read(*hybrid, at, "sweeps_per_round", h.sweepsPerRound);
+    document.read(*hybrid, at, "tolerance", h.tolerance);
+    document.read(*hybrid, at, "relaxed_after", h.relaxedAfter);
+    document.read(*hybrid, at, "relaxation", h.relaxation);
+    document.read(*hybrid, at, "max_rounds", h.maxRounds);
   }
   document.read(json, pointer, "min_angle_guarantee", options.minAngleGuarantee);
   document.read(json, pointer, "cleanup", options.cleanup);

@@ -40,6 +40,10 @@ std::vector<OptionProblem> optionProblems(const MeshOptions& options, bool allPa
       problems.push_back({"threads", "the thread count must be 0 (all) or positive, not " +
                                          std::to_string(options.threads)});
   }
+  if (allParts || options.algorithm == Algorithm::Hybrid ||
+      (options.size.automatic && options.size.hybrid))
+    if (const std::string problem = hybridOptionsProblem(options.hybrid); !problem.empty())
+      problems.push_back({"hybrid", problem});
   if (allParts || options.algorithm == Algorithm::Ruppert || options.minAngleGuarantee)
     for (const DelaunayOptionProblem& problem : delaunayOptionProblems(options.delaunay))
       problems.push_back({"delaunay/" + problem.field, problem.message});

@@ -179,6 +179,43 @@ class TestHybrid : public QObject {
     QCOMPARE(snapshot->mesh().triangles, hybrid.mesh().triangles);
   }
 
+  // Each step names its phase: the triangulation's steps first, then rounds of centroids, sweeps
+  // and flips in that order; a centroid is an Insert step, a sweep's move a Smooth one, a flip a
+  // Reconnect one.
+  void eachStepNamesItsPhase() {
+    Domain domain;
+    domain.addLoop(test::unitSquareLoop(8), 1);
+    HybridMesher hybrid = hybridOf(domain);
+    using Phase = HybridMesher::Phase;
+    QCOMPARE(hybrid.lastStepPhase(), Phase::Triangulate);
+    Phase previous = Phase::Triangulate;
+    int rounds = 0, sweeps = 0;
+    while (!hybrid.done()) {
+      const StepEvent event = hybrid.step();
+      const Phase phase = hybrid.lastStepPhase();
+      if (const auto* insertion = std::get_if<InsertionStep>(&event))
+        QCOMPARE(phase, insertion->reason == InsertionStep::Reason::TooLarge ? Phase::Insert
+                                                                             : Phase::Triangulate);
+      if (std::holds_alternative<VertexMove>(event)) QCOMPARE(phase, Phase::Smooth);
+      if (std::holds_alternative<EdgeFlip>(event)) QCOMPARE(phase, Phase::Reconnect);
+      if (phase == Phase::Smooth) {
+        QVERIFY(hybrid.sweep() >= 1 && hybrid.sweep() <= HybridOptions{}.sweepsPerRound);
+        ++sweeps;
+      }
+      if (phase != previous) {
+        // Forward through a round (a round with nothing too large starts with its sweeps), or
+        // from the triangulation or a round's reconnection to the next round.
+        const bool newRound = previous == Phase::Triangulate || previous == Phase::Reconnect;
+        QVERIFY(newRound ? phase == Phase::Insert || phase == Phase::Smooth
+                         : static_cast<int>(phase) == static_cast<int>(previous) + 1);
+        if (newRound) ++rounds;
+      }
+      previous = phase;
+    }
+    QCOMPARE(rounds, hybrid.report().rounds);
+    QCOMPARE(sweeps, hybrid.report().rounds * HybridOptions{}.sweepsPerRound);
+  }
+
   void stopsWithAnErrorWhenRoundsRunOut() {
     const Domain domain = test::squareMinusCircle(0.1);
     HybridOptions options;

@@ -98,6 +98,43 @@ class TestIoProject : public QObject {
     compareProjects(readFile(path), original);
   }
 
+  void roundTripsTheHybridChoices() {
+    Project original;
+    original.domain.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)}, 1);
+    original.options.algorithm = Algorithm::Hybrid;
+    HybridOptions& h = original.options.hybrid;
+    h.areaFactor = 3.25;
+    h.insertionsPerRound = 3;
+    h.sweepsPerRound = 5;
+    h.tolerance = 0.005;
+    h.relaxedAfter = 7;
+    h.relaxation = 0.5;
+    h.maxRounds = 40;
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("hybrid.fmproj").toStdString();
+    writeProject(path, original);
+    Project read = readProject(path);
+    QCOMPARE(read.options.algorithm, Algorithm::Hybrid);
+    QCOMPARE(read.options.hybrid.areaFactor, 3.25);
+    QCOMPARE(read.options.hybrid.insertionsPerRound, 3);
+    QCOMPARE(read.options.hybrid.sweepsPerRound, 5);
+    QCOMPARE(read.options.hybrid.tolerance, 0.005);
+    QCOMPARE(read.options.hybrid.relaxedAfter, 7);
+    QCOMPARE(read.options.hybrid.relaxation, 0.5);
+    QCOMPARE(read.options.hybrid.maxRounds, 40);
+    QVERIFY(!read.options.size.hybrid);
+    // The front sized by the hybrid's field.
+    original.options.algorithm = Algorithm::AdvancingFront;
+    original.options.size.automatic = true;
+    original.options.size.hybrid = true;
+    writeProject(path, original);
+    read = readProject(path);
+    QCOMPARE(read.options.algorithm, Algorithm::AdvancingFront);
+    QVERIFY(read.options.size.automatic);
+    QVERIFY(read.options.size.hybrid);
+    QCOMPARE(read.options.hybrid.sweepsPerRound, 5);
+  }
+
   void roundTripsWithoutMesh() {
     Project original = sampleProject();
     original.mesh.reset();
@@ -142,9 +179,10 @@ class TestIoProject : public QObject {
   void optionsWriteEveryField() {
     const nlohmann::ordered_json json = meshOptionsToJson(MeshOptions{});
     for (const char* key :
-         {"algorithm", "size", "front", "partition", "delaunay", "cleanup", "threads"})
+         {"algorithm", "size", "front", "partition", "delaunay", "hybrid", "cleanup", "threads"})
       QVERIFY2(json.contains(key), key);
-    for (const char* key : {"automatic", "h", "sources"}) QVERIFY2(json["size"].contains(key), key);
+    for (const char* key : {"automatic", "hybrid", "h", "sources"})
+      QVERIFY2(json["size"].contains(key), key);
   }
 
   void meshWithoutDomainGetsItsBoundary() {
@@ -211,6 +249,12 @@ class TestIoProject : public QObject {
         << 3 << "/options/partition: leaf_triangles must be at least 1";
     QTest::newRow("negative threads") << head + "\"options\": {\"threads\":\n-2}}\n"
                                       << 3 << "/options/threads: the thread count must be";
+    QTest::newRow("hybrid area factor zero")
+        << head + "\"options\": {\"hybrid\":\n{\"area_factor\": 0}}}\n"
+        << 3 << "/options/hybrid: area_factor must be a positive number";
+    QTest::newRow("hybrid rounds as string")
+        << head + "\"options\": {\"hybrid\": {\"max_rounds\":\n\"9\"}}}\n"
+        << 3 << "/options/hybrid/max_rounds: expected an integer";
     QTest::newRow("options not an object") << head + "\"options\":\n[]}\n"
                                            << 3 << "/options: expected an object";
     QTest::newRow("mesh corner out of range")
