@@ -289,6 +289,9 @@ void MainWindow::createToolActions() {
        "draw-constraint", Qt::Key_C, tr("Draw interior constraint segments")},
       {BoundaryEditor::Tool::InsertVertex, "actionToolInsert", tr("&Insert Vertex"),
        "insert-vertex", Qt::Key_I, tr("Insert a vertex on a segment")},
+      {BoundaryEditor::Tool::SelectTriangles, "actionToolSelectTriangles", tr("Select &Triangles"),
+       "select-triangles", Qt::Key_T,
+       tr("Select mesh triangles by a box or a click, to refine them")},
   };
   for (const ToolSpec& spec : tools) {
     auto* a =
@@ -375,6 +378,10 @@ void MainWindow::createMeshActions() {
       document_->undoStack()->push(
           new SetMeshCommand(*document_, tr("Clear mesh"), nullptr, nullptr));
   });
+  auto* refine = makeAction(this, "actionRefine", tr("&Refine Selected Triangles"), "refine", {},
+                            tr("Refine the triangles selected in the view or the Quality "
+                               "dock's histogram, by the dock's method (one undo step)"));
+  refine->setEnabled(false);
 }
 
 void MainWindow::createDocks() {
@@ -386,6 +393,9 @@ void MainWindow::createDocks() {
   boundaryPanel_ = new BoundaryPanel(*document_, *editor_, action("actionSnap"));
   connect(boundaryPanel_, &BoundaryPanel::gridSpacingChanged, gridLayer_, &GridLayer::setSpacing);
   connect(boundaryPanel_, &BoundaryPanel::resampleRequested, this, &MainWindow::resampleSelection);
+  connect(boundaryPanel_, &BoundaryPanel::failed, this, &MainWindow::reportError);
+  connect(boundaryPanel_, &BoundaryPanel::status, this,
+          [this](const QString& text) { messageLabel_->setFullText(text); });
   docks_.boundary =
       makeDock("boundaryDock", tr("Boundary"), boundaryPanel_, Qt::LeftDockWidgetArea);
 
@@ -463,6 +473,17 @@ void MainWindow::createDocks() {
             if (!text.isEmpty()) messageLabel_->setFullText(text);
           });
   connect(qualityPanel_, &QualityPanel::zoomToTriangleRequested, this, &MainWindow::zoomToTriangle);
+  connect(qualityPanel_, &QualityPanel::status, this,
+          [this](const QString& text) { messageLabel_->setFullText(text); });
+  connect(qualityPanel_, &QualityPanel::failed, this, &MainWindow::reportError);
+  connect(qualityPanel_, &QualityPanel::selectionChanged, action("actionRefine"),
+          [this](int count) { action("actionRefine")->setEnabled(count > 0); });
+  connect(action("actionRefine"), &QAction::triggered, qualityPanel_,
+          &QualityPanel::refineSelection);
+  connect(editor_, &BoundaryEditor::trianglesBoxSelected, qualityPanel_,
+          &QualityPanel::selectTrianglesInBox);
+  connect(editor_, &BoundaryEditor::triangleClicked, qualityPanel_,
+          &QualityPanel::selectTriangleAt);
   docks_.quality = makeDock("qualityDock", tr("Quality"), qualityPanel_, Qt::RightDockWidgetArea);
 
   improvePanel_ = new ImprovePanel(*document_);
@@ -529,6 +550,8 @@ void MainWindow::createMenus() {
   mesh->addAction(action("actionMesh"));
   mesh->addAction(action("actionCancelMesh"));
   mesh->addAction(action("actionClearMesh"));
+  mesh->addSeparator();
+  mesh->addAction(action("actionRefine"));
 
   stepper_->fillMenu(menuBar()->addMenu(tr("&Step")));
 
@@ -1260,12 +1283,16 @@ void MainWindow::showIssue(const DomainIssue& issue) {
 bool MainWindow::repair() {
   if (validationTimer_.isActive()) validateNow();
   const int idBase = document_->domain().idBase;
-  RepairResult result = repairDomain(document_->domain());
+  RepairResult result = repairDomain(document_->domain(), problemsPanel_->repairTolerance());
   if (!result.changed()) {
-    messageLabel_->setFullText(hasErrors(issues_)
-                                   ? tr("Repair changed nothing: the errors left need a hand "
-                                        "(see Problems).")
-                                   : tr("Nothing to repair: the domain is valid."));
+    const bool open = std::any_of(issues_.begin(), issues_.end(), [](const DomainIssue& i) {
+      return i.kind == DomainIssue::Kind::OpenLoop;
+    });
+    messageLabel_->setFullText(
+        !hasErrors(issues_) ? tr("Nothing to repair: the domain is valid.")
+        : open ? tr("Repair changed nothing: a loop is open; set the Problems dock's \"Close "
+                    "gaps under\" above the gap's width to close it.")
+               : tr("Repair changed nothing: the errors left need a hand (see Problems)."));
     return false;
   }
   const int changes = static_cast<int>(result.changes.size());

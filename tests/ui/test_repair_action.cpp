@@ -1,5 +1,6 @@
 // Repair in the editor: Edit > Repair Domain (and the Problems dock's button) fixes a domain's
 // errors as one undo step and lists each change it made, numbered as the file numbers them.
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QTest>
@@ -22,6 +23,14 @@ Domain crossingWithDuplicate() {
   Domain d;
   d.idBase = 1;
   for (Vec2 p : {Vec2(0, 0), Vec2(1, 1), Vec2(1, 0), Vec2(0, 1), Vec2(0, 0)}) d.addVertex(p);
+  for (int i = 0; i < 4; ++i) d.addSegment(i, i + 1);
+  return d;
+}
+
+// The unit square with a gap of 0.01 at its first corner: its last segment ends at (0, 0.01).
+Domain squareWithGap() {
+  Domain d;
+  for (Vec2 p : {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1), Vec2(0, 0.01)}) d.addVertex(p);
   for (int i = 0; i < 4; ++i) d.addSegment(i, i + 1);
   return d;
 }
@@ -90,6 +99,39 @@ class TestRepairAction : public QObject, private test::EditorWindow {
     QVERIFY(repairList().isHidden());
     document.undoStack()->redo();
     QVERIFY(!hasErrors(validate(document.domain())));
+  }
+
+  // The gap tolerance beside Repair: none by default (the gap stays, and the status line says
+  // how to close it); above the gap's width the repair joins the loose ends.
+  void closesAGapUnderTheTolerance() {
+    const Domain original = squareWithGap();
+    Document& document = window_->document();
+    document.reset(original, nullptr, {}, "/somewhere/gap.poly");
+    window_->validateNow();
+    QVERIFY(hasErrors(window_->issues()));
+    auto* tolerance = window_->problemsPanel().findChild<QDoubleSpinBox*>("repairToleranceBox");
+    QVERIFY(tolerance);
+    QCOMPARE(tolerance->value(), 0.0);
+    QCOMPARE(window_->problemsPanel().repairTolerance(), 0.0);
+    trigger("actionRepair");
+    QVERIFY(sameDomain(document.domain(), original));
+    QCOMPARE(document.undoStack()->count(), 0);
+    QVERIFY2(statusText().contains("Close gaps under"), qPrintable(statusText()));
+
+    // Below the gap's width: still nothing; above it, one undo step that closes the loop.
+    tolerance->setValue(0.005);
+    trigger("actionRepair");
+    QCOMPARE(document.undoStack()->count(), 0);
+    tolerance->setValue(0.02);
+    QCOMPARE(window_->problemsPanel().repairTolerance(), 0.02);
+    trigger("actionRepair");
+    QCOMPARE(document.undoStack()->count(), 1);
+    QVERIFY(!hasErrors(validate(document.domain())));
+    const QStringList changes = texts(repairList());
+    QVERIFY2(changes.filter("gap").size() == 1, qPrintable(changes.join('\n')));
+    document.undoStack()->undo();
+    QVERIFY(sameDomain(document.domain(), original));
+    tolerance->setValue(0.0);
   }
 
   void aValidDomainIsLeftAlone() {

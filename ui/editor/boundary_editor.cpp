@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/domain/validate.h"
 #include "ui/document/document.h"
 #include "ui/document/document_commands.h"
 #include "ui/layers/tool_overlay_layer.h"
@@ -63,6 +64,10 @@ QString BoundaryEditor::toolHint(Tool tool) {
           "double-click or press Enter to finish, Esc cancels.");
     case Tool::InsertVertex:
       return tr("Click on a segment to insert a vertex there; drag to place it.");
+    case Tool::SelectTriangles:
+      return tr(
+          "Drag a box to select the mesh triangles whose centres it covers, click to select "
+          "one; Shift or Ctrl adds. Refine them in the Quality dock.");
   }
   return {};
 }
@@ -217,6 +222,38 @@ QString BoundaryEditor::resampleSelection(double spacing, double cornerAngleDegr
   return {};
 }
 
+QString BoundaryEditor::simplifyChains(double tolerance, double keepAngleDegrees, bool selectedOnly,
+                                       SimplifyResult* result) {
+  const Domain& domain = document_.domain();
+  if (!(tolerance > 0) || !std::isfinite(tolerance))
+    return tr("The tolerance must be a distance above 0.");
+  if (domain.segments.empty()) return tr("There are no loops to simplify.");
+  SimplifyOptions options;
+  options.tolerance = tolerance;
+  options.keepAngle = keepAngleDegrees;
+  if (selectedOnly) {
+    if (selection_.vertices.empty() && selection_.segments.empty())
+      return tr("Select a vertex or segment of the loops to simplify, or choose all loops.");
+    options.chains = chainsTouching(domain, selection_.vertexList(), selection_.segmentList());
+    if (options.chains.empty()) return tr("The selection touches no loop or chain of segments.");
+  }
+  if (hasErrors(validate(domain)))
+    return tr("The domain has errors (see the Problems dock): repair it first (Ctrl+R).");
+  SimplifyResult simplified = simplifyDomain(domain, options);
+  if (simplified.removedVertices == 0)
+    return tr("Nothing to simplify: no vertex that may go lies within %1 of the chord that would "
+              "replace it (chain ends, branch points, marker changes and target sizes stay%2).")
+        .arg(tolerance)
+        .arg(keepAngleDegrees > 0 ? tr(", and corners sharper than %1\u00b0").arg(keepAngleDegrees)
+                                  : QString());
+  const int removed = simplified.removedVertices;
+  clearSelection();  // the ids shift over the removed vertices
+  document_.undoStack()->push(new EditDomainCommand(
+      document_, tr("Simplify: %1 vertices removed").arg(removed), simplified.domain));
+  if (result) *result = std::move(simplified);
+  return {};
+}
+
 // --- drawing ---------------------------------------------------------------------------------
 
 void BoundaryEditor::updateChainOverlay(const std::optional<Vec2>& cursor) {
@@ -262,6 +299,10 @@ void BoundaryEditor::cancelChain() {
 // --- mouse -----------------------------------------------------------------------------------
 
 void BoundaryEditor::updateHover(const Vec2& world) {
+  if (tool_ == Tool::SelectTriangles) {
+    overlay_.setHover(std::nullopt, std::nullopt);  // it picks triangles, not the domain
+    return;
+  }
   const DomainPick hit = pick(world);
   std::optional<Vec2> vertex;
   std::optional<std::pair<Vec2, Vec2>> segment;
@@ -359,9 +400,9 @@ void BoundaryEditor::mousePress(const ViewMouseEvent& e) {
     return;
   }
 
-  // Select tool.
+  // Select tool (and Select Triangles, which only boxes).
   additive_ = e.modifiers & (Qt::ShiftModifier | Qt::ControlModifier);
-  if (!hit) {
+  if (!hit || tool_ == Tool::SelectTriangles) {
     gesture_ = Gesture::BoxSelect;
     pressPos_ = e.pos;
     pressWorld_ = e.world;
@@ -418,6 +459,18 @@ void BoundaryEditor::mouseRelease(const ViewMouseEvent& e) {
   if (gesture_ == Gesture::BoxSelect) {
     overlay_.setRubberBand(std::nullopt);
     const bool clicked = QLineF(pressPos_, e.pos).length() < kDragStartPixels;
+    if (tool_ == Tool::SelectTriangles) {
+      gesture_ = Gesture::None;
+      if (clicked) {
+        emit triangleClicked(e.world, additive_);
+        return;
+      }
+      BBox box;
+      box.extend(pressWorld_);
+      box.extend(e.world);
+      emit trianglesBoxSelected(box, additive_);
+      return;
+    }
     DomainSelection s = additive_ ? selection_ : DomainSelection{};
     if (!clicked) {
       BBox box;

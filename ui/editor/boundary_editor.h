@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/domain/simplify.h"
 #include "ui/document/domain_selection.h"
 #include "ui/editor/domain_edits.h"
 #include "ui/editor/domain_pick.h"
@@ -22,7 +23,9 @@ class BoundaryEditor : public QObject, public ViewTool {
   Q_OBJECT
 
  public:
-  enum class Tool { Select, DrawOuter, DrawHole, DrawConstraint, InsertVertex };
+  // SelectTriangles picks mesh triangles, not the domain: its box and clicks go out as
+  // trianglesBoxSelected / triangleClicked for the Quality dock to select.
+  enum class Tool { Select, DrawOuter, DrawHole, DrawConstraint, InsertVertex, SelectTriangles };
 
   // Markers given to newly drawn chains, so boundary parts can be told apart in a solver.
   static constexpr int kOuterMarker = 1;
@@ -55,6 +58,12 @@ class BoundaryEditor : public QObject, public ViewTool {
   void setMarkerOfSelection(int marker);
   // Resamples the chains the selection touches; returns an error message, or "" when done.
   QString resampleSelection(double spacing, double cornerAngleDegrees);
+  // Simplifies (fm::simplifyDomain: Douglas-Peucker, topology kept, corners sharper than
+  // keepAngle kept) the chains the selection touches, or every chain; one undo step. Returns an
+  // error message (bad tolerance, nothing selected, an invalid domain, nothing removed), or ""
+  // with the counts in *result.
+  QString simplifyChains(double tolerance, double keepAngleDegrees, bool selectedOnly,
+                         SimplifyResult* result = nullptr);
   // The vertices the selection covers (selected vertices and the ends of selected segments).
   std::vector<int> selectedVertexIds() const;
 
@@ -74,6 +83,9 @@ class BoundaryEditor : public QObject, public ViewTool {
  signals:
   void selectionChanged();
   void toolChanged(fm::ui::BoundaryEditor::Tool tool);
+  // The Select Triangles tool: a box dragged, a click (additive: Shift or Ctrl held).
+  void trianglesBoxSelected(const fm::BBox& box, bool additive);
+  void triangleClicked(const fm::Vec2& point, bool additive);
   // A line for the status bar about what the tool does now.
   void hint(const QString& text);
 

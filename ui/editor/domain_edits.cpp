@@ -284,9 +284,8 @@ Domain withSegmentMarker(const Domain& domain, const std::vector<int>& segments,
   return out;
 }
 
-Domain withResampledChains(const Domain& domain, const std::vector<int>& vertices,
-                           const std::vector<int>& segments, double spacing,
-                           double cornerAngleDegrees) {
+std::vector<int> chainsTouching(const Domain& domain, const std::vector<int>& vertices,
+                                const std::vector<int>& segments) {
   std::vector<bool> wanted(domain.segments.size(), false);
   for (int s : segments)
     if (validSegment(domain, s)) wanted[static_cast<size_t>(s)] = true;
@@ -295,13 +294,24 @@ Domain withResampledChains(const Domain& domain, const std::vector<int>& vertice
   for (int v : vertices)
     if (validVertex(domain, v))
       for (int s : inc[static_cast<size_t>(v)]) wanted[static_cast<size_t>(s)] = true;
+  std::vector<int> touched;
+  const std::vector<SegmentChain> chains = extractChains(domain);
+  for (size_t c = 0; c < chains.size(); ++c)
+    if (std::any_of(chains[c].segments.begin(), chains[c].segments.end(),
+                    [&](int s) { return wanted[static_cast<size_t>(s)]; }))
+      touched.push_back(static_cast<int>(c));
+  return touched;
+}
+
+Domain withResampledChains(const Domain& domain, const std::vector<int>& vertices,
+                           const std::vector<int>& segments, double spacing,
+                           double cornerAngleDegrees) {
   // Each chain is found again after the others were resampled by the ends of one of its
   // segments: resampling one chain renumbers the rest but leaves their points where they were.
   std::vector<std::pair<Vec2, Vec2>> keys;
-  for (const SegmentChain& chain : extractChains(domain)) {
-    const bool touched = std::any_of(chain.segments.begin(), chain.segments.end(),
-                                     [&](int s) { return wanted[static_cast<size_t>(s)]; });
-    if (!touched) continue;
+  const std::vector<SegmentChain> chains = extractChains(domain);
+  for (int c : chainsTouching(domain, vertices, segments)) {
+    const SegmentChain& chain = chains[static_cast<size_t>(c)];
     const Segment& first = domain.segments[static_cast<size_t>(chain.segments.front())];
     keys.emplace_back(domain.point(first.a), domain.point(first.b));
   }

@@ -41,6 +41,10 @@ Domain withoutChains(const Domain& domain, const std::vector<int>& vertices,
 // Sets the marker of segments.
 Domain withSegmentMarker(const Domain& domain, const std::vector<int>& segments, int marker);
 
+// The chains (numbered as extractChains orders them) that the vertices or segments lie on.
+std::vector<int> chainsTouching(const Domain& domain, const std::vector<int>& vertices,
+                                const std::vector<int>& segments);
+
 // Resamples (fm::resampleChain) every chain the vertices or segments lie on; throws
 // std::invalid_argument for a bad spacing.
 Domain withResampledChains(const Domain& domain, const std::vector<int>& vertices,

@@ -8,11 +8,14 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QRadioButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "core/domain/simplify.h"
 #include "ui/document/document.h"
 #include "ui/editor/boundary_editor.h"
 
@@ -22,6 +25,8 @@ namespace {
 
 // Resampling keeps the points where the boundary turns by more than this.
 constexpr double kDefaultCornerAngle = 20.0;
+// Until the user sets it, the simplification's tolerance is this share of the domain's diagonal.
+constexpr double kDefaultToleranceShare = 0.002;
 
 QDoubleSpinBox* lengthBox(double value) {
   auto* box = new QDoubleSpinBox;
@@ -84,6 +89,51 @@ BoundaryPanel::BoundaryPanel(Document& document, BoundaryEditor& editor, QAction
   resampleForm->addRow(tr("Keep corners over"), corner_);
   resampleForm->addRow(resample_);
 
+  tolerance_ = lengthBox(0.001);
+  tolerance_->setObjectName("simplifyToleranceBox");
+  tolerance_->setMinimum(1e-9);
+  tolerance_->setDecimals(6);
+  tolerance_->setToolTip(
+      tr("The largest distance a removed vertex may lie from the segment that replaces it (at "
+         "first 0.2% of the domain's diagonal)"));
+  keepAngle_ = new QDoubleSpinBox;
+  keepAngle_->setObjectName("simplifyKeepAngleBox");
+  keepAngle_->setRange(0.0, 180.0);
+  keepAngle_->setDecimals(1);
+  keepAngle_->setSuffix(QStringLiteral("\u00b0"));
+  keepAngle_->setSpecialValueText(tr("None"));
+  keepAngle_->setToolTip(
+      tr("Keep every corner sharper than this (the smaller angle between its two segments), "
+         "however close it lies to its neighbours' chord"));
+  selectedLoops_ = new QRadioButton(tr("Selected loops"));
+  selectedLoops_->setObjectName("simplifySelectedLoops");
+  selectedLoops_->setToolTip(tr("Only the loops and chains the selection touches"));
+  allLoops_ = new QRadioButton(tr("All loops"));
+  allLoops_->setObjectName("simplifyAllLoops");
+  allLoops_->setToolTip(tr("Every loop and chain of segments"));
+  allLoops_->setChecked(true);
+  auto* scopeRow = new QHBoxLayout;
+  scopeRow->addWidget(selectedLoops_);
+  scopeRow->addWidget(allLoops_);
+  scopeRow->addStretch(1);
+  simplify_ = new QPushButton(tr("Simplify"));
+  simplify_->setObjectName("simplifyButton");
+  simplify_->setToolTip(
+      tr("Remove the vertices that lie within the tolerance of their neighbours' chord "
+         "(Douglas\u2013Peucker; the loops never cross). One undo step"));
+  simplifyReport_ = new QLabel;
+  simplifyReport_->setObjectName("simplifyReport");
+  simplifyReport_->setWordWrap(true);
+  simplifyReport_->hide();
+  auto* simplifyBox = new QGroupBox(tr("Simplify"));
+  auto* simplifyForm = new QFormLayout(simplifyBox);
+  simplifyForm->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  simplifyForm->addRow(tr("Tolerance"), tolerance_);
+  simplifyForm->addRow(tr("Keep corners under"), keepAngle_);
+  simplifyForm->addRow(scopeRow);
+  simplifyForm->addRow(simplify_);
+  simplifyForm->addRow(simplifyReport_);
+
   auto* snap = new QToolButton;
   snap->setDefaultAction(snapAction);
   snap->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -99,6 +149,7 @@ BoundaryPanel::BoundaryPanel(Document& document, BoundaryEditor& editor, QAction
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(selection);
   layout->addWidget(resample);
+  layout->addWidget(simplifyBox);
   layout->addWidget(grid);
   layout->addStretch(1);
 
@@ -110,6 +161,12 @@ BoundaryPanel::BoundaryPanel(Document& document, BoundaryEditor& editor, QAction
           [this] { editor_.setMarkerOfSelection(marker_->value()); });
   connect(resample_, &QPushButton::clicked, this,
           [this] { emit resampleRequested(spacing_->value(), corner_->value()); });
+  connect(simplify_, &QPushButton::clicked, this, &BoundaryPanel::simplify);
+  connect(tolerance_, &QDoubleSpinBox::valueChanged, this, [this] { toleranceEdited_ = true; });
+  connect(&document_, &Document::domainChanged, this, [this] {
+    simplifyReport_->hide();
+    suggestTolerance();
+  });
   connect(gridSpacing_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
     editor_.setGridSpacing(v);
     emit gridSpacingChanged(v);
@@ -118,6 +175,41 @@ BoundaryPanel::BoundaryPanel(Document& document, BoundaryEditor& editor, QAction
   connect(&document_, &Document::domainChanged, this, &BoundaryPanel::updateFromSelection);
   connect(&document_, &Document::targetSizesChanged, this, &BoundaryPanel::updateFromSelection);
   updateFromSelection();
+  suggestTolerance();
+}
+
+void BoundaryPanel::suggestTolerance() {
+  const double diagonal = document_.domain().bounds().diagonal();
+  if (toleranceEdited_ || !(diagonal > 0) || !std::isfinite(diagonal)) return;
+  const QSignalBlocker block(tolerance_);
+  tolerance_->setValue(kDefaultToleranceShare * diagonal);
+}
+
+bool BoundaryPanel::simplify() {
+  const size_t before = document_.domain().vertices.size();
+  SimplifyResult result;
+  const QString error = editor_.simplifyChains(tolerance_->value(), keepAngle_->value(),
+                                               selectedLoops_->isChecked(), &result);
+  if (!error.isEmpty()) {
+    simplifyReport_->hide();
+    emit failed(tr("Cannot simplify"), error);
+    return false;
+  }
+  QString text =
+      result.simplifiedChains == 1
+          ? tr("Removed %1 of %2 vertices from 1 loop").arg(result.removedVertices).arg(before)
+          : tr("Removed %1 of %2 vertices from %3 loops")
+                .arg(result.removedVertices)
+                .arg(before)
+                .arg(result.simplifiedChains);
+  if (result.restoredForCrossings > 0)
+    text += tr("; %1 kept so that no segments cross").arg(result.restoredForCrossings);
+  text += QLatin1Char('.');
+  // After the edit, whose domainChanged hid the last report.
+  simplifyReport_->setText(text);
+  simplifyReport_->show();
+  emit status(text);
+  return true;
 }
 
 void BoundaryPanel::setGridSpacing(double spacing) {
@@ -151,6 +243,8 @@ void BoundaryPanel::updateFromSelection() {
   clearTargetSize_->setEnabled(!vertices.empty());
   setMarker_->setEnabled(!s.segments.empty());
   resample_->setEnabled(!s.vertices.empty() || !s.segments.empty());
+  // "Selected loops" with nothing selected is refused with a message, not a dead button.
+  simplify_->setEnabled(!d.segments.empty());
   // Show the selection's common values, so "Set" starts from what is there.
   if (!vertices.empty()) {
     const double first = d.vertices[static_cast<size_t>(vertices.front())].targetSize;

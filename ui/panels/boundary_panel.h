@@ -7,6 +7,7 @@ class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QPushButton;
+class QRadioButton;
 class QSpinBox;
 
 namespace fm::ui {
@@ -15,7 +16,7 @@ class BoundaryEditor;
 class Document;
 
 // The Boundary dock: what is selected, its target size and marker, resampling of the selected
-// loops, and the snapping grid.
+// loops, their simplification (Douglas-Peucker within a tolerance), and the snapping grid.
 class BoundaryPanel : public QWidget {
   Q_OBJECT
 
@@ -27,12 +28,21 @@ class BoundaryPanel : public QWidget {
   double resampleSpacing() const;
   double cornerAngle() const;
 
+ public slots:
+  // Simplifies the selected loops or all of them by the dock's tolerance and keep-angle, as one
+  // undo step, and says how many vertices went; false (and failed()) when nothing can be done.
+  bool simplify();
+
  signals:
   void gridSpacingChanged(double spacing);
   void resampleRequested(double spacing, double cornerAngleDegrees);
+  void status(const QString& text);
+  void failed(const QString& title, const QString& message);
 
  private:
   void updateFromSelection();
+  // A tolerance the user has not set follows the domain's size.
+  void suggestTolerance();
 
   Document& document_;
   BoundaryEditor& editor_;
@@ -45,6 +55,13 @@ class BoundaryPanel : public QWidget {
   QDoubleSpinBox* spacing_;
   QDoubleSpinBox* corner_;
   QPushButton* resample_;
+  QDoubleSpinBox* tolerance_;
+  QDoubleSpinBox* keepAngle_;
+  QRadioButton* selectedLoops_;
+  QRadioButton* allLoops_;
+  QPushButton* simplify_;
+  QLabel* simplifyReport_;
+  bool toleranceEdited_ = false;
   QDoubleSpinBox* gridSpacing_;
 };
 

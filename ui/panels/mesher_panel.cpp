@@ -71,13 +71,15 @@ double longestSegment(const Domain& domain) {
 MesherPanel::MesherPanel(Document& document, QWidget* parent)
     : QWidget(parent), document_(document), job_(new MeshJob(this)) {
   algorithm_ = new QComboBox;
+  algorithm_->setObjectName("algorithmBox");
   for (Algorithm a : {Algorithm::AdvancingFront, Algorithm::DivideAndConquer,
-                      Algorithm::ConstrainedDelaunay, Algorithm::Ruppert})
+                      Algorithm::ConstrainedDelaunay, Algorithm::Ruppert, Algorithm::Hybrid})
     algorithm_->addItem(algorithmTitle(a), QString::fromUtf8(algorithmName(a).data()));
   algorithm_->setToolTip(
       tr("The meshing algorithm: the advancing front, divide and conquer (the front in "
-         "parallel parts), constrained Delaunay (the input's points only) or Ruppert's Delaunay "
-         "refinement (to an angle bound)"));
+         "parallel parts), constrained Delaunay (the input's points only), Ruppert's Delaunay "
+         "refinement (to an angle bound) or the front-Delaunay hybrid (centroids inserted into "
+         "a Delaunay mesh of the boundary, smoothed and flipped, round after round)"));
   // The dock's width follows its other rows, not the longest algorithm's name.
   algorithm_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   algorithm_->setMinimumContentsLength(12);
@@ -85,10 +87,18 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   automaticSize_ = new QRadioButton(tr("Automatic"));
   automaticSize_->setToolTip(
       tr("Element sizes follow the boundary's own spacing and the per-vertex target sizes"));
+  automaticSize_->setObjectName("automaticSizeButton");
+  hybridSize_ = new QRadioButton(tr("Hybrid field"));
+  hybridSize_->setObjectName("hybridSizeButton");
+  hybridSize_->setToolTip(
+      tr("Element sizes from the front-Delaunay hybrid's converged size field: a Laplace "
+         "field of the boundary's spacing on the hybrid's own mesh of the domain (its options "
+         "below)"));
   uniformSize_ = new QRadioButton(tr("Uniform h"));
   uniformSize_->setToolTip(tr("One target edge length everywhere"));
   auto* sizeGroup = new QButtonGroup(this);
   sizeGroup->addButton(automaticSize_);
+  sizeGroup->addButton(hybridSize_);
   sizeGroup->addButton(uniformSize_);
   sizeH_ = new QDoubleSpinBox;
   sizeH_->setDecimals(5);
@@ -143,6 +153,28 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   maxArea_->setSpecialValueText(tr("None"));
   maxArea_->setToolTip(tr("Ruppert: the largest triangle area wanted (None: no bound)"));
   maxAreaLabel_ = new QLabel(tr("Max area"));
+  hybridAreaFactor_ = new QDoubleSpinBox;
+  hybridAreaFactor_->setObjectName("hybridAreaFactorBox");
+  hybridAreaFactor_->setRange(0.5, 100.0);
+  hybridAreaFactor_->setDecimals(2);
+  hybridAreaFactor_->setSingleStep(0.1);
+  hybridAreaFactor_->setSuffix(QStringLiteral("\u00d7"));
+  hybridAreaFactor_->setToolTip(
+      tr("Hybrid: a triangle gets a centroid when its area exceeds this many times the "
+         "equilateral triangle's of its corners' mean size (smaller: more triangles)"));
+  hybridAreaFactorLabel_ = new QLabel(tr("Area factor"));
+  hybridSweeps_ = new QSpinBox;
+  hybridSweeps_->setObjectName("hybridSweepsBox");
+  hybridSweeps_->setRange(1, 1000);
+  hybridSweeps_->setToolTip(
+      tr("Hybrid: Laplace sweeps of the node positions and sizes in each round"));
+  hybridSweepsLabel_ = new QLabel(tr("Sweeps"));
+  hybridRounds_ = new QSpinBox;
+  hybridRounds_->setObjectName("hybridRoundsBox");
+  hybridRounds_->setRange(1, 100000);
+  hybridRounds_->setToolTip(
+      tr("Hybrid: the most rounds (insert, smooth, reconnect) before the run stops unconverged"));
+  hybridRoundsLabel_ = new QLabel(tr("Max rounds"));
 
   meshButton_ = new QPushButton(tr("Mesh"));
   meshButton_->setObjectName("primaryButton");
@@ -180,7 +212,12 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   form->addRow(tr("Algorithm"), algorithm_);
   sizeLabel_ = new QLabel(tr("Size"));
-  form->addRow(sizeLabel_, automaticSize_);
+  // Automatic and the hybrid's field on one row: both are fields the mesher derives itself.
+  auto* derivedSizes = new QHBoxLayout;
+  derivedSizes->addWidget(automaticSize_);
+  derivedSizes->addWidget(hybridSize_);
+  derivedSizes->addStretch(1);
+  form->addRow(sizeLabel_, derivedSizes);
   form->addRow(QString(), sizeRow);
   form->addRow(QString(), cleanup_);
   form->addRow(QString(), keepBoundary_);
@@ -189,6 +226,9 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   form->addRow(threadsLabel_, threads_);
   form->addRow(minAngleLabel_, minAngle_);
   form->addRow(maxAreaLabel_, maxArea_);
+  form->addRow(hybridAreaFactorLabel_, hybridAreaFactor_);
+  form->addRow(hybridSweepsLabel_, hybridSweeps_);
+  form->addRow(hybridRoundsLabel_, hybridRounds_);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(meshButton_, 1);
   buttons->addWidget(animateButton_);
@@ -211,6 +251,10 @@ MesherPanel::MesherPanel(Document& document, QWidget* parent)
   connect(minAngle_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(guarantee_, &QCheckBox::toggled, this, [this] { readOptions(); });
   connect(maxArea_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(hybridSize_, &QRadioButton::toggled, this, [this] { readOptions(); });
+  connect(hybridAreaFactor_, &QDoubleSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(hybridSweeps_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
+  connect(hybridRounds_, &QSpinBox::valueChanged, this, [this] { readOptions(); });
   connect(animateButton_, &QPushButton::clicked, this, [this] {
     readOptions();
     emit animateRequested();
@@ -247,7 +291,8 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   const int index =
       algorithm_->findData(QString::fromUtf8(algorithmName(options.algorithm).data()));
   algorithm_->setCurrentIndex(std::max(0, index));
-  automaticSize_->setChecked(options.size.automatic);
+  automaticSize_->setChecked(options.size.automatic && !options.size.hybrid);
+  hybridSize_->setChecked(options.size.automatic && options.size.hybrid);
   uniformSize_->setChecked(!options.size.automatic);
   sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
   cleanup_->setChecked(options.cleanup);
@@ -258,6 +303,9 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   minAngle_->setValue(options.delaunay.minAngle);
   guarantee_->setChecked(options.minAngleGuarantee);
   maxArea_->setValue(std::max(0.0, options.delaunay.maxArea));
+  hybridAreaFactor_->setValue(options.hybrid.areaFactor);
+  hybridSweeps_->setValue(options.hybrid.sweepsPerRound);
+  hybridRounds_->setValue(options.hybrid.maxRounds);
   updating_ = false;
   updateEnabled();
 }
@@ -267,7 +315,8 @@ void MesherPanel::readOptions() {
   MeshOptions options = document_.options();
   options.algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
                           .value_or(Algorithm::AdvancingFront);
-  options.size.automatic = automaticSize_->isChecked();
+  options.size.automatic = !uniformSize_->isChecked();
+  options.size.hybrid = hybridSize_->isChecked();
   options.size.h = sizeH_->value();
   options.cleanup = cleanup_->isChecked();
   options.keepBoundary = keepBoundary_->isChecked();
@@ -278,6 +327,11 @@ void MesherPanel::readOptions() {
   options.delaunay.minAngle = minAngle_->value();
   options.delaunay.maxArea = maxArea_->value();
   options.minAngleGuarantee = guarantee_->isChecked();
+  // The boxes round to what they show; a file's finer value is kept until edited.
+  if (std::abs(options.hybrid.areaFactor - hybridAreaFactor_->value()) > 0.005)
+    options.hybrid.areaFactor = hybridAreaFactor_->value();
+  options.hybrid.sweepsPerRound = hybridSweeps_->value();
+  options.hybrid.maxRounds = hybridRounds_->value();
   document_.setOptions(options);
   updateEnabled();
 }
@@ -286,9 +340,10 @@ void MesherPanel::updateEnabled() {
   const bool running = job_->isRunning();
   meshButton_->setEnabled(!running);
   cancelButton_->setEnabled(running);
-  for (QWidget* w : std::initializer_list<QWidget*>{algorithm_, automaticSize_, uniformSize_,
-                                                    cleanup_, keepBoundary_, guarantee_, threads_,
-                                                    leafSize_, minAngle_, maxArea_, animateButton_})
+  for (QWidget* w : std::initializer_list<QWidget*>{
+           algorithm_, automaticSize_, hybridSize_, uniformSize_, cleanup_, keepBoundary_,
+           guarantee_, threads_, leafSize_, minAngle_, maxArea_, hybridAreaFactor_, hybridSweeps_,
+           hybridRounds_, animateButton_})
     w->setEnabled(!running);
   sizeH_->setEnabled(!running && uniformSize_->isChecked());
   const Algorithm algorithm = parseAlgorithm(algorithm_->currentData().toString().toStdString())
@@ -298,9 +353,14 @@ void MesherPanel::updateEnabled() {
   // The Delaunay meshers take no size field and no cleanup: their points are the input's and
   // the refinement's own.
   const bool front = algorithm == Algorithm::AdvancingFront || dc;
-  for (QWidget* w : std::initializer_list<QWidget*>{automaticSize_, uniformSize_, sizeH_, cleanup_,
-                                                    keepBoundary_, guarantee_})
+  for (QWidget* w : std::initializer_list<QWidget*>{automaticSize_, hybridSize_, uniformSize_,
+                                                    sizeH_, cleanup_, keepBoundary_, guarantee_})
     w->setVisible(front);
+  const bool hybrid = algorithm == Algorithm::Hybrid || (front && hybridSize_->isChecked());
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{hybridAreaFactor_, hybridAreaFactorLabel_, hybridSweeps_,
+                                       hybridSweepsLabel_, hybridRounds_, hybridRoundsLabel_})
+    w->setVisible(hybrid);
   sizeLabel_->setVisible(front);
   threads_->setVisible(dc);
   threadsLabel_->setVisible(dc);
@@ -315,9 +375,13 @@ void MesherPanel::updateEnabled() {
       dc      ? tr("Play the divide and conquer one event at a time: the cuts in order, each leaf "
                         "filling in its colour, the merge zones last (the Step controls)")
       : front ? tr("Play the advancing front one triangle at a time (the Step controls)")
-              : tr("Play the Delaunay mesher one point at a time: the input vertices, the "
-                   "segments, the carving and each refinement point, with why it went in (the "
-                   "Step controls)"));
+      : algorithm == Algorithm::Hybrid
+          ? tr("Play the hybrid one step at a time: the boundary's Delaunay triangulation, then "
+               "round after round each centroid inserted, each Laplace sweep and each flip, with "
+               "what the phase does (the Step controls)")
+          : tr("Play the Delaunay mesher one point at a time: the input vertices, the "
+               "segments, the carving and each refinement point, with why it went in (the "
+               "Step controls)"));
   progress_->setVisible(running);
   updateSizeAdvice();
 }

@@ -67,6 +67,7 @@ class MesherPanel : public QWidget {
   MeshJob* job_;
   QComboBox* algorithm_;
   QRadioButton* automaticSize_;
+  QRadioButton* hybridSize_;  // af and dc: the hybrid's converged size field
   QRadioButton* uniformSize_;
   QDoubleSpinBox* sizeH_;
   QLabel* sizeLabel_;
@@ -81,6 +82,13 @@ class MesherPanel : public QWidget {
   QLabel* minAngleLabel_;
   QDoubleSpinBox* maxArea_;  // Ruppert's area bound; 0: none
   QLabel* maxAreaLabel_;
+  // The hybrid's own options (its algorithm, or the front sized by its field).
+  QDoubleSpinBox* hybridAreaFactor_;
+  QLabel* hybridAreaFactorLabel_;
+  QSpinBox* hybridSweeps_;
+  QLabel* hybridSweepsLabel_;
+  QSpinBox* hybridRounds_;
+  QLabel* hybridRoundsLabel_;
   QPushButton* animateButton_;
   QPushButton* meshButton_;
   QPushButton* cancelButton_;

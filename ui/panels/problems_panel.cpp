@@ -1,6 +1,7 @@
 #include "ui/panels/problems_panel.h"
 
 #include <QAction>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -35,8 +36,23 @@ ProblemsPanel::ProblemsPanel(QAction* repair, QWidget* parent) : QWidget(parent)
     button->setToolButtonStyle(Qt::ToolButtonTextOnly);
     top->addWidget(button, 0, Qt::AlignTop);
   }
+  tolerance_ = new QDoubleSpinBox;
+  tolerance_->setObjectName("repairToleranceBox");
+  tolerance_->setDecimals(6);
+  tolerance_->setRange(0.0, 1e9);
+  tolerance_->setSingleStep(0.001);
+  tolerance_->setSpecialValueText(tr("None"));
+  tolerance_->setToolTip(
+      tr("Repair joins two loose ends closer than this with a segment, closing the gap between "
+         "them (None: no gap is closed; an open constraint's ends are loose ends too)"));
+  auto* toleranceRow = new QHBoxLayout;
+  auto* toleranceLabel = new QLabel(tr("Close gaps under"));
+  toleranceLabel->setBuddy(tolerance_);
+  toleranceRow->addWidget(toleranceLabel);
+  toleranceRow->addWidget(tolerance_, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
+  layout->addLayout(toleranceRow);
   layout->addWidget(list_, 2);
   layout->addWidget(repairHeader_);
   layout->addWidget(repairList_, 1);
@@ -54,6 +70,14 @@ ProblemsPanel::ProblemsPanel(QAction* repair, QWidget* parent) : QWidget(parent)
   });
   setIssues({});
   setRepairChanges({});
+}
+
+double ProblemsPanel::repairTolerance() const {
+  return tolerance_->value();
+}
+
+void ProblemsPanel::setRepairTolerance(double tolerance) {
+  tolerance_->setValue(tolerance);
 }
 
 int ProblemsPanel::count() const {

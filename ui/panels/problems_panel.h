@@ -7,6 +7,7 @@
 #include "core/domain/repair.h"
 
 class QAction;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 
@@ -14,7 +15,9 @@ namespace fm::ui {
 
 // The Problems dock: the live validation's findings, errors first; clicking one shows where.
 // Its Repair button (the window's Repair action) fixes what it can in one undo step, and the
-// changes the repair made are listed under the problems until the domain changes again.
+// changes the repair made are listed under the problems until the domain changes again. Its gap
+// tolerance (0 by default: no gap closed, as `frontmesh-cli repair` without --tolerance) is what
+// the repair joins loose ends closer than.
 class ProblemsPanel : public QWidget {
   Q_OBJECT
 
@@ -26,6 +29,9 @@ class ProblemsPanel : public QWidget {
   void setIssues(const std::vector<DomainIssue>& issues, int idBase = 0,
                  double worldPerPixel = 0.0);
   int count() const;
+  // The distance under which the repair joins two loose ends with a segment (0: never).
+  double repairTolerance() const;
+  void setRepairTolerance(double tolerance);
 
   // What the last repair changed, ids as in the domain before it.
   void setRepairChanges(const std::vector<RepairChange>& changes, int idBase = 0,
@@ -42,6 +48,7 @@ class ProblemsPanel : public QWidget {
   QListWidget* list_;
   QLabel* repairHeader_;
   QListWidget* repairList_;
+  QDoubleSpinBox* tolerance_;
   std::vector<DomainIssue> issues_;
   std::vector<RepairChange> changes_;
 };

@@ -26,10 +26,14 @@
 #include <QTableWidget>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "core/geometry/predicates.h"
+#include "core/refine/refine_marks.h"
 #include "ui/document/document.h"
+#include "ui/document/refine_selection.h"
 #include "ui/style/colours.h"
 #include "ui/style/quality_colours.h"
 #include "ui/view/vtk_helpers.h"
@@ -82,7 +86,7 @@ void styleAxis(vtkAxis* axis, const QString& title) {
 
 }  // namespace
 
-QualityPanel::QualityPanel(const Document& document, QWidget* parent)
+QualityPanel::QualityPanel(Document& document, QWidget* parent)
     : QWidget(parent), document_(document) {
   metricBox_ = new QComboBox;
   for (Metric m : kShownMetrics) metricBox_->addItem(metricLabel(m), static_cast<int>(m));
@@ -120,10 +124,23 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   chartView_->setTool(this);
 
   selectionLabel_ = new QLabel(tr("Click a bar to highlight its triangles."));
+  selectionLabel_->setObjectName("triangleSelectionLabel");
   selectionLabel_->setWordWrap(true);
   clearSelection_ = new QPushButton(tr("Clear"));
   clearSelection_->setToolTip(tr("Remove the highlight (Esc in the view)"));
   clearSelection_->setEnabled(false);
+  refineMethodBox_ = new QComboBox;
+  refineMethodBox_->setObjectName("refineMethodBox");
+  refineMethodBox_->addItem(tr("Rivara"), static_cast<int>(RefineMethod::Rivara));
+  refineMethodBox_->addItem(tr("Red\u2013green"), static_cast<int>(RefineMethod::RedGreen));
+  refineMethodBox_->setToolTip(
+      tr("Rivara: bisect each selected triangle from its longest edge, and its neighbours until "
+         "the mesh conforms. Red\u2013green: split each into four by its edges' midpoints, "
+         "neighbours in two. Either keeps the smallest angle at least half the mesh's."));
+  refineButton_ = new QPushButton(tr("Refine"));
+  refineButton_->setObjectName("refineButton");
+  refineButton_->setToolTip(tr("Refine the selected triangles (one undo step)"));
+  refineButton_->setEnabled(false);
 
   worstBox_ = new QSpinBox;
   worstBox_->setRange(1, 1000);
@@ -154,6 +171,10 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   auto* selectionRow = new QHBoxLayout;
   selectionRow->addWidget(selectionLabel_, 1);
   selectionRow->addWidget(clearSelection_);
+  auto* refineRow = new QHBoxLayout;
+  refineRow->addWidget(new QLabel(tr("Refine by")));
+  refineRow->addWidget(refineMethodBox_, 1);
+  refineRow->addWidget(refineButton_);
   auto* worstRow = new QHBoxLayout;
   worstRow->addWidget(new QLabel(tr("Worst triangles")), 1);
   worstRow->addWidget(worstBox_);
@@ -163,6 +184,7 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
   layout->addWidget(summaryLabel_);
   layout->addWidget(chartView_, 3);
   layout->addLayout(selectionRow);
+  layout->addLayout(refineRow);
   layout->addLayout(worstRow);
   layout->addWidget(worstTable_, 2);
 
@@ -203,12 +225,14 @@ QualityPanel::QualityPanel(const Document& document, QWidget* parent)
           [this] { setScale(static_cast<CountScale>(scaleBox_->currentData().toInt())); });
   connect(worstBox_, &QSpinBox::valueChanged, this, [this] { updateWorstList(); });
   connect(clearSelection_, &QPushButton::clicked, this, [this] { selectBin(-1); });
+  connect(refineButton_, &QPushButton::clicked, this, &QualityPanel::refineSelection);
   connect(worstTable_, &QTableWidget::cellClicked, this, [this](int row, int) {
     QTableWidgetItem* item = worstTable_->item(row, 0);
     if (!item) return;
-    // One selection at a time: the triangle's highlight replaces the bar's.
-    if (selectedBin_ >= 0) selectBin(-1);
-    emit zoomToTriangleRequested(item->data(Qt::UserRole).toInt());
+    // One selection at a time: the triangle replaces the bar's.
+    const int t = item->data(Qt::UserRole).toInt();
+    selectTriangles({t}, QString());
+    emit zoomToTriangleRequested(t);
   });
   connect(&document_, &Document::meshChanged, this, &QualityPanel::refresh);
   refresh();
@@ -249,16 +273,18 @@ void QualityPanel::setRange(Range range) {
 }
 
 void QualityPanel::refresh() {
-  const bool hadSelection = selectedBin_ >= 0;
+  const bool hadSelection = selectedBin_ >= 0 || !selection_.empty();
   selectedBin_ = -1;
+  selection_.clear();
   recompute();
   updateChart();
   updateSummary();
   updateWorstList();
-  clearSelection_->setEnabled(false);
-  selectionLabel_->setText(document_.hasMesh() ? tr("Click a bar to highlight its triangles.")
-                                               : tr("Mesh the domain to see its quality."));
-  if (hadSelection) emit highlightRequested({}, QString());
+  showSelection(QString());
+  if (hadSelection) {
+    emit highlightRequested({}, QString());
+    emit selectionChanged(0);
+  }
 }
 
 void QualityPanel::recompute() {
@@ -389,15 +415,114 @@ void QualityPanel::selectBin(int bin) {
   if (bin >= histogram_.bins()) bin = -1;
   selectedBin_ = bin;
   updateChart();
-  clearSelection_->setEnabled(bin >= 0);
   if (bin < 0) {
-    selectionLabel_->setText(tr("Click a bar to highlight its triangles."));
+    selection_.clear();
+    showSelection(QString());
     emit highlightRequested({}, QString());
+    emit selectionChanged(0);
     return;
   }
+  selection_ = trianglesInBin(bin);
+  std::sort(selection_.begin(), selection_.end());
   const QString text = binDescription(bin);
-  selectionLabel_->setText(text);
-  emit highlightRequested(trianglesInBin(bin), text);
+  showSelection(text);
+  emit highlightRequested(selection_, text);
+  emit selectionChanged(static_cast<int>(selection_.size()));
+}
+
+void QualityPanel::selectTriangles(std::vector<int> triangles, const QString& description) {
+  std::sort(triangles.begin(), triangles.end());
+  triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+  const int n = document_.hasMesh() ? document_.mesh()->numTriangles() : 0;
+  std::erase_if(triangles, [n](int t) { return t < 0 || t >= n; });
+  if (selectedBin_ >= 0) {
+    selectedBin_ = -1;
+    updateChart();
+  }
+  selection_ = std::move(triangles);
+  const QString text =
+      selection_.empty() || !description.isEmpty()
+          ? description
+          : (selection_.size() == 1
+                 ? tr("1 triangle selected")
+                 : tr("%1 triangles selected").arg(static_cast<qlonglong>(selection_.size())));
+  showSelection(text);
+  emit highlightRequested(selection_, text);
+  emit selectionChanged(static_cast<int>(selection_.size()));
+}
+
+void QualityPanel::selectTrianglesInBox(const BBox& box, bool additive) {
+  if (!document_.hasMesh()) return;
+  const std::vector<char> marks = marksInBox(*document_.mesh(), box);
+  std::vector<int> triangles = additive ? selection_ : std::vector<int>{};
+  for (size_t t = 0; t < marks.size(); ++t)
+    if (marks[t]) triangles.push_back(static_cast<int>(t));
+  selectTriangles(std::move(triangles), QString());
+}
+
+void QualityPanel::selectTriangleAt(const Vec2& point, bool additive) {
+  if (!document_.hasMesh()) return;
+  const TriMesh& mesh = *document_.mesh();
+  std::vector<int> triangles = additive ? selection_ : std::vector<int>{};
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const Triangle& c = mesh.triangle(t);
+    const Vec2 &a = mesh.point(c[0]), &b = mesh.point(c[1]), &d = mesh.point(c[2]);
+    if (orient2dSign(a, b, point) >= 0 && orient2dSign(b, d, point) >= 0 &&
+        orient2dSign(d, a, point) >= 0) {
+      // Ctrl/Shift+click on a selected triangle takes it out again.
+      const auto it = std::find(triangles.begin(), triangles.end(), t);
+      if (additive && it != triangles.end())
+        triangles.erase(it);
+      else
+        triangles.push_back(t);
+      break;
+    }
+  }
+  selectTriangles(std::move(triangles), QString());
+}
+
+void QualityPanel::showSelection(const QString& description) {
+  const QLocale locale;
+  const int n = static_cast<int>(selection_.size());
+  clearSelection_->setEnabled(n > 0);
+  refineButton_->setEnabled(n > 0);
+  if (n == 0) {
+    selectionLabel_->setText(document_.hasMesh()
+                                 ? tr("Click a bar, or box-select with the Select Triangles tool "
+                                      "(T), to select triangles.")
+                                 : tr("Mesh the domain to see its quality."));
+    return;
+  }
+  const QString count = tr("<b>%1</b> selected").arg(locale.toString(static_cast<qlonglong>(n)));
+  selectionLabel_->setText(description.isEmpty() || selectedBin_ < 0
+                               ? count
+                               : count + QStringLiteral(": ") + description.toHtmlEscaped());
+}
+
+RefineMethod QualityPanel::refineMethod() const {
+  return static_cast<RefineMethod>(refineMethodBox_->currentData().toInt());
+}
+
+void QualityPanel::setRefineMethod(RefineMethod method) {
+  refineMethodBox_->setCurrentIndex(refineMethodBox_->findData(static_cast<int>(method)));
+}
+
+bool QualityPanel::refineSelection() {
+  const std::vector<int> triangles = selection_;
+  RefineReport report;
+  const QString error = refineDocumentTriangles(document_, triangles, refineMethod(), &report);
+  if (!error.isEmpty()) {
+    emit failed(tr("Cannot refine"), error);
+    return false;
+  }
+  const QLocale locale;
+  emit status(tr("Refined %1 selected triangles: %2 split, %3 vertices added, %4 \u2192 %5 "
+                 "triangles.")
+                  .arg(locale.toString(report.marked), locale.toString(report.split),
+                       locale.toString(report.addedVertices),
+                       locale.toString(report.trianglesBefore),
+                       locale.toString(report.trianglesAfter)));
+  return true;
 }
 
 int QualityPanel::binAt(const QPointF& pos) const {

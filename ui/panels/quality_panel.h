@@ -5,8 +5,10 @@
 #include <QWidget>
 #include <vector>
 
+#include "core/geometry/bbox.h"
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
+#include "core/refine/mesh_refiner.h"
 #include "ui/panels/count_scale.h"
 #include "ui/view/view_tool.h"
 
@@ -30,14 +32,16 @@ class VtkView;
 // The Quality dock: a histogram of the chosen metric over the mesh's triangles (a vtkChartXY bar
 // plot in its own VtkView, bars coloured like the mesh), the min / mean / max, and the worst
 // triangles. Clicking a bar selects its triangles (highlightRequested); clicking a row of the
-// worst list asks the mesh view to zoom to that triangle.
+// worst list selects that triangle and asks the mesh view to zoom to it; the Select Triangles
+// tool's box selects the triangles it covers. The selection, its count shown, can be refined
+// (Rivara or red-green) as one undo step.
 class QualityPanel : public QWidget, private ViewTool {
   Q_OBJECT
 
  public:
   enum class Range { Data, Full };
 
-  explicit QualityPanel(const Document& document, QWidget* parent = nullptr);
+  explicit QualityPanel(Document& document, QWidget* parent = nullptr);
   ~QualityPanel() override;
 
   Metric metric() const { return metric_; }
@@ -66,15 +70,32 @@ class QualityPanel : public QWidget, private ViewTool {
   // The bin under a position of the chart view (logical pixels), or -1.
   int binAt(const QPointF& chartPos) const;
 
+  // The selected triangles of the document's mesh (a bar's, a box's, a worst list row's).
+  const std::vector<int>& selectedTriangles() const { return selection_; }
+  // Selects these triangles (empty clears); `description` goes to the status line.
+  void selectTriangles(std::vector<int> triangles, const QString& description);
+  // The triangles whose centroids lie in the box; `additive` adds them to the selection.
+  void selectTrianglesInBox(const BBox& box, bool additive);
+  // The triangle containing the point (none: a click beside the mesh clears, unless additive).
+  void selectTriangleAt(const Vec2& point, bool additive);
+  RefineMethod refineMethod() const;
+  void setRefineMethod(RefineMethod method);
+
  public slots:
   void selectBin(int bin);  // -1 clears
   void refresh();
+  // Refines the selected triangles by the chosen method as one undo step; false (and failed())
+  // when there is nothing to refine.
+  bool refineSelection();
 
  signals:
   void metricChanged(fm::Metric metric);
   // The triangles to highlight in the mesh view (empty clears), and a line describing them.
   void highlightRequested(const std::vector<int>& triangles, const QString& description);
   void zoomToTriangleRequested(int triangle);
+  void selectionChanged(int count);
+  void status(const QString& text);
+  void failed(const QString& title, const QString& message);
 
  private:
   // ViewTool on the chart view.
@@ -87,8 +108,9 @@ class QualityPanel : public QWidget, private ViewTool {
   void updateWorstList();
   void updateSummary();
   QString binDescription(int bin) const;
+  void showSelection(const QString& description);
 
-  const Document& document_;
+  Document& document_;
   Metric metric_ = Metric::RadiusRatio;
   Range range_ = Range::Data;
   CountScale scale_ = CountScale::SquareRoot;
@@ -96,6 +118,7 @@ class QualityPanel : public QWidget, private ViewTool {
   QualityHistogram histogram_;
   QualitySummary summary_;
   int selectedBin_ = -1;
+  std::vector<int> selection_;  // sorted, no repeats
 
   QComboBox* metricBox_;
   QSpinBox* binsBox_;
@@ -105,6 +128,8 @@ class QualityPanel : public QWidget, private ViewTool {
   VtkView* chartView_;
   QLabel* selectionLabel_;
   QPushButton* clearSelection_;
+  QComboBox* refineMethodBox_;
+  QPushButton* refineButton_;
   QSpinBox* worstBox_;
   QTableWidget* worstTable_;
 

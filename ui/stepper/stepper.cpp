@@ -35,6 +35,7 @@
 #include "ui/panels/panel_dock.h"
 #include "ui/stepper/debugger_panel.h"
 #include "ui/stepper/delaunay_explanation.h"
+#include "ui/stepper/hybrid_explanation.h"
 #include "ui/stepper/insertion_overlay_layer.h"
 #include "ui/stepper/inspector_panel.h"
 #include "ui/stepper/partition_explanation.h"
@@ -126,6 +127,9 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
     else if (source_ == Source::Delaunay)
       hooks_.showStatus(tr("The Delaunay mesher is done after %1 steps: %2 triangles. %3")
                             .arg(steps, triangles, keep));
+    else if (source_ == Source::Hybrid)
+      hooks_.showStatus(
+          tr("The hybrid is done after %1 steps: %2 triangles. %3").arg(steps, triangles, keep));
     else
       hooks_.showStatus(tr("The front is closed after %1 steps: %2").arg(steps, keep));
   });
@@ -161,6 +165,12 @@ void Stepper::showIdleTeaching() {
         nullptr, tr("Step (or Animate in the Mesher dock) plays divide and conquer one event at "
                     "a time: the cuts in order, each leaf filling in, the merge zones last. The "
                     "lines of each event light up here."));
+  else if (algorithm == Algorithm::Hybrid)
+    teaching_->showHybridStep(
+        QString(),
+        tr("Step (or Animate in the Mesher dock) plays the front-Delaunay hybrid one step at a "
+           "time: the boundary's triangulation, then round after round each centroid, each "
+           "Laplace sweep and each flip. The lines of each phase light up here."));
   else if (algorithm == Algorithm::ConstrainedDelaunay || algorithm == Algorithm::Ruppert)
     teaching_->showDelaunayStep(
         std::monostate{}, false,
@@ -371,8 +381,10 @@ bool Stepper::startFromDocument() {
                         setup.options.algorithm == Algorithm::Ruppert;
   delaunayMinAngle_ =
       setup.options.algorithm == Algorithm::Ruppert ? setup.options.delaunay.minAngle : 0.0;
-  start(std::move(factory), delaunay ? Source::Delaunay : Source::Document,
-        document_.displayName());
+  const Source source = delaunay                                       ? Source::Delaunay
+                        : setup.options.algorithm == Algorithm::Hybrid ? Source::Hybrid
+                                                                       : Source::Document;
+  start(std::move(factory), source, document_.displayName());
   return true;
 }
 
@@ -472,7 +484,9 @@ void Stepper::start(StepTimeline::Factory factory, Source source, const QString&
   // A partition's and a Delaunay run's steps are explained in the Teaching dock; the Inspector
   // has front steps.
   const char* explained =
-      source == Source::Partition || source == Source::Delaunay ? "teachingDock" : "inspectorDock";
+      source == Source::Partition || source == Source::Delaunay || source == Source::Hybrid
+          ? "teachingDock"
+          : "inspectorDock";
   for (QDockWidget* dock : docks_)
     if (dock->objectName() == "stepDock" || dock->objectName() == explained) dock->raise();
   refresh();
@@ -648,7 +662,7 @@ void Stepper::refresh() {
   if (active) {
     if (!seeking_) recheckAfterSeek();
     const Operation& op = controller_->operation();
-    if (source_ == Source::Delaunay) {
+    if (source_ == Source::Delaunay || source_ == Source::Hybrid) {
       refreshDelaunay();
       updateActions();
       return;
@@ -748,12 +762,22 @@ void Stepper::refreshDelaunay() {
   if (teachingStep_ != position) {
     teachingStep_ = position;
     const QString caption = stepCaptionText();
-    teaching_->showDelaunayStep(event, position > 0, caption);
-    if (hooks_.showStatus && position > 0) hooks_.showStatus(caption);
+    const auto* hybrid = dynamic_cast<const HybridMesher*>(&controller_->operation());
+    if (source_ == Source::Hybrid && hybrid)
+      teaching_->showHybridStep(position > 0 ? hybridPhaseTag(hybrid->lastStepPhase()) : QString(),
+                                caption);
+    else
+      teaching_->showDelaunayStep(event, position > 0, caption);
+    // The status line stays one line: the step and what it did, not the phase's lesson.
+    if (hooks_.showStatus && position > 0)
+      hooks_.showStatus(source_ == Source::Hybrid
+                            ? tr("Step %1. %2").arg(position).arg(caption.section('\n', -1))
+                            : caption);
   }
   if (const auto* error = std::get_if<OperationError>(&event); error && hooks_.showStatus)
-    hooks_.showStatus(
-        tr("The Delaunay mesher failed: %1").arg(QString::fromStdString(error->message)));
+    hooks_.showStatus((source_ == Source::Hybrid ? tr("The hybrid failed: %1")
+                                                 : tr("The Delaunay mesher failed: %1"))
+                          .arg(QString::fromStdString(error->message)));
 }
 
 QString Stepper::stepCaptionText() const {
@@ -763,6 +787,12 @@ QString Stepper::stepCaptionText() const {
     return tr("Step %1: %2")
         .arg(controller_->position())
         .arg(QString::fromStdString(error->message));
+  if (source_ == Source::Hybrid)
+    if (const auto* hybrid = dynamic_cast<const HybridMesher*>(&controller_->operation()))
+      return tr("Step %1. %2")
+          .arg(controller_->position())
+          .arg(explainHybridStep(last, *hybrid, controller_->position() > 0,
+                                 document_.domain().idBase));
   if (source_ == Source::Delaunay)
     return tr("Step %1. %2")
         .arg(controller_->position())

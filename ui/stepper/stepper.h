@@ -62,7 +62,7 @@ class Stepper : public QObject {
   // Partition: the document's domain meshed by divide and conquer, one PartitionEvent a step.
   // Delaunay: the document's domain by constrained Delaunay or Ruppert, one point, segment or
   // the carving a step.
-  enum class Source { None, Document, Trace, FrontState, Partition, Delaunay };
+  enum class Source { None, Document, Trace, FrontState, Partition, Delaunay, Hybrid };
 
   Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLayer& meshLayer,
           PartitionLayer& partitionLayer, Hooks hooks);
@@ -149,7 +149,9 @@ class Stepper : public QObject {
   void refreshPartition();
   void refreshDelaunay();
   // True when the session advances a front (the step overlay, its legend and labels).
-  bool showsFront() const { return source_ != Source::Partition && source_ != Source::Delaunay; }
+  bool showsFront() const {
+    return source_ != Source::Partition && source_ != Source::Delaunay && source_ != Source::Hybrid;
+  }
   // The mesh and cut layers back on the document's mesh and cut tree.
   void restorePartitionLayers();
   bool ensureSession();

@@ -88,6 +88,7 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   frontCode_ = load(QStringLiteral(":/teaching/advancing_front.txt"));
   partitionCode_ = load(QStringLiteral(":/teaching/divide_and_conquer.txt"));
   delaunayCode_ = load(QStringLiteral(":/teaching/delaunay.txt"));
+  hybridCode_ = load(QStringLiteral(":/teaching/hybrid.txt"));
 
   explanation_ = new QLabel;
   explanation_->setObjectName("stepExplanation");
@@ -163,6 +164,10 @@ void TeachingPanel::showDelaunayStep(const StepEvent& event, bool started, const
   else if (started && std::holds_alternative<std::monostate>(event))
     tag = QStringLiteral("carve");
   showEvent(delaunayCode_, tag, text);
+}
+
+void TeachingPanel::showHybridStep(const QString& phaseTag, const QString& text) {
+  showEvent(hybridCode_, phaseTag, text);
 }
 
 void TeachingPanel::showEvent(const Listing& listing, const QString& tag, const QString& text) {

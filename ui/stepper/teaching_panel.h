@@ -19,7 +19,8 @@ namespace fm::ui {
 // the step in plain words. "Previous/Next phase" walks through the current step one phase at a
 // time; the view follows (phaseChanged). A divide-and-conquer run shows its own pseudo-code
 // (divide_and_conquer.txt) with the lines of the current event's kind lit, and a Delaunay run
-// its own (delaunay.txt) with the lines of the step's kind lit.
+// its own (delaunay.txt) with the lines of the step's kind lit, and a hybrid run its own
+// (hybrid.txt) with the lines of the step's phase lit.
 class TeachingPanel : public QWidget {
   Q_OBJECT
 
@@ -34,6 +35,9 @@ class TeachingPanel : public QWidget {
   // A constrained Delaunay or Ruppert step (an InsertionStep, a SegmentRecovery, the carving
   // step; monostate before the first): the lines of its kind lit (delaunay.txt).
   void showDelaunayStep(const StepEvent& event, bool started, const QString& text);
+  // A front-Delaunay hybrid step: the lines of its phase lit (hybrid.txt; "triangulate",
+  // "insert", "smooth", "reconnect"; empty: none, before the first step).
+  void showHybridStep(const QString& phaseTag, const QString& text);
   StepPhase phase() const { return phase_; }
   QString explanation() const;
   // The lines lit for the current phase (0-based rows of the pseudo-code list).
@@ -62,6 +66,7 @@ class TeachingPanel : public QWidget {
   Listing frontCode_;
   Listing partitionCode_;
   Listing delaunayCode_;
+  Listing hybridCode_;
   const Listing* shown_ = nullptr;
   QString eventTag_;  // the current event's tag, while an event-driven listing is shown
   QListWidget* code_;
