@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "core/geometry/bbox.h"
 #include "core/geometry/vec2.h"
 
 namespace fm {
@@ -23,5 +24,12 @@ struct SizeOptions {
   double h = 0.0;
   std::vector<PointSource> sources;
 };
+
+// The uniform size the editor offers before the user picks one: a fortieth of the diagonal of
+// the domain's bounds (0.05 for empty bounds).
+inline double suggestedUniformSize(const BBox& bounds) {
+  const double diagonal = bounds.diagonal();
+  return diagonal > 0 ? diagonal / 40.0 : 0.05;
+}
 
 }  // namespace fm

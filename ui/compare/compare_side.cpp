@@ -17,16 +17,6 @@
 
 namespace fm::ui {
 
-namespace {
-
-// The uniform size offered before the user sets one: a fortieth of the domain's diagonal.
-double suggestedSize(const Domain& domain) {
-  const double diagonal = domain.bounds().diagonal();
-  return diagonal > 0 ? diagonal / 40.0 : 0.05;
-}
-
-}  // namespace
-
 CompareSide::CompareSide(const QColor& colour, QWidget* parent)
     : QWidget(parent), colour_(colour), job_(new MeshJob(this)) {
   auto* swatch = new QLabel;
@@ -166,7 +156,7 @@ void CompareSide::showDomain(const Domain& domain) {
   boundaryLayer_->setDomain(domain);
   if (sizeMode_->currentIndex() == 0 && !domain.empty()) {
     updating_ = true;
-    sizeH_->setValue(suggestedSize(domain));
+    sizeH_->setValue(suggestedUniformSize(domain.bounds()));
     updating_ = false;
   }
 }

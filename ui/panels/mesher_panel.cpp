@@ -48,12 +48,6 @@ QString algorithmTitle(Algorithm a) {
   return {};
 }
 
-// A sensible uniform size for a domain when the user first switches to one.
-double suggestedSize(const Domain& domain) {
-  const double diagonal = domain.bounds().diagonal();
-  return diagonal > 0 ? diagonal / 40.0 : 0.05;
-}
-
 // Boundary segments longer than this many h make the mesh grade from them, not a uniform h.
 constexpr double kCoarseBoundaryRatio = 2.0;
 
@@ -294,7 +288,8 @@ void MesherPanel::showOptions(const MeshOptions& options) {
   automaticSize_->setChecked(options.size.automatic && !options.size.hybrid);
   hybridSize_->setChecked(options.size.automatic && options.size.hybrid);
   uniformSize_->setChecked(!options.size.automatic);
-  sizeH_->setValue(options.size.h > 0 ? options.size.h : suggestedSize(document_.domain()));
+  sizeH_->setValue(options.size.h > 0 ? options.size.h
+                                      : suggestedUniformSize(document_.domain().bounds()));
   cleanup_->setChecked(options.cleanup);
   keepBoundary_->setChecked(options.keepBoundary);
   threads_->setValue(options.threads);
