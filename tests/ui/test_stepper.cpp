@@ -95,6 +95,10 @@ class TestStepper : public QObject, test::EditorWindow {
       QVERIFY(step);
       QVERIFY(!step->candidates.empty());
       QCOMPARE(stepper().inspector().rowCount(), static_cast<int>(step->candidates.size()));
+      // Each single step shows its own record at once.
+      QVERIFY(stepper().inspector().summary().contains(QStringLiteral("Step %1</b>").arg(i)));
+      QVERIFY(
+          stepper().teaching().explanation().startsWith(QStringLiteral("<b>Step %1.</b>").arg(i)));
     }
     // The mesh view draws the operation's own mesh, all of it.
     QCOMPARE(window_->meshLayer().mesh(), &steppedMesh());
@@ -280,6 +284,35 @@ class TestStepper : public QObject, test::EditorWindow {
     QCOMPARE(window_->document().mesh()->numTriangles(), triangles);
     window_->document().undoStack()->undo();
     QVERIFY(!window_->document().mesh());
+  }
+
+  // While a run plays, the docks show about ten steps a second; when it stops (paused, or at
+  // the step it ran to) they show the step it stopped at.
+  void theDocksShowTheStepARunStoppedAt() {
+    open("plate_with_holes.poly");
+    QSlider* speed = stepper().panel().speedSlider();
+    speed->setValue(speed->maximum());
+    auto docksShowTheCurrentStep = [this] {
+      const std::int64_t position = controller().position();
+      const auto* step = std::get_if<FrontStep>(&controller().lastEvent());
+      return step && stepper().inspector().historyRows() == static_cast<int>(position) &&
+             stepper().inspector().rowCount() == static_cast<int>(step->candidates.size()) &&
+             stepper().inspector().summary().contains(
+                 QStringLiteral("Step %1</b>").arg(position)) &&
+             stepper().teaching().explanation().startsWith(
+                 QStringLiteral("<b>Step %1.</b>").arg(position));
+    };
+    trigger("actionPlay");
+    QTRY_VERIFY(controller().position() > 100);
+    trigger("actionPlay");  // pause
+    QVERIFY(!controller().running());
+    QVERIFY(docksShowTheCurrentStep());
+    const std::int64_t target = controller().position() + 120;
+    controller().runTo(target);
+    QTRY_VERIFY(!controller().running());
+    QVERIFY(controller().position() == target || controller().done());
+    QVERIFY(docksShowTheCurrentStep());
+    stepper().endSession();
   }
 
   void goldenImageOfStepTwenty() {

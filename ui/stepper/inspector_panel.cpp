@@ -10,6 +10,7 @@
 
 #include "core/quality/triangle_quality.h"
 #include "ui/stepper/front_step_phase.h"
+#include "ui/stepper/step_text_box.h"
 
 namespace fm::ui {
 
@@ -38,10 +39,22 @@ QTableWidgetItem* item(const QString& text, Qt::Alignment alignment = Qt::AlignR
 void StepHistoryModel::setMesh(const TriMesh* mesh, int steps) {
   const int rows = mesh ? std::min(steps, mesh->numTriangles()) : 0;
   if (mesh == mesh_ && rows == steps_) return;
-  beginResetModel();
-  mesh_ = mesh;
-  steps_ = rows;
-  endResetModel();
+  // A step adds a row, a step back takes one off: the view only lays out the rows that changed
+  // (a reset would lay out the whole table again at every step).
+  if (mesh == mesh_ && mesh_ && rows > steps_) {
+    beginInsertRows({}, steps_, rows - 1);
+    steps_ = rows;
+    endInsertRows();
+  } else if (mesh == mesh_ && mesh_) {
+    beginRemoveRows({}, rows, steps_ - 1);
+    steps_ = rows;
+    endRemoveRows();
+  } else {
+    beginResetModel();
+    mesh_ = mesh;
+    steps_ = rows;
+    endResetModel();
+  }
 }
 
 int StepHistoryModel::rowCount(const QModelIndex& parent) const {
@@ -87,10 +100,8 @@ QVariant StepHistoryModel::headerData(int section, Qt::Orientation orientation, 
 }
 
 InspectorPanel::InspectorPanel(QWidget* parent) : QWidget(parent) {
-  summary_ = new QLabel;
-  summary_->setObjectName("inspectorSummary");
-  summary_->setWordWrap(true);
-  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  summary_ = new StepTextBox(6);
+  summary_->label()->setObjectName("inspectorSummary");
   table_ = new QTableWidget(0, 6);
   table_->setObjectName("candidateTable");
   table_->setHorizontalHeaderLabels(
@@ -129,6 +140,10 @@ InspectorPanel::InspectorPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(new QLabel(tr("Steps taken")));
   layout->addWidget(history_, 1);
   clear();
+}
+
+QString InspectorPanel::summary() const {
+  return summary_->text();
 }
 
 int InspectorPanel::rowCount() const {

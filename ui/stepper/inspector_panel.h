@@ -12,6 +12,8 @@ class QTableWidget;
 
 namespace fm::ui {
 
+class StepTextBox;
+
 // One row per step taken so far, read straight from the mesh: an advancing-front step makes
 // triangle k = (A, B, C) on base edge AB, so the history costs nothing to keep and a 100k-step
 // run lists instantly.
@@ -44,6 +46,7 @@ class InspectorPanel : public QWidget {
   // The step just taken (null: none), and the number of steps taken on `mesh`.
   void showStep(const FrontStep* step, const TriMesh* mesh, int steps = 0);
   void clear() { showStep(nullptr, nullptr); }
+  QString summary() const;
   QTableWidget* table() const { return table_; }
   int rowCount() const;
   QTableView* history() const { return history_; }
@@ -55,7 +58,7 @@ class InspectorPanel : public QWidget {
   void stepRequested(int step);           // go to the state after this many steps
 
  private:
-  QLabel* summary_;
+  StepTextBox* summary_;
   QTableWidget* table_;
   QTableView* history_;
   StepHistoryModel* historyModel_;

@@ -102,6 +102,8 @@ Stepper::Stepper(QMainWindow& window, Document& document, VtkView& view, MeshLay
   createActions();
   createDocks();
 
+  dockTimer_.setSingleShot(true);
+  connect(&dockTimer_, &QTimer::timeout, this, &Stepper::refresh);
   controller_->setCheck([this](const StepEvent& event) { return check(event); });
   connect(controller_, &StepController::stepped, this, &Stepper::refresh);
   connect(controller_, &StepController::runningChanged, this, [this](bool running) {
@@ -663,11 +665,17 @@ void Stepper::refresh() {
     const std::int64_t position = controller_->position();
     // Each step is drawn over the cached mesh picture; the full one follows when stepping stops.
     view_.setMoving();
-    // While playing, the docks show about ten steps a second: more is a blur, and each costs a
-    // repaint of the window.
+    // While playing or running to a step, the docks show about ten steps a second: more is a
+    // blur, and each costs a relayout and repaint of the docks. A step skipped reaches them
+    // within kDockRefreshMs (dockTimer_) even if no frame follows; a single step, a seek and
+    // the end of a run show at once.
     const bool docksDue =
-        !controller_->playing() || !dockClock_.isValid() || dockClock_.elapsed() >= kDockRefreshMs;
+        !controller_->running() || !dockClock_.isValid() || dockClock_.elapsed() >= kDockRefreshMs;
+    if (teachingStep_ != position && !docksDue && !dockTimer_.isActive())
+      dockTimer_.start(
+          static_cast<int>(std::max<qint64>(kDockRefreshMs - dockClock_.elapsed(), 1)));
     if (teachingStep_ != position && docksDue) {
+      dockTimer_.stop();
       dockClock_.start();
       teachingStep_ = position;
       inspector_->showStep(
@@ -694,6 +702,7 @@ void Stepper::refresh() {
       hooks_.showStatus(tr("The front failed: %1").arg(QString::fromStdString(error->message)));
   } else {
     teachingStep_ = -1;
+    dockTimer_.stop();
   }
   updateActions();
 }

@@ -4,6 +4,7 @@
 #include <QImage>
 #include <QObject>
 #include <QString>
+#include <QTimer>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -202,6 +203,7 @@ class Stepper : public QObject {
   bool seeking_ = false;
   static constexpr int kDockRefreshMs = 100;
   QElapsedTimer dockClock_;  // since the Inspector and Teaching docks last showed a step
+  QTimer dockTimer_;         // a skipped step reaches the docks by this, if no frame comes first
   bool closing_ = false;     // the session ends because of our own document change
 };
 

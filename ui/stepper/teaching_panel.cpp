@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "ui/stepper/step_explanation.h"
+#include "ui/stepper/step_text_box.h"
 
 namespace fm::ui {
 
@@ -89,12 +90,9 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   partitionCode_ = load(QStringLiteral(":/teaching/divide_and_conquer.txt"));
   delaunayCode_ = load(QStringLiteral(":/teaching/delaunay.txt"));
 
-  explanation_ = new QLabel;
-  explanation_->setObjectName("stepExplanation");
-  explanation_->setWordWrap(true);
-  explanation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  explanation_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  explanation_->setMinimumHeight(80);
+  explanation_ = new StepTextBox(8);
+  explanation_->label()->setObjectName("stepExplanation");
+  explanation_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
 
   previous_ = new QPushButton(tr("\u25c0 Previous phase"));
   previous_->setObjectName("previousPhase");

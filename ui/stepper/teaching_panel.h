@@ -14,6 +14,8 @@ class QPushButton;
 
 namespace fm::ui {
 
+class StepTextBox;
+
 // The Teaching dock: the advancing front's pseudo-code (resources/teaching/advancing_front.txt)
 // with the line of the current phase lit and the other phases the step went through tinted, and
 // the step in plain words. "Previous/Next phase" walks through the current step one phase at a
@@ -65,7 +67,7 @@ class TeachingPanel : public QWidget {
   const Listing* shown_ = nullptr;
   QString eventTag_;  // the current event's tag, while an event-driven listing is shown
   QListWidget* code_;
-  QLabel* explanation_;
+  StepTextBox* explanation_;
   QPushButton* previous_;
   QPushButton* next_;
   std::optional<FrontStep> step_;
