@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "ui/stepper/step_explanation.h"
+#include "ui/stepper/step_text_box.h"
 
 namespace fm::ui {
 
@@ -90,12 +91,9 @@ TeachingPanel::TeachingPanel(QWidget* parent) : QWidget(parent) {
   delaunayCode_ = load(QStringLiteral(":/teaching/delaunay.txt"));
   hybridCode_ = load(QStringLiteral(":/teaching/hybrid.txt"));
 
-  explanation_ = new QLabel;
-  explanation_->setObjectName("stepExplanation");
-  explanation_->setWordWrap(true);
-  explanation_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  explanation_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-  explanation_->setMinimumHeight(80);
+  explanation_ = new StepTextBox(8);
+  explanation_->label()->setObjectName("stepExplanation");
+  explanation_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
 
   previous_ = new QPushButton(tr("\u25c0 Previous phase"));
   previous_->setObjectName("previousPhase");
