@@ -89,6 +89,8 @@ nlohmann::json delaunaySummary(const DelaunayReport& report) {
       entry["input_vertex"] = t.inputVertex;
       entry["input_angle"] = t.inputAngle;
       ++forced;
+    } else if (t.blockedByShortPiece) {
+      entry["cause"] = "segment piece too short to split";
     } else {
       entry["cause"] = "none found";
     }
@@ -100,6 +102,7 @@ nlohmann::json delaunaySummary(const DelaunayReport& report) {
           {"segment_splits", report.segmentSplits},
           {"circumcentres", report.circumcentres},
           {"rejected_centres", report.rejectedCentres},
+          {"unsplittable_pieces", report.unsplittablePieces},
           {"smoothed", report.smoothed},
           {"min_angle_bound", report.minAngleBound},
           {"below_bound", report.belowBound.size()},

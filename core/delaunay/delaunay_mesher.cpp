@@ -405,12 +405,12 @@ StepEvent DelaunayMesher::splitSegment(int a, int b, InsertionStep::Reason reaso
     split = 0.5 * (pa + pb);
     if (split != pa && split != pb) v = tri_.splitConstrainedEdge(a, b, split);
   }
-  if (v == kNone)
-    return failure(OperationError::Kind::NotInserted,
-                   "the segment piece from (" + std::to_string(pa.x()) + ", " +
-                       std::to_string(pa.y()) + ") to (" + std::to_string(pb.x()) + ", " +
-                       std::to_string(pb.y()) + ") is too short to split in double precision",
-                   0.5 * (pa + pb));
+  if (v == kNone) {
+    // No representable point between its ends: the piece stays whole, and the triangles beside
+    // it are left below the bound (finish() reports them).
+    if (unsplittable_.insert({std::min(a, b), std::max(a, b)}).second) ++report_.unsplittablePieces;
+    return std::monostate{};
+  }
   vertexSegment_.resize(static_cast<size_t>(tri_.numVertices()), -1);
   vertexSegment_[static_cast<size_t>(v)] = s;
   ++report_.steinerPoints;
@@ -445,22 +445,33 @@ StepEvent DelaunayMesher::refineStep() {
     int from = top.slot;
     tri_.findCavity(centre, from, cavity_);
     // Refused: the centre encroaches on a segment piece of its cavity, or lies beyond one.
+    // A piece too short to split blocks the centre for good: the triangle is left.
     std::vector<std::array<int, 2>> hit;
+    bool blocked = false;
     auto collectHits = [&] {
       hit.clear();
+      blocked = false;
       for (const auto& e : cavity_.constrainedBoundary)
         if (encroachedBy(e[0], e[1], centre) ||
-            !(orient2d(tri_.point(e[0]), tri_.point(e[1]), centre) > 0))
-          hit.push_back(e);
+            !(orient2d(tri_.point(e[0]), tri_.point(e[1]), centre) > 0)) {
+          if (unsplittable_.count({std::min(e[0], e[1]), std::max(e[0], e[1])}))
+            blocked = true;
+          else
+            hit.push_back(e);
+        }
     };
     collectHits();
-    if (!cavity_.containsPoint && hit.empty()) {
+    if (!cavity_.containsPoint && hit.empty() && !blocked) {
       // Beyond an unconstrained edge only (rounding): try from the triangle that holds it.
       from = tri_.locate(centre, top.slot);
       if (!inside(from) || tri_.tag(from) != tri_.tag(top.slot)) continue;
       tri_.findCavity(centre, from, cavity_);
       collectHits();
-      if (!cavity_.containsPoint && hit.empty()) continue;
+      if (!cavity_.containsPoint && hit.empty() && !blocked) continue;
+    }
+    if (hit.empty() && blocked) {
+      blocked_.insert(top.corners);
+      continue;
     }
     const std::array<int, 3> corners = meshCorners(c);
     if (!hit.empty()) {
@@ -515,6 +526,7 @@ void DelaunayMesher::finish() {
     small.corners = meshCorners(c);
     small.minAngle = degrees(std::asin(std::sqrt(s2)));
     small.inputVertex = forcingVertex(t, &small.inputAngle);
+    small.blockedByShortPiece = blocked_.count(c) > 0;
     report_.belowBound.push_back(small);
   }
 }

@@ -5,6 +5,7 @@
 #include <deque>
 #include <memory>
 #include <queue>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct SmallAngleTriangle {
   // two points equally far from it on its two segments), with that angle; -1 if none.
   int inputVertex = -1;
   double inputAngle = 0.0;  // degrees
+  // Its circumcentre encroaches on a segment piece too short to split in double precision (no
+  // representable point lies between the piece's ends), so refinement could not go on there.
+  bool blockedByShortPiece = false;
 };
 
 struct DelaunayReport {
@@ -35,6 +39,7 @@ struct DelaunayReport {
   std::int64_t circumcentres = 0;    // of them, at circumcentres
   std::int64_t smoothed = 0;         // quality pass: Steiner points the final smoothing moved
   std::int64_t rejectedCentres = 0;  // circumcentres refused for the segments they encroach
+  int unsplittablePieces = 0;        // segment pieces too short to split in double precision
   double minAngleBound = 0.0;        // the bound asked for (0: none)
   std::vector<SmallAngleTriangle> belowBound;  // every triangle left below it
 };
@@ -47,8 +52,10 @@ struct DelaunayReport {
 // then bad triangles at their circumcentres, worst first; a circumcentre that would encroach on
 // segment pieces is refused and those pieces split instead. Pieces that end at an input vertex
 // are split on concentric shells (powers of two from it), and a triangle whose small angle an
-// input angle forces is left and reported. A run that needs more Steiner points than its budget
-// stops with an error.
+// input angle forces is left and reported, as is one whose centre encroaches on a segment piece
+// too short to split in double precision (1 ulp long, say): such a piece is left whole and
+// refinement goes on elsewhere. A run that needs more Steiner points than its budget stops with an
+// error.
 //
 // Mesh vertices 0..n-1 are the domain's vertices; the triangles' tags are the regions'
 // attributes. Every decision goes through the exact predicates; circumcentres and split points
@@ -138,6 +145,8 @@ class DelaunayMesher : public Operation {
   std::vector<int> vertexSegment_;  // per tri_ vertex: the segment a Steiner point lies on, or -1
   std::vector<std::vector<int>> inputSegments_;  // per domain vertex: the segments at it
   std::deque<std::array<int, 2>> encroached_;
+  std::set<std::array<int, 2>> unsplittable_;  // pieces (lower id first) left whole
+  std::set<std::array<int, 3>> blocked_;       // bad triangles left for an unsplittable piece
   std::priority_queue<BadTriangle> bad_;
   DelaunayTriangulation::Cavity cavity_;
   DelaunayReport report_;

@@ -304,15 +304,16 @@ class Verifier {
     return 3 * (twin / 3) + (twin % 3 + 2) % 3;
   }
 
-  // Position along a segment: the coordinate that changes along it, signed so it grows from a
-  // to b. Exact.
+  // Position along a segment: the coordinate that changes most along it, signed so it grows from
+  // a to b. Exact.
   struct Axis {
     bool useX;
     double sign;
     double along(const Vec2& p) const { return sign * (useX ? p.x() : p.y()); }
   };
+  // A segment 1 ulp off vertical is ordered by y: its split points' x may round either way.
   static Axis axisOf(const Vec2& a, const Vec2& b) {
-    const bool useX = a.x() != b.x();
+    const bool useX = std::abs(b.x() - a.x()) >= std::abs(b.y() - a.y());
     const double s = useX ? (b.x() > a.x() ? 1.0 : -1.0) : (b.y() > a.y() ? 1.0 : -1.0);
     return {useX, s};
   }
@@ -412,23 +413,29 @@ class Verifier {
     const double magnitude =
         std::max({std::abs(a.x()), std::abs(a.y()), std::abs(b.x()), std::abs(b.y())});
     const double tolerance = 1e-12 * (magnitude + length);
-    auto onSegment = [&](const Vec2& p) {
-      const double side = orient2d(a, b, p);
-      return side == 0 || std::abs(cross(a, b, p)) <= tolerance * length;
-    };
+    auto near = [&](const Vec2& p) { return std::abs(cross(a, b, p)) <= tolerance * length; };
     int at = start;
     while (at != goal) {
-      int best = -1;
+      // The nearest next vertex exactly on the segment; failing that, the nearest within rounding
+      // of it (a split point computed in floating point). An interior point a refinement put
+      // within rounding of the segment is not taken while an exact one continues it.
+      int exact = -1, rounded = -1;
       for (int i = cornerStart_[static_cast<size_t>(at)];
            i < cornerStart_[static_cast<size_t>(at) + 1]; ++i) {
         const int k = corners_[static_cast<size_t>(i)];
         for (int w : {apexNext(k), apexPrev(k)}) {
           const double x = axis.along(point(w));
           if (x <= axis.along(point(at)) || x > axis.along(b)) continue;
-          if (best >= 0 && x >= axis.along(point(best))) continue;
-          if (onSegment(point(w))) best = w;
+          auto keepNearest = [&](int& best) {
+            if (best < 0 || x < axis.along(point(best))) best = w;
+          };
+          if (orient2d(a, b, point(w)) == 0)
+            keepNearest(exact);
+          else if (near(point(w)))
+            keepNearest(rounded);
         }
       }
+      const int best = exact >= 0 ? exact : rounded;
       if (best < 0 || (axis.along(point(best)) == axis.along(b) && best != goal)) {
         add(Kind::SegmentNotRecovered,
             "domain segment " + std::to_string(s) + " from " + formatPoint(a) + " to " +

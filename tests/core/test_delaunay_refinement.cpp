@@ -19,6 +19,7 @@
 #include "core/quality/triangle_quality.h"
 #include "support/cli_run.h"
 #include "support/delaunay_checks.h"
+#include "support/random_domain_families.h"
 #include "support/random_domains.h"
 #include "support/refinement_checks.h"
 #include "support/test_files.h"
@@ -153,6 +154,20 @@ class TestDelaunayRefinement : public QObject {
       QVERIFY(verifyTopology(tight.mesh, d).ok());
     else
       QVERIFY(tight.error && !tight.error->message.empty());
+  }
+
+  void aSegmentPieceTooShortToSplitIsLeftWhole() {
+    // A square with a 1-ulp segment on its bottom: no double lies inside that piece, so it stays
+    // whole and the refinement goes on around it to the bound (stress seed 9 failed the run).
+    const testing::RandomDomain drawn = testing::familyDomain(testing::DomainFamily::UlpApart, 9);
+    MeshOptions options;
+    options.algorithm = Algorithm::Ruppert;
+    options.delaunay.minAngle = 20.0;
+    const MeshResult result = meshDomain(drawn.domain, options);
+    QVERIFY(result.ok() && result.delaunay);
+    QCOMPARE(result.delaunay->unsplittablePieces, 1);
+    QVERIFY2(refinementProblem(result, drawn.domain, 20.0).isEmpty(),
+             qPrintable(refinementProblem(result, drawn.domain, 20.0)));
   }
 
   void theBudgetStopsARunWithAClearError() {

@@ -355,6 +355,35 @@ class TestVerifyTopology : public QObject {
     }
   }
 
+  void splitPointOfASegmentOneUlpOffVertical() {
+    // The right side runs from (1, 0) to (1 + 1 ulp, 1); its rounded midpoint has x = 1, left of
+    // the exact line by half an ulp. The side is walked by y, its major axis.
+    const double right = std::nextafter(1.0, 2.0);
+    Domain domain;
+    domain.addLoop({{0, 0}, {1, 0}, {right, 1}, {0, 1}});
+    TriMesh mesh;
+    for (int v = 0; v < 4; ++v) mesh.addPoint(domain.point(v));
+    const int m = mesh.addPoint({1, 0.5});
+    mesh.addTriangle(0, 1, m);
+    mesh.addTriangle(0, m, 3);
+    mesh.addTriangle(m, 2, 3);
+    EXPECT_OK(verifyTopology(mesh, domain));
+  }
+
+  void interiorPointWithinRoundingOfASegment() {
+    // A refinement's point 1e-17 above the bottom side, beside the side's own edge: the walk
+    // takes the edge exactly on the side, not the detour through the point.
+    Domain domain = rectangleDomain(1, 1);
+    TriMesh mesh;
+    for (Vec2 p : rectangle(0, 0, 1, 1)) mesh.addPoint(p);
+    const int p = mesh.addPoint({0.5, 1e-17});
+    mesh.addTriangle(0, 1, p);
+    mesh.addTriangle(1, 2, p);
+    mesh.addTriangle(2, 3, p);
+    mesh.addTriangle(3, 0, p);
+    EXPECT_OK(verifyTopology(mesh, domain));
+  }
+
   void duplicateAndMissingVertices() {
     // The right column of the grid uses copies of the middle column's vertices.
     TriMesh mesh = gridMesh(2, 1);
