@@ -7,7 +7,10 @@
 // one table with the machine's load before and after. Run under xvfb-run; llvmpipe renders on
 // the CPU.
 //
-//   bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR]
+//   bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR] [--only TEXT]
+//
+// --only times only the rows whose name holds TEXT (the mesh is still opened first): for
+// profiling one of them, e.g. under perf record.
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -107,6 +110,7 @@ int main(int argc, char** argv) {
   int runs = 5;
   int width = 1600, height = 1000;
   QString work = QDir::temp().filePath("frontmesh-bench-editor");
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     const bool value = i + 1 < argc;
     if (value && !std::strcmp(argv[i], "--triangles"))
@@ -117,9 +121,12 @@ int main(int argc, char** argv) {
       std::sscanf(argv[++i], "%dx%d", &width, &height);
     else if (value && !std::strcmp(argv[i], "--work"))
       work = QString::fromLocal8Bit(argv[++i]);
+    else if (value && !std::strcmp(argv[i], "--only"))
+      only = argv[++i];
     else {
       std::fprintf(stderr,
-                   "usage: bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR]\n");
+                   "usage: bench_editor [--triangles N] [--runs R] [--size WxH] [--work DIR] "
+                   "[--only TEXT]\n");
       return 2;
     }
   }
@@ -148,69 +155,71 @@ int main(int argc, char** argv) {
   FrameTimer chartFrames(quality.chartView());
 
   std::vector<Row> rows;
+  // A row timed by `time` (ms), unless --only leaves it out.
+  auto row = [&](const std::string& what, double targetMs, const std::function<double()>& time) {
+    if (only.empty() || what.find(only) != std::string::npos)
+      rows.push_back({what, time(), targetMs});
+  };
+  // The rows after the opening ones need a mesh.
+  if (!only.empty()) {
+    if (!window.openFile(base + ".msh")) return 1;
+    frames.frame();
+  }
   for (const char* suffix : {"msh", "ele"}) {
     const QString path = base + "." + suffix;
-    rows.push_back({std::string("open .") + suffix + " (read to first frame)",
-                    medianMs(runs,
-                             [&] {
-                               if (!window.openFile(path)) std::exit(1);
-                               frames.frame();
-                             }),
-                    1000});
-    rows.push_back({std::string("  the file read alone (loadFile)"),
-                    medianMs(runs,
-                             [&] {
-                               if (!fm::ui::loadFile(path).file) std::exit(1);
-                             }),
-                    0});
+    row(std::string("open .") + suffix + " (read to first frame)", 1000, [&] {
+      return medianMs(runs, [&] {
+        if (!window.openFile(path)) std::exit(1);
+        frames.frame();
+      });
+    });
+    row(std::string("  the file read alone (loadFile)"), 0, [&] {
+      return medianMs(runs, [&] {
+        if (!fm::ui::loadFile(path).file) std::exit(1);
+      });
+    });
   }
   const fm::TriMesh& mesh = *window.document().mesh();
   const int shown = mesh.numTriangles();
   frames.frames(3);
-  rows.push_back({"frame of the unchanged view", frames.frames(runs).frameMs, 0});
+  row("frame of the unchanged view", 0, [&] { return frames.frames(runs).frameMs; });
 
-  rows.push_back({"quality refresh (histogram, summary, worst list, chart frame)",
-                  medianMs(runs,
-                           [&] {
-                             quality.refresh();
-                             chartFrames.frame();
-                           }),
-                  100});
+  row("quality refresh (histogram, summary, worst list, chart frame)", 100, [&] {
+    return medianMs(runs, [&] {
+      quality.refresh();
+      chartFrames.frame();
+    });
+  });
   const fm::Metric metric = quality.metric();
-  std::vector<double> values;
-  rows.push_back({"  qualityValues (core)",
-                  medianMs(runs, [&] { values = fm::qualityValues(mesh, metric); }), 0});
-  rows.push_back(
-      {"  summarizeQuality (core)",
-       medianMs(runs, [&] { (void)fm::summarizeQuality(values, fm::defaultThreshold(metric)); }),
-       0});
-  rows.push_back({"  qualityHistogram (core)",
-                  medianMs(runs,
-                           [&] {
-                             (void)fm::qualityHistogram(values, metric, quality.bins(),
-                                                        fm::ui::metricRange(metric));
-                           }),
-                  0});
+  std::vector<double> values = fm::qualityValues(mesh, metric);
+  row("  qualityValues (core)", 0,
+      [&] { return medianMs(runs, [&] { values = fm::qualityValues(mesh, metric); }); });
+  row("  summarizeQuality (core)", 0, [&] {
+    return medianMs(runs,
+                    [&] { (void)fm::summarizeQuality(values, fm::defaultThreshold(metric)); });
+  });
+  row("  qualityHistogram (core)", 0, [&] {
+    return medianMs(runs, [&] {
+      (void)fm::qualityHistogram(values, metric, quality.bins(), fm::ui::metricRange(metric));
+    });
+  });
   int worst = quality.worstCount();
-  rows.push_back({"worst-triangle list (20 rows)",
-                  medianMs(runs,
-                           [&] {
-                             // Alternating the count redoes the list each time.
-                             worst = worst == 20 ? 21 : 20;
-                             quality.setWorstCount(worst);
-                           }),
-                  100});
+  row("worst-triangle list (20 rows)", 100, [&] {
+    return medianMs(runs, [&] {
+      // Alternating the count redoes the list each time.
+      worst = worst == 20 ? 21 : 20;
+      quality.setWorstCount(worst);
+    });
+  });
 
   bool minAngle = false;
-  rows.push_back({"metric change (dock, mesh colours, frame)",
-                  medianMs(runs,
-                           [&] {
-                             minAngle = !minAngle;
-                             quality.setMetric(minAngle ? fm::Metric::MinAngle
-                                                        : fm::Metric::RadiusRatio);
-                             frames.frame();
-                           }),
-                  100});
+  row("metric change (dock, mesh colours, frame)", 100, [&] {
+    return medianMs(runs, [&] {
+      minAngle = !minAngle;
+      quality.setMetric(minAngle ? fm::Metric::MinAngle : fm::Metric::RadiusRatio);
+      frames.frame();
+    });
+  });
   if (quality.metric() != fm::Metric::RadiusRatio) quality.setMetric(fm::Metric::RadiusRatio);
   // As the Display dock's "Colour by" does.
   auto colourBy = [&](fm::ui::MeshLayer::Colouring c) { window.setColouring(c); };
@@ -220,18 +229,18 @@ int main(int argc, char** argv) {
     const auto other = c == fm::ui::MeshLayer::Colouring::Flat
                            ? fm::ui::MeshLayer::Colouring::Quality
                            : fm::ui::MeshLayer::Colouring::Flat;
-    rows.push_back({name,
-                    medianMs(
-                        runs,
-                        [&] {
-                          colourBy(c);
-                          frames.frame();
-                        },
-                        [&] {
-                          colourBy(other);
-                          frames.frame();
-                        }),
-                    100});
+    row(name, 100, [&] {
+      return medianMs(
+          runs,
+          [&] {
+            colourBy(c);
+            frames.frame();
+          },
+          [&] {
+            colourBy(other);
+            frames.frame();
+          });
+    });
   }
 
   // The autosave of the modified document: what the UI thread spends, and the whole write.
@@ -245,30 +254,30 @@ int main(int argc, char** argv) {
     if (changed) options.size.h *= 1.01;
     window.document().setOptions(options);
   };
-  rows.push_back({"autosave: the UI thread's part (snapshot, write started)",
-                  medianMs(
-                      runs, [&] { autosave.saveInBackground(); },
-                      [&] {
-                        autosave.waitForWrite();
-                        modify();
-                      }),
-                  100});
+  row("autosave: the UI thread's part (snapshot, write started)", 100, [&] {
+    return medianMs(
+        runs, [&] { autosave.saveInBackground(); },
+        [&] {
+          autosave.waitForWrite();
+          modify();
+        });
+  });
   autosave.waitForWrite();
-  rows.push_back({"  the whole write, waited for (saveNow)",
-                  medianMs(
-                      runs, [&] { autosave.saveNow(); }, modify),
-                  0});
+  row("  the whole write, waited for (saveNow)", 0, [&] {
+    return medianMs(
+        runs, [&] { autosave.saveNow(); }, modify);
+  });
 
   std::printf("bench_editor: %d triangles (h %.6g), view %dx%d, median of %d runs\n", shown, h,
               view.width(), view.height(), runs);
   std::printf("load before: %s   after: %s\n", loadBefore.c_str(), load().c_str());
   std::printf("%-64s %10s %10s\n", "", "median ms", "target ms");
-  for (const Row& row : rows) {
-    if (row.targetMs > 0)
-      std::printf("%-64s %10.1f %10.0f %s\n", row.what.c_str(), row.ms, row.targetMs,
-                  row.ms <= row.targetMs ? "ok" : "OVER");
+  for (const Row& r : rows) {
+    if (r.targetMs > 0)
+      std::printf("%-64s %10.1f %10.0f %s\n", r.what.c_str(), r.ms, r.targetMs,
+                  r.ms <= r.targetMs ? "ok" : "OVER");
     else
-      std::printf("%-64s %10.1f\n", row.what.c_str(), row.ms);
+      std::printf("%-64s %10.1f\n", r.what.c_str(), r.ms);
   }
   return 0;
 }
