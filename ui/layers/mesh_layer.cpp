@@ -7,23 +7,31 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
+#include <vtkImageData.h>
 #include <vtkLookupTable.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
+#include <vtkTexture.h>
 #include <vtkTypeInt32Array.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <QLocale>
 #include <QObject>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
 #include "core/quality/quality_stats.h"
+#include "ui/layers/mesh_raster.h"
 #include "ui/style/colours.h"
 #include "ui/style/quality_colours.h"
+#include "ui/view/parallel_ranges.h"
 #include "ui/view/vtk_helpers.h"
 #include "ui/view/vtk_view.h"
 
@@ -43,6 +51,8 @@ constexpr double kMinPixelsForVertices = 10.0;
 // data, as the colour bar.
 constexpr double kLegendMostOfView = ColourBar::kMostOfWidth;
 constexpr int kMaxFreshTriangles = 4096;
+// Triangles mapped to colours per task.
+constexpr int kColourGrain = 32768;
 
 float triangleValue(const TriMesh& mesh, int t, MeshLayer::Colouring colouring, Metric metric,
                     const PartitionPalette& palette) {
@@ -75,10 +85,15 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   faces_->SetPolys(cells_);
   scalars_->SetName("quality");
   faces_->GetCellData()->SetScalars(scalars_);
+  // The mapper takes the colours as they are: mapped on all cores, once for the faces and the
+  // image.
+  colours_->SetName("colours");
+  colours_->SetNumberOfComponents(4);
+  faces_->GetCellData()->AddArray(colours_);
   facesMapper_->SetInputData(faces_);
-  facesMapper_->SetScalarModeToUseCellData();
-  facesMapper_->SetLookupTable(lookupTable_);
-  facesMapper_->SetColorModeToMapScalars();
+  facesMapper_->SetScalarModeToUseCellFieldData();
+  facesMapper_->SelectColorArray("colours");
+  facesMapper_->SetColorModeToDirectScalars();
   facesActor_->SetMapper(facesMapper_);
   vtkProperty* faceProperty = facesActor_->GetProperty();
   faceProperty->LightingOff();
@@ -86,15 +101,15 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   faceProperty->SetEdgeColor(edge[0], edge[1], edge[2]);
   facesActor_->SetPosition(0, 0, layer_depth::kMesh);
 
-  // Drawn exactly like the faces (the same property, lookup table and depth).
+  // Drawn exactly like the faces (the same property, colours and depth).
   freshPoints_->SetDataTypeToDouble();
   fresh_->SetPoints(freshPoints_);
   fresh_->SetPolys(freshCells_);
-  fresh_->GetCellData()->SetScalars(freshScalars_);
+  freshColours_->SetNumberOfComponents(4);
+  fresh_->GetCellData()->SetScalars(freshColours_);
   freshMapper_->SetInputData(fresh_);
   freshMapper_->SetScalarModeToUseCellData();
-  freshMapper_->SetLookupTable(lookupTable_);
-  freshMapper_->SetColorModeToMapScalars();
+  freshMapper_->SetColorModeToDirectScalars();
   freshActor_->SetMapper(freshMapper_);
   freshActor_->SetProperty(faceProperty);
   freshActor_->SetPosition(0, 0, layer_depth::kMesh);
@@ -140,6 +155,39 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
   hp->SetEdgeColor(hedge[0], hedge[1], hedge[2]);
   highlightActor_->SetPosition(0, 0, layer_depth::kHighlight);
 
+  // One texel per pixel, at the faces' depth: the quad's corners are the image's pixel corners.
+  imageTexture_->SetInputData(image_);
+  imageTexture_->InterpolateOff();
+  imageTexture_->RepeatOff();
+  imageTexture_->EdgeClampOn();
+  imageTexture_->MipmapOff();
+  imageCorners_->SetDataTypeToDouble();
+  imageCorners_->SetNumberOfPoints(4);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  for (const auto& [u, v] : {std::pair{0.f, 0.f}, {1.f, 0.f}, {1.f, 1.f}, {0.f, 1.f}})
+    tcoords->InsertNextTuple2(u, v);
+  vtkNew<vtkCellArray> quad;
+  const vtkIdType corners[4] = {0, 1, 2, 3};
+  quad->InsertNextCell(4, corners);
+  imageQuad_->SetPoints(imageCorners_);
+  imageQuad_->SetPolys(quad);
+  imageQuad_->GetPointData()->SetTCoords(tcoords);
+  imageMapper_->SetInputData(imageQuad_);
+  imageMapper_->ScalarVisibilityOff();
+  imageActor_->SetMapper(imageMapper_);
+  imageActor_->SetTexture(imageTexture_);
+  imageActor_->GetProperty()->LightingOff();
+  imageActor_->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  // Opaque, where a triangle falls: VTK would draw a translucent texture in its order-independent
+  // translucency pass, blended with what else is translucent.
+  imageActor_->ForceOpaqueOn();
+  imageActor_->GetShaderProperty()->AddFragmentShaderReplacement(
+      "//VTK::TCoord::Impl", true, "//VTK::TCoord::Impl\n  if (gl_FragData[0].a < 0.5) discard;\n",
+      false);
+  imageActor_->SetPosition(0, 0, layer_depth::kMesh);
+  imageActor_->SetVisibility(false);
+
   updateLookupTable();
   updateLook();
 }
@@ -147,6 +195,7 @@ MeshLayer::MeshLayer(QObject* parent) : ViewLayer(parent) {
 MeshLayer::~MeshLayer() {
   facesMapper_->RemoveObserver(drawObserver_);
   freshMapper_->RemoveObserver(freshDrawObserver_);
+  if (renderer_) renderer_->RemoveObserver(renderObserver_);
 }
 
 void MeshLayer::freshDrawn() {
@@ -161,7 +210,19 @@ void MeshLayer::attach(VtkView& view) {
   view_ = &view;
   vtkRenderer* r = view.renderer();
   r->AddActor(facesActor_);
+  r->AddActor(imageActor_);
   r->AddActor(freshActor_);
+  // The image is drawn once per frame at most, however many changes the frame shows.
+  renderer_ = r;
+  auto* starting = vtkCallbackCommand::New();
+  starting->SetClientData(this);
+  starting->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto* self = static_cast<MeshLayer*>(client);
+    if (self->drawsImage_ && self->imageStale_) self->drawImage();
+  });
+  renderObserver_ = r->AddObserver(vtkCommand::StartEvent, starting);
+  starting->Delete();
+  invalidateImage();
   view.setPropRole(facesActor_, PropRole::Growing);
   view.setPropRole(freshActor_, PropRole::Fresh);
   r->AddActor(verticesActor_);
@@ -174,7 +235,10 @@ void MeshLayer::attach(VtkView& view) {
 void MeshLayer::detach(VtkView& view) {
   view_ = nullptr;
   vtkRenderer* r = view.renderer();
+  r->RemoveObserver(renderObserver_);
+  renderer_ = nullptr;
   r->RemoveActor(facesActor_);
+  r->RemoveActor(imageActor_);
   r->RemoveActor(freshActor_);
   view.forgetProp(facesActor_);
   view.forgetProp(freshActor_);
@@ -247,6 +311,7 @@ void MeshLayer::rebuild() {
   connectivity_->SetNumberOfValues(0);
   vertexIds_->SetNumberOfValues(0);
   scalars_->SetNumberOfValues(0);
+  colours_->SetNumberOfTuples(0);
   updatePalette();
   freshFrom_ = std::numeric_limits<int>::max();
   freshChanged_.clear();
@@ -256,6 +321,7 @@ void MeshLayer::rebuild() {
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
   rebuildHighlight();
+  invalidateImage();
   updateLook();
   emit changed();
 }
@@ -272,8 +338,9 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
   const int firstTriangle = shownTriangles_;
   appendRange(mesh, shownPoints_, shownTriangles_);
   // What a jump forward or a long run of steps gained is drawn by the faces: past a few
-  // thousand triangles, that is cheaper than the fresh actor.
+  // thousand triangles, that is cheaper than the fresh actor. The image is drawn again whole.
   const bool redrawFaces =
+      drawsImage_ ||
       shownTriangles_ - freshFrom_ + static_cast<int>(freshChanged_.size()) > kMaxFreshTriangles;
   if (redrawFaces) {
     freshFrom_ = shownTriangles_;
@@ -282,6 +349,7 @@ void MeshLayer::appendFrom(const TriMesh& mesh) {
   updateFresh();
   cells_->SetData(3, connectivity_);
   vertexCells_->SetData(1, vertexIds_);
+  invalidateImage();
   if (palette_.fromTree && shownTriangles_ > firstTriangle) {
     addMade(palette_, mesh, partition_.get(), firstTriangle);
     updateLegend();
@@ -305,6 +373,7 @@ void MeshLayer::cutToCounts(const TriMesh& mesh) {
   if (nt < shownTriangles_) {
     connectivity_->SetNumberOfValues(3 * static_cast<vtkIdType>(nt));
     scalars_->SetNumberOfValues(nt);
+    colours_->SetNumberOfTuples(nt);
     cells_->SetData(3, connectivity_);
     shownTriangles_ = nt;
   }
@@ -338,6 +407,7 @@ void MeshLayer::updateFrom(const TriMesh& mesh, const std::vector<int>& points,
     values[t] = triangleValue(mesh, t, colouring_, metric_, palette_);
     freshChanged_.push_back(t);
   }
+  updateColours(triangles);
   if (!points.empty()) points_->Modified();
   if (!triangles.empty()) {
     connectivity_->Modified();
@@ -348,15 +418,16 @@ void MeshLayer::updateFrom(const TriMesh& mesh, const std::vector<int>& points,
   freshChanged_.erase(std::unique(freshChanged_.begin(), freshChanged_.end()), freshChanged_.end());
   std::erase_if(freshChanged_, [this](int t) { return t >= shownTriangles_; });
   // As for appendFrom: past a few thousand triangles, drawing the faces once is cheaper.
-  const bool redrawFaces = shownTriangles_ - std::min(freshFrom_, shownTriangles_) +
-                               static_cast<int>(freshChanged_.size()) >
-                           kMaxFreshTriangles;
+  const bool redrawFaces = drawsImage_ || shownTriangles_ - std::min(freshFrom_, shownTriangles_) +
+                                                  static_cast<int>(freshChanged_.size()) >
+                                              kMaxFreshTriangles;
   if (redrawFaces) {
     freshFrom_ = shownTriangles_;
     freshChanged_.clear();
   }
   updateFresh();
   if (!highlight_.empty()) rebuildHighlight();
+  invalidateImage();
   updateLook();
   if (redrawFaces)
     emit changed();
@@ -375,7 +446,9 @@ void MeshLayer::updateFresh() {
   freshPoints_->SetNumberOfPoints(3 * static_cast<vtkIdType>(count));
   vtkNew<vtkTypeInt32Array> ids;
   ids->SetNumberOfValues(3 * static_cast<vtkIdType>(count));
-  freshScalars_->SetNumberOfValues(count);
+  freshColours_->SetNumberOfTuples(count);
+  const unsigned char* colours = shownTriangles_ > 0 ? colours_->GetPointer(0) : nullptr;
+  unsigned char* freshColours = count > 0 ? freshColours_->GetPointer(0) : nullptr;
   for (int k = 0; k < count; ++k) {
     const int t = fresh[static_cast<size_t>(k)];
     const Triangle& tri = source_->triangle(t);
@@ -384,11 +457,11 @@ void MeshLayer::updateFresh() {
       freshPoints_->SetPoint(3 * k + c, p.x(), p.y(), 0.0);
       ids->SetValue(3 * k + c, 3 * k + c);
     }
-    freshScalars_->SetValue(k, scalars_->GetValue(t));
+    std::memcpy(freshColours + 4 * k, colours + 4 * static_cast<size_t>(t), 4);
   }
   freshCells_->SetData(3, ids);
   freshPoints_->Modified();
-  freshScalars_->Modified();
+  freshColours_->Modified();
   fresh_->Modified();
 }
 
@@ -427,6 +500,7 @@ void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriang
 
 void MeshLayer::updateScalars(int firstTriangle) {
   growKeeping(scalars_, shownTriangles_);
+  growKeeping(colours_, shownTriangles_);
   if (source_ && shownTriangles_ > firstTriangle) {
     float* values = scalars_->GetPointer(0);
     if (firstTriangle == 0 && colouring_ == Colouring::Quality &&
@@ -440,7 +514,37 @@ void MeshLayer::updateScalars(int firstTriangle) {
     }
   }
   scalars_->Modified();
+  updateColours(firstTriangle);
   if (firstTriangle < freshFrom_) updateFresh();
+  invalidateImage();
+}
+
+void MeshLayer::updateColours(int firstTriangle) {
+  // Flat faces show no colours (switching to a colouring maps them all).
+  if (colouring_ == Colouring::Flat || shownTriangles_ <= firstTriangle) return;
+  // As the mapper would, but on all cores: mapping is read-only once the table is built.
+  lookupTable_->Build();
+  float* values = scalars_->GetPointer(0);
+  unsigned char* colours = colours_->GetPointer(0);
+  const int first = std::max(0, firstTriangle);
+  parallelRanges(shownTriangles_ - first, kColourGrain, [&](int begin, int end) {
+    lookupTable_->MapScalarsThroughTable2(values + first + begin,
+                                          colours + 4 * static_cast<size_t>(first + begin),
+                                          VTK_FLOAT, end - begin, 1, VTK_RGBA);
+  });
+  colours_->Modified();
+}
+
+void MeshLayer::updateColours(const std::vector<int>& triangles) {
+  if (colouring_ == Colouring::Flat || triangles.empty()) return;
+  lookupTable_->Build();
+  float* values = scalars_->GetPointer(0);
+  unsigned char* colours = colours_->GetPointer(0);
+  for (int t : triangles)
+    if (t >= 0 && t < shownTriangles_)
+      lookupTable_->MapScalarsThroughTable2(values + t, colours + 4 * static_cast<size_t>(t),
+                                            VTK_FLOAT, 1, 1, VTK_RGBA);
+  colours_->Modified();
 }
 
 void MeshLayer::updateLookupTable() {
@@ -455,14 +559,10 @@ void MeshLayer::updateLookupTable() {
     }
     // Index i maps to the middle of entry i.
     lookupTable_->SetTableRange(-0.5, n - 0.5);
-    facesMapper_->SetScalarRange(-0.5, n - 0.5);
-    freshMapper_->SetScalarRange(-0.5, n - 0.5);
     return;
   }
   std::tie(low, high) = metricRange(metric_);
   fillQualityLookupTable(lookupTable_, metric_);
-  facesMapper_->SetScalarRange(low, high);
-  freshMapper_->SetScalarRange(low, high);
   const bool degrees = metric_ == Metric::MinAngle || metric_ == Metric::MaxAngle;
   colourBar_.setScale(lookupTable_, low, high, degrees ? 0 : 2, metricShortLabel(metric_));
 }
@@ -559,6 +659,7 @@ void MeshLayer::setMetric(Metric metric) {
 void MeshLayer::setStale(bool stale) {
   if (stale == stale_) return;
   stale_ = stale;
+  invalidateImage();
   updateLook();
   emit changed();
 }
@@ -624,10 +725,91 @@ void MeshLayer::viewChanged(const VtkView& view) {
       (pixels >= kMinPixelsForVertices) != (pixelsPerEdge_ >= kMinPixelsForVertices);
   pixelsPerEdge_ = pixels;
   updateEdgeColour();
+  // The image covers the view's pixels: any camera or size change draws it again.
+  invalidateImage();
   // A view too small for the legends beside the data does not show them.
   if (crossed || barFitted != colourBar_.fits() ||
-      legendFitted != (legendFitsBeside() || legendFitsAbove()))
+      legendFitted != (legendFitsBeside() || legendFitsAbove()) || imageWanted() != drawsImage_)
     updateLook();
+}
+
+bool MeshLayer::imageWanted() const {
+  const double edge = meanEdgeLength();
+  if (!view_ || !(edge > 0)) return false;
+  return edge / view_->worldPerPixel() * view_->devicePixelRatioF() < kMaxPixelsForImage;
+}
+
+void MeshLayer::drawImage() {
+  imageStale_ = false;
+  if (!view_) return;
+  // The view's device pixels, as its camera shows them (VtkView::applyCamera).
+  const double dpr = view_->devicePixelRatioF();
+  const int width = std::max(1, static_cast<int>(std::lround(view_->width() * dpr)));
+  const int height = std::max(1, static_cast<int>(std::lround(view_->height() * dpr)));
+  const double size = std::max(1, view_->height()) * view_->worldPerPixel() / height;
+  const Vec2 corner = view_->viewCenter() - 0.5 * size * Vec2(width, height);
+  // Only those over the mesh.
+  auto pixelsOver = [size](double low, double high, double from, int count) {
+    const double first = std::clamp(std::floor((low - from) / size), 0.0, double(count));
+    const double last = std::clamp(std::ceil((high - from) / size), 0.0, double(count));
+    return std::pair{static_cast<int>(first), static_cast<int>(std::max(first, last))};
+  };
+  const auto [i0, i1] = pixelsOver(bounds_.min.x(), bounds_.max.x(), corner.x(), width);
+  const auto [j0, j1] = pixelsOver(bounds_.min.y(), bounds_.max.y(), corner.y(), height);
+  PixelGrid grid;
+  grid.origin = corner + size * Vec2(i0, j0);
+  grid.size = size;
+  grid.width = i1 - i0;
+  grid.height = j1 - j0;
+
+  // By quality, the worst triangle of a pixel shows: a bad one stays visible at any zoom.
+  const bool byColours = !stale_ && colouring_ != Colouring::Flat;
+  std::vector<std::uint32_t> ranks;
+  if (byColours && colouring_ == Colouring::Quality) {
+    ranks.resize(static_cast<size_t>(shownTriangles_));
+    const float* values = scalars_->GetPointer(0);
+    const bool higher = higherIsBetter(metric_);
+    parallelRanges(shownTriangles_, kColourGrain, [&](int begin, int end) {
+      for (int t = begin; t < end; ++t)
+        ranks[static_cast<size_t>(t)] = worstFirstRank(values[t], higher);
+    });
+  }
+  const auto* xyz = static_cast<const double*>(points_->GetVoidPointer(0));
+  const std::vector<int> shown = rasteriseTriangles(
+      {xyz, 3 * static_cast<size_t>(shownPoints_)},
+      {connectivity_->GetPointer(0), 3 * static_cast<size_t>(shownTriangles_)}, grid, ranks);
+
+  // A mesh out of sight still needs an image: one clear texel.
+  const bool empty = grid.count() == 0;
+  image_->SetDimensions(empty ? 1 : grid.width, empty ? 1 : grid.height, 1);
+  image_->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  image_->SetSpacing(size, size, 1.0);
+  image_->SetOrigin(grid.origin.x(), grid.origin.y(), 0.0);
+  const double x0 = grid.origin.x(), x1 = x0 + grid.width * size;
+  const double y0 = grid.origin.y(), y1 = y0 + grid.height * size;
+  imageCorners_->SetPoint(0, x0, y0, 0.0);
+  imageCorners_->SetPoint(1, x1, y0, 0.0);
+  imageCorners_->SetPoint(2, x1, y1, 0.0);
+  imageCorners_->SetPoint(3, x0, y1, 0.0);
+  imageCorners_->Modified();
+  auto* rgba = static_cast<unsigned char*>(image_->GetScalarPointer());
+  const QColor& flat = stale_ ? colours::kMeshStale : colours::kMeshFlat;
+  const unsigned char flatRgba[4] = {static_cast<unsigned char>(flat.red()),
+                                     static_cast<unsigned char>(flat.green()),
+                                     static_cast<unsigned char>(flat.blue()), 255};
+  const unsigned char clear[4] = {0, 0, 0, 0};
+  const unsigned char* colours = byColours ? colours_->GetPointer(0) : nullptr;
+  if (empty) std::memcpy(rgba, clear, 4);
+  parallelRanges(grid.count(), 1 << 16, [&](int begin, int end) {
+    for (int p = begin; p < end; ++p) {
+      const int t = shown[static_cast<size_t>(p)];
+      const unsigned char* c = t < 0       ? clear
+                               : byColours ? colours + 4 * static_cast<size_t>(t)
+                                           : flatRgba;
+      std::memcpy(rgba + 4 * static_cast<size_t>(p), c, 4);
+    }
+  });
+  image_->Modified();
 }
 
 void MeshLayer::updateEdgeColour() {
@@ -653,7 +835,16 @@ void MeshLayer::updateLook() {
   verticesActor_->GetProperty()->SetPointSize(4.0f * dpr);
   highlightActor_->GetProperty()->SetLineWidth(1.5f * dpr);
   const bool visible = isVisible() && any;
-  facesActor_->SetVisibility(visible);
+  const bool image = visible && imageWanted();
+  if (image && !drawsImage_) invalidateImage();
+  drawsImage_ = image;
+  // The image holds every triangle drawn so far: nothing is fresh.
+  if (image) {
+    freshFrom_ = shownTriangles_;
+    freshChanged_.clear();
+  }
+  facesActor_->SetVisibility(visible && !image);
+  imageActor_->SetVisibility(image);
   freshActor_->SetVisibility(visible && (freshFrom_ < shownTriangles_ || !freshChanged_.empty()));
   verticesActor_->SetVisibility(visible && verticesWanted_ &&
                                 pixelsPerEdge_ >= kMinPixelsForVertices);

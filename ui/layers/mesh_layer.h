@@ -1,6 +1,7 @@
 #pragma once
 
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 
 #include <memory>
 #include <vector>
@@ -16,17 +17,26 @@
 class vtkActor;
 class vtkCellArray;
 class vtkFloatArray;
+class vtkImageData;
 class vtkLookupTable;
 class vtkPoints;
 class vtkPolyData;
 class vtkPolyDataMapper;
+class vtkRenderer;
+class vtkTexture;
 class vtkTypeInt32Array;
+class vtkUnsignedCharArray;
 
 namespace fm::ui {
 
 // The triangles of a mesh, filled (by quality, by partition, or flat) with their edges, optionally
 // its vertices, a colour bar (quality) or legend (partition), and a highlighted subset (a
 // histogram bin, a picked triangle).
+// The fill colours are computed once per triangle (on all cores) and given to VTK as they are.
+// A mesh whose triangles are smaller than a pixel or two on screen is drawn as an image instead
+// (one texel per pixel of the view, rasterised on the CPU when the view or the mesh's colours
+// change): a million triangles cost llvmpipe a long frame for pixels it colours anyway, and the
+// image keeps every triangle visible, the worst one of a pixel winning when coloured by quality.
 // The VTK arrays are filled straight from the TriMesh; appendFrom() adds only what a growing mesh
 // gained, and updateFrom() rewrites only what an improvement changed, so a stepping operation can
 // redraw every step without a rebuild. What changed since it was last drawn is also drawn by a
@@ -61,6 +71,13 @@ class MeshLayer : public ViewLayer {
   const TriMesh* mesh() const { return source_; }
   // What is drawn (points and triangles), for tests that compare it with a mesh.
   vtkPolyData* drawnFaces() const { return faces_; }
+  // Whether the triangles are drawn as an image (they are smaller than kMaxPixelsForImage device
+  // pixels on screen), and that image as the last frame drew it: RGBA, one texel per device pixel
+  // over the mesh's part of the view (its origin the lower left corner of its first pixel, its
+  // spacing a pixel's side), clear where no triangle falls.
+  static constexpr double kMaxPixelsForImage = 2.0;
+  bool drawsImage() const { return drawsImage_; }
+  vtkImageData* drawnImage() const { return image_; }
 
   // The cut tree the mesh was made with (null: none); set it before the mesh it belongs to.
   void setPartition(std::shared_ptr<const PartitionTree> partition);
@@ -108,6 +125,10 @@ class MeshLayer : public ViewLayer {
   // Cuts the arrays to a mesh that lost points or triangles at the end.
   void cutToCounts(const TriMesh& mesh);
   void updateScalars(int firstTriangle);
+  // The fill colours of the triangles from firstTriangle on, or of those listed, from their
+  // values.
+  void updateColours(int firstTriangle);
+  void updateColours(const std::vector<int>& triangles);
   void updateLookupTable();
   void updatePalette();
   void updateLegend();
@@ -118,6 +139,11 @@ class MeshLayer : public ViewLayer {
   void updateEdgeColour();
   void rebuildHighlight();
   double meanEdgeLength() const;
+  // The triangles are small enough on screen to be drawn as an image.
+  bool imageWanted() const;
+  // The image is redrawn before the next frame.
+  void invalidateImage() { imageStale_ = true; }
+  void drawImage();
 
   VtkView* view_ = nullptr;              // the view attached to
   std::shared_ptr<const TriMesh> mesh_;  // keeps a mesh given by setMesh alive
@@ -131,6 +157,7 @@ class MeshLayer : public ViewLayer {
   vtkNew<vtkTypeInt32Array> connectivity_;
   vtkNew<vtkCellArray> cells_;
   vtkNew<vtkFloatArray> scalars_;
+  vtkNew<vtkUnsignedCharArray> colours_;  // RGBA per triangle, from scalars_
   vtkNew<vtkPolyData> faces_;
   vtkNew<vtkPolyDataMapper> facesMapper_;
   vtkNew<vtkActor> facesActor_;
@@ -141,7 +168,7 @@ class MeshLayer : public ViewLayer {
   std::vector<int> freshChanged_;
   vtkNew<vtkPoints> freshPoints_;
   vtkNew<vtkCellArray> freshCells_;
-  vtkNew<vtkFloatArray> freshScalars_;
+  vtkNew<vtkUnsignedCharArray> freshColours_;
   vtkNew<vtkPolyData> fresh_;
   vtkNew<vtkPolyDataMapper> freshMapper_;
   vtkNew<vtkActor> freshActor_;
@@ -159,6 +186,19 @@ class MeshLayer : public ViewLayer {
   vtkNew<vtkPolyDataMapper> highlightMapper_;
   vtkNew<vtkActor> highlightActor_;
   std::vector<int> highlight_;
+
+  // A quad at the faces' depth over the image's pixels, textured with it; opaque (what is clear
+  // in the image is not drawn), so that it is drawn and covered as the faces would be.
+  vtkNew<vtkImageData> image_;
+  vtkNew<vtkTexture> imageTexture_;
+  vtkNew<vtkPoints> imageCorners_;
+  vtkNew<vtkPolyData> imageQuad_;
+  vtkNew<vtkPolyDataMapper> imageMapper_;
+  vtkNew<vtkActor> imageActor_;
+  vtkSmartPointer<vtkRenderer> renderer_;  // of the view attached to, kept for its observer
+  unsigned long renderObserver_ = 0;
+  bool drawsImage_ = false;
+  bool imageStale_ = true;
 
   vtkNew<vtkLookupTable> lookupTable_;
   ColourBar colourBar_;

@@ -182,7 +182,12 @@ int main(int argc, char** argv) {
   const fm::TriMesh& mesh = *window.document().mesh();
   const int shown = mesh.numTriangles();
   frames.frames(3);
-  row("frame of the unchanged view", 0, [&] { return frames.frames(runs).frameMs; });
+  fm::bench::FrameProfile still;
+  row("frame of the unchanged view", 0, [&] {
+    still = frames.frames(runs);
+    return still.frameMs;
+  });
+  row("  its Render() (VTK)", 0, [&] { return still.renderMs; });
 
   row("quality refresh (histogram, summary, worst list, chart frame)", 100, [&] {
     return medianMs(runs, [&] {
@@ -213,13 +218,24 @@ int main(int argc, char** argv) {
   });
 
   bool minAngle = false;
+  std::vector<double> metricRenders;
   row("metric change (dock, mesh colours, frame)", 100, [&] {
     return medianMs(runs, [&] {
       minAngle = !minAngle;
       quality.setMetric(minAngle ? fm::Metric::MinAngle : fm::Metric::RadiusRatio);
-      frames.frame();
+      metricRenders.push_back(frames.frame().renderMs);
     });
   });
+  row("  its frame's Render() (VTK)", 0, [&] { return median(metricRenders); });
+  // The mesh layer alone, out of step with the dock for a moment.
+  fm::ui::MeshLayer& meshLayer = window.meshLayer();
+  row("  the mesh layer's part (values, colours)", 0, [&] {
+    return medianMs(runs, [&] {
+      minAngle = !minAngle;
+      meshLayer.setMetric(minAngle ? fm::Metric::MinAngle : fm::Metric::RadiusRatio);
+    });
+  });
+  meshLayer.setMetric(quality.metric());
   if (quality.metric() != fm::Metric::RadiusRatio) quality.setMetric(fm::Metric::RadiusRatio);
   // As the Display dock's "Colour by" does.
   auto colourBy = [&](fm::ui::MeshLayer::Colouring c) { window.setColouring(c); };
@@ -267,6 +283,49 @@ int main(int argc, char** argv) {
     return medianMs(
         runs, [&] { autosave.saveNow(); }, modify);
   });
+
+  // The camera: a pan and a zoom each to its frame, then the view zoomed in until the triangles
+  // are drawn as triangles (not as an image).
+  bool left = false;
+  row("pan by 8 px (to its frame)", 100, [&] {
+    return medianMs(runs, [&] {
+      left = !left;
+      view.panByPixels(QPointF(left ? -8 : 8, 0));
+      frames.frame();
+    });
+  });
+  bool in = false;
+  row("zoom by a wheel notch (to its frame)", 100, [&] {
+    return medianMs(runs, [&] {
+      in = !in;
+      if (in)
+        view.zoomIn();
+      else
+        view.zoomOut();
+      frames.frame();
+    });
+  });
+  view.fitToData();
+  const double fitted = view.worldPerPixel();
+  // Sides of 3 times the image's limit, as the mesh layer estimates them (h).
+  const double zoom = 3.0 * fm::ui::MeshLayer::kMaxPixelsForImage * fitted / h;
+  view.setView(view.viewCenter(), fitted / zoom);
+  frames.frames(2);
+  row("frame zoomed in until the triangles are drawn (sides of 6 px)", 0,
+      [&] { return frames.frames(runs).frameMs; });
+  row("  colour by flat there (to its frame)", 0, [&] {
+    return medianMs(
+        runs,
+        [&] {
+          colourBy(fm::ui::MeshLayer::Colouring::Flat);
+          frames.frame();
+        },
+        [&] {
+          colourBy(fm::ui::MeshLayer::Colouring::Quality);
+          frames.frame();
+        });
+  });
+  view.fitToData();
 
   std::printf("bench_editor: %d triangles (h %.6g), view %dx%d, median of %d runs\n", shown, h,
               view.width(), view.height(), runs);
