@@ -470,7 +470,12 @@ void MainWindow::createDocks() {
   docks_.mesher = makeDock("mesherDock", tr("Mesher"), mesherPanel_, Qt::RightDockWidgetArea);
 
   qualityPanel_ = new QualityPanel(*document_);
-  connect(qualityPanel_, &QualityPanel::metricChanged, meshLayer_, &MeshLayer::setMetric);
+  connect(qualityPanel_, &QualityPanel::metricChanged, this, [this](Metric metric) {
+    // The dock has just computed the document mesh's values: the mesh layer takes them when it
+    // draws that mesh, a million triangles' worth of work saved.
+    const bool same = document_->hasMesh() && meshLayer_->mesh() == document_->mesh().get();
+    meshLayer_->setMetric(metric, same ? &qualityPanel_->values() : nullptr);
+  });
   connect(qualityPanel_, &QualityPanel::highlightRequested, this,
           [this](const std::vector<int>& triangles, const QString& text) {
             meshLayer_->setHighlight(triangles);

@@ -127,6 +127,21 @@ class TestQualityPanel : public QObject {
     QVERIFY(s.min <= s.mean && s.mean <= s.max);
   }
 
+  // The mesh is coloured by the dock's metric, with the values the dock computed for it.
+  void theMeshIsColouredByTheDocksMetric() {
+    for (Metric m : {Metric::MinAngle, Metric::AspectRatio, Metric::RadiusRatio}) {
+      panel().setMetric(m);
+      const MeshLayer& layer = window_->meshLayer();
+      QCOMPARE(layer.metric(), m);
+      vtkDataArray* drawn = layer.drawnFaces()->GetCellData()->GetScalars();
+      const std::vector<double> want = qualityValues(*mesh_, m);
+      QCOMPARE(drawn->GetNumberOfTuples(), static_cast<vtkIdType>(want.size()));
+      for (size_t t = 0; t < want.size(); ++t)
+        QCOMPARE(static_cast<float>(drawn->GetTuple1(static_cast<vtkIdType>(t))),
+                 static_cast<float>(want[t]));
+    }
+  }
+
   void clickingABarHighlightsItsTriangles() {
     panel().setMetric(Metric::RadiusRatio);
     panel().setBins(10);

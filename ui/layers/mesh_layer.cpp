@@ -498,16 +498,20 @@ void MeshLayer::appendRange(const TriMesh& mesh, int firstPoint, int firstTriang
   updateScalars(firstTriangle);
 }
 
-void MeshLayer::updateScalars(int firstTriangle) {
+void MeshLayer::updateScalars(int firstTriangle, const std::vector<double>* known) {
   growKeeping(scalars_, shownTriangles_);
   growKeeping(colours_, shownTriangles_);
   if (source_ && shownTriangles_ > firstTriangle) {
     float* values = scalars_->GetPointer(0);
     if (firstTriangle == 0 && colouring_ == Colouring::Quality &&
         source_->numTriangles() == shownTriangles_) {
-      // A whole mesh's quality (a million triangles: tens of ms on one core) on all cores.
-      const std::vector<double> quality = qualityValues(*source_, metric_);
-      std::copy(quality.begin(), quality.end(), values);
+      if (known && known->size() == static_cast<size_t>(shownTriangles_)) {
+        std::copy(known->begin(), known->end(), values);
+      } else {
+        // A whole mesh's quality (a million triangles: tens of ms on one core) on all cores.
+        const std::vector<double> quality = qualityValues(*source_, metric_);
+        std::copy(quality.begin(), quality.end(), values);
+      }
     } else {
       for (int t = firstTriangle; t < shownTriangles_; ++t)
         values[t] = triangleValue(*source_, t, colouring_, metric_, palette_);
@@ -647,11 +651,11 @@ void MeshLayer::setColouring(Colouring colouring) {
   emit changed();
 }
 
-void MeshLayer::setMetric(Metric metric) {
+void MeshLayer::setMetric(Metric metric, const std::vector<double>* values) {
   if (metric == metric_) return;
   metric_ = metric;
   updateLookupTable();
-  if (colouring_ == Colouring::Quality) updateScalars(0);
+  if (colouring_ == Colouring::Quality) updateScalars(0, values);
   updateLook();
   emit changed();
 }

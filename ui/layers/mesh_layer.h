@@ -92,7 +92,9 @@ class MeshLayer : public ViewLayer {
 
   void setColouring(Colouring colouring);
   Colouring colouring() const { return colouring_; }
-  void setMetric(Metric metric);
+  // `values`, when the caller has them, are the metric's values of the mesh drawn, one per
+  // triangle (the Quality dock's): the layer does not compute them again.
+  void setMetric(Metric metric, const std::vector<double>* values = nullptr);
   Metric metric() const { return metric_; }
   // A stale mesh (made from another domain than the one shown) is drawn in grey.
   void setStale(bool stale);
@@ -124,7 +126,8 @@ class MeshLayer : public ViewLayer {
   void appendRange(const TriMesh& mesh, int firstPoint, int firstTriangle);
   // Cuts the arrays to a mesh that lost points or triangles at the end.
   void cutToCounts(const TriMesh& mesh);
-  void updateScalars(int firstTriangle);
+  // `known`: the whole mesh's values by the metric, when the caller has them.
+  void updateScalars(int firstTriangle, const std::vector<double>* known = nullptr);
   // The fill colours of the triangles from firstTriangle on, or of those listed, from their
   // values.
   void updateColours(int firstTriangle);
