@@ -20,7 +20,11 @@ struct HybridOptions {
   // relaxation^(round - relaxedAfter).
   int relaxedAfter = 15;
   double relaxation = 0.8;
-  int maxRounds = 100;  // a run that has not converged by then stops with an error
+  // A run that has not converged by then stops with an error. The samples take 10 to 33 rounds;
+  // on the stress suite's graded wedges the last centroids go in one a round along the narrowing
+  // end, long after the nodes have settled: up to 103 rounds (3,000 graded and scaled domains,
+  // median 10, 99th percentile 95).
+  int maxRounds = 200;
 };
 
 // Empty when the options make sense; otherwise what is wrong with them, naming the field as the

@@ -19,6 +19,7 @@
 #include "core/mesh/verify_topology.h"
 #include "core/pipeline/mesh_pipeline.h"
 #include "support/cli_run.h"
+#include "support/random_domain_families.h"
 #include "support/test_domains.h"
 
 using namespace fm;
@@ -214,6 +215,19 @@ class TestHybrid : public QObject {
     }
     QCOMPARE(rounds, hybrid.report().rounds);
     QCOMPARE(sweeps, hybrid.report().rounds * HybridOptions{}.sweepsPerRound);
+  }
+
+  void convergesOnAStronglyGradedWedge() {
+    // The stress suite's graded seed 866 (a wedge whose boundary spacing shrinks 1000:1): its last
+    // centroids go in one a round along the narrow end, so it takes more than 100 rounds.
+    const testing::RandomDomain drawn = testing::familyDomain(testing::DomainFamily::Graded, 866);
+    MeshOptions options;
+    options.algorithm = Algorithm::Hybrid;
+    const MeshResult result = meshDomain(drawn.domain, options);
+    QVERIFY2(result.ok(), result.error ? result.error->message.c_str() : "");
+    QVERIFY(result.hybrid && result.hybrid->converged);
+    QVERIFY2(result.hybrid->rounds > 100, qPrintable(QString::number(result.hybrid->rounds)));
+    QVERIFY(verifyTopology(result.mesh, drawn.domain).ok());
   }
 
   void stopsWithAnErrorWhenRoundsRunOut() {
