@@ -56,6 +56,7 @@ class Repairer {
       splitAtIssues(issues);
       removeRepeats();
       removeSpikes();
+      removeLobes();
       closeGaps();
       compactSegments();
       if (changes_.size() == before) break;
@@ -308,6 +309,69 @@ class Repairer {
     }
   }
 
+  // A loop that twists on itself once crosses at one vertex into two cycles of opposite turn.
+  // The smaller one, when it is a sliver of the other (area under kLobeFraction of it), is an
+  // inverted lobe of the data, not a region: it is removed, and the loop runs through the
+  // crossing. (A bowtie's two lobes are alike in size, and both stay.)
+  void removeLobes() {
+    constexpr double kLobeFraction = 1e-4;
+    const std::vector<int> degree = degrees();
+    std::vector<std::vector<int>> outgoing(vertices_.size());
+    for (int i = 0; i < static_cast<int>(segments_.size()); ++i)
+      if (usable(segments_[static_cast<size_t>(i)]))
+        outgoing[static_cast<size_t>(segments_[static_cast<size_t>(i)].a)].push_back(i);
+    // The cycle from x along segment first, following each vertex's one way on; empty when it
+    // meets another branching vertex first.
+    auto cycleFrom = [&](int x, int first) {
+      std::vector<int> cycle{first};
+      for (int v = segments_[static_cast<size_t>(first)].b; v != x;) {
+        const auto& next = outgoing[static_cast<size_t>(v)];
+        if (degree[static_cast<size_t>(v)] != 2 || next.size() != 1 ||
+            cycle.size() > segments_.size())
+          return std::vector<int>{};
+        cycle.push_back(next[0]);
+        v = segments_[static_cast<size_t>(next[0])].b;
+      }
+      return cycle;
+    };
+    auto signedArea = [&](const std::vector<int>& cycle) {
+      double twice = 0.0;
+      for (int i : cycle) {
+        const Vec2 &p = point(segments_[static_cast<size_t>(i)].a),
+                   &q = point(segments_[static_cast<size_t>(i)].b);
+        twice += p.x() * q.y() - q.x() * p.y();
+      }
+      return 0.5 * twice;
+    };
+    for (int x = 0; x < static_cast<int>(vertices_.size()); ++x) {
+      if (degree[static_cast<size_t>(x)] != 4 || inputDegree_[static_cast<size_t>(x)] >= 4 ||
+          outgoing[static_cast<size_t>(x)].size() != 2)
+        continue;
+      const auto& out = outgoing[static_cast<size_t>(x)];
+      std::vector<int> one = cycleFrom(x, out[0]), other = cycleFrom(x, out[1]);
+      if (one.empty() || other.empty()) continue;
+      double lobe = signedArea(one), rest = signedArea(other);
+      if (std::abs(lobe) > std::abs(rest)) {
+        std::swap(one, other);
+        std::swap(lobe, rest);
+      }
+      if (!(lobe * rest < 0) || !(std::abs(lobe) < kLobeFraction * std::abs(rest))) continue;
+      std::vector<int> inside, removed;
+      for (int i : one) {
+        WorkSegment& seg = segments_[static_cast<size_t>(i)];
+        seg.alive = false;
+        if (seg.b != x) inside.push_back(seg.b);
+        if (seg.origin >= 0) removed.push_back(seg.origin);
+      }
+      std::sort(removed.begin(), removed.end());
+      removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+      report(K::RemovedLobe, point(x), inside, removed,
+             "its area was " + formatNumber(std::abs(lobe)) + ", " +
+                 formatNumber(std::abs(lobe / rest)) + " of the rest of its loop");
+      return;  // the degrees changed: the next round looks again
+    }
+  }
+
   // Loose ends closer than the tolerance, nearest pairs first, joined by a segment.
   void closeGaps() {
     if (!(tolerance_ > 0)) return;
@@ -418,6 +482,11 @@ std::string RepairChange::message(int idBase) const {
              (segments.empty() ? std::string() : " of " + named("segment", "segments", segments)) +
              " at " + at;
       break;
+    case Kind::RemovedLobe:
+      text = "removed an inverted lobe" +
+             (segments.empty() ? std::string() : " of " + named("segment", "segments", segments)) +
+             " at " + at;
+      break;
     case Kind::ClosedGap:
       text =
           "closed the gap" +
@@ -443,6 +512,8 @@ const char* repairKindName(RepairChange::Kind kind) {
       return "merged_overlap";
     case K::RemovedSpike:
       return "removed_spike";
+    case K::RemovedLobe:
+      return "removed_lobe";
     case K::ClosedGap:
       return "closed_gap";
   }

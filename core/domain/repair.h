@@ -18,6 +18,7 @@ struct RepairChange {
     SplitAtVertex,   // a segment split at a vertex that lay inside it (a T-junction)
     MergedOverlap,   // two collinear overlapping segments made one run
     RemovedSpike,    // an out-and-back spike (a dead end the repair left) removed
+    RemovedLobe,     // a sliver a loop made by crossing itself, turning the other way, removed
     ClosedGap,       // two loose ends closer than the tolerance joined by a segment
   };
   Kind kind = Kind::MergedVertices;
@@ -43,6 +44,8 @@ struct RepairResult {
 // - splits crossing segments at their crossing, and segments at the vertices inside them;
 // - merges overlapping collinear runs into one (the split pieces coincide and one is kept);
 // - removes the out-and-back spikes those leave behind: dead ends that the input did not have;
+// - removes a sliver lobe where a loop crosses itself once: the smaller cycle at the crossing,
+//   turning against the rest and under a ten-thousandth of its area (a bowtie keeps both);
 // - joins loose ends closer than tolerance (> 0) with a segment, closing gaps.
 // Repeats until validate finds no error or nothing changes (a few rounds: a crossing point is
 // rounded and may land on another vertex). Holes, regions, markers (pieces keep their segment's)

@@ -98,6 +98,28 @@ class TestRepair : public QObject {
     requireMeshable(r.domain);
   }
 
+  // The top side runs left to (3, 10), back right 0.0002 above itself and down across itself
+  // (Natural Earth's Chile at 1:10m twists so): the crossing leaves a sliver lobe turning the
+  // other way, 2e-6 of the square, which goes, so no corner of 0.006 degrees is left.
+  void twistedSliverLobe() {
+    const Domain d =
+        fromLoopPoints({{0, 0}, {10, 0}, {10, 10}, {3, 10}, {5, 10.0002}, {4.9, 9.9999}, {0, 10}});
+    const RepairResult r = repairDomain(d);
+    QVERIFY2(!hasErrors(r.remaining), qPrintable(describe(r)));
+    QCOMPARE(count(r, K::SplitCrossing), 1);
+    QCOMPARE(count(r, K::RemovedLobe), 1);
+    const RepairChange& lobe = first(r, K::RemovedLobe);
+    QCOMPARE(lobe.segments, (std::vector<int>{2, 3, 4}));
+    QCOMPARE(lobe.vertices, (std::vector<int>{3, 4}));
+    QVERIFY2(lobe.message(1).starts_with("removed an inverted lobe of segments 3, 4 and 5 at ("),
+             lobe.message(1).c_str());
+    // The square, its top through the crossing point and (4.9, 9.9999).
+    QCOMPARE(r.domain.vertices.size(), size_t(6));
+    QCOMPARE(r.domain.segments.size(), size_t(6));
+    for (const DomainVertex& v : r.domain.vertices) QVERIFY(v.position.y() <= 10);
+    requireMeshable(r.domain);
+  }
+
   // A loop dips 1e-13 below its own bottom side: the two crossings lie a rounding error from
   // the dipping vertex, which becomes the split point (a pinch), instead of two new vertices
   // 1e-13 from it that no mesher can separate (Natural Earth's Norway at 1:10m has one).
