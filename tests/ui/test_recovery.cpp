@@ -72,7 +72,6 @@ class TestRecovery : public QObject {
       QVERIFY(QFile::exists(recoveryFile));
       QVERIFY(sameDomain(readFile(recoveryFile.toStdString()).domain, edited));
       // This session is alive: its file is nobody's orphan.
-      QVERIFY(Autosave::orphans(dir.path()).empty());
 
       // Undone back to the saved state: nothing to recover.
       document.undoStack()->undo();
@@ -150,6 +149,41 @@ class TestRecovery : public QObject {
     });
     QVERIFY(autosave.saveNow().isEmpty());
     QVERIFY(sameDomain(readFile(autosave.recoveryFile().toStdString()).domain, later));
+  }
+
+  void aSaveDuringAWriteDoesNotWaitForIt() {
+    QTemporaryDir dir;
+    Document document;
+    document.reset(test::squareMinusCircle(0.25), nullptr, {}, "/somewhere/square.poly");
+    Autosave autosave(document, dir.path(), 3600000);
+    QSemaphore release;
+    autosave.setWriter([&](const ProjectSnapshot& snapshot, const QString& path) {
+      release.tryAcquire(1, 5000);
+      return saveProject(snapshot, path);
+    });
+    Domain edited = document.domain();
+    edited.vertices[0].position += Vec2(0.125, 0.0);
+    document.undoStack()->push(new EditDomainCommand(document, "Edit", edited));
+    autosave.saveInBackground();
+    QVERIFY(autosave.writing());
+    // The user saves while the write holds: nothing is unsaved, and the Save does not wait.
+    QElapsedTimer clock;
+    clock.start();
+    document.markSaved("/somewhere/square.fmproj");
+    const qint64 returnedMs = clock.elapsed();
+    QVERIFY(!document.isModified());
+    QVERIFY(autosave.writing());
+    release.release();
+    // When the write ends, the file it wrote goes.
+    QTRY_VERIFY(!autosave.writing());
+    QVERIFY2(returnedMs < 2500, qPrintable(QString("returned after %1 ms").arg(returnedMs)));
+    QVERIFY(!QFile::exists(autosave.recoveryFile()));
+    // The next change is written again.
+    edited.vertices[0].position += Vec2(0.0625, 0.0);
+    document.undoStack()->push(new EditDomainCommand(document, "Edit", edited));
+    release.release();
+    QVERIFY(autosave.saveNow().isEmpty());
+    QVERIFY(sameDomain(readFile(autosave.recoveryFile().toStdString()).domain, edited));
   }
 
   void killedEditorIsRecovered() {

@@ -71,6 +71,8 @@ Autosave::Autosave(Document& document, const QString& directory, int intervalMs,
 }
 
 Autosave::~Autosave() {
+  // A clean end: the write going on ends first, so that it cannot bring the file back.
+  if (write_.valid()) write_.get();
   removeRecoveryFile();
 }
 
@@ -139,6 +141,12 @@ QString Autosave::waitForWrite() {
 
 QString Autosave::finishWrite() {
   const QString error = write_.get();
+  if (discardWrite_) {
+    // Nothing was unsaved any more by the time it ended: what it wrote goes, failed or not.
+    discardWrite_ = false;
+    removeRecoveryFile();
+    return {};
+  }
   if (!error.isEmpty()) {
     pending_ = true;
     emit failed(error);
@@ -147,8 +155,9 @@ QString Autosave::finishWrite() {
 }
 
 void Autosave::removeRecoveryFile() {
-  // A write going on would bring the file back: it ends first (its result no longer matters).
-  if (write_.valid()) write_.get();
+  // A write going on would bring the file back: its file goes when it ends (finishWrite), so
+  // that a Save during a long write does not wait for it.
+  if (write_.valid()) discardWrite_ = true;
   QFile::remove(recoveryPath_);
   QFile::remove(infoPath_);
   // The next change is written again.

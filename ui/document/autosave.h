@@ -89,6 +89,7 @@ class Autosave : public QObject {
   Writer writer_;
   std::future<QString> write_;  // the write going on (valid until its result is taken)
   int writeId_ = 0;             // the number of the last write started
+  bool discardWrite_ = false;   // the document was saved during the write: its file goes
 };
 
 }  // namespace fm::ui
