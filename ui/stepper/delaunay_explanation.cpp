@@ -13,10 +13,6 @@ QString tr(const char* text) {
   return QCoreApplication::translate("DelaunayExplanation", text);
 }
 
-QString point(const Vec2& p) {
-  return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'g', 6).arg(p.y(), 0, 'g', 6);
-}
-
 QString vertices(const std::array<int, 3>& t, int idBase) {
   return QStringLiteral("(%1, %2, %3)").arg(t[0] + idBase).arg(t[1] + idBase).arg(t[2] + idBase);
 }
@@ -37,6 +33,10 @@ QString cavityText(const InsertionStep& s) {
 }
 
 }  // namespace
+
+QString pointText(const Vec2& p) {
+  return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'g', 6).arg(p.y(), 0, 'g', 6);
+}
 
 QString explainDelaunayStep(const StepEvent& event, bool started, const TriMesh& mesh,
                             double minAngle, int idBase) {
@@ -60,7 +60,7 @@ QString explainDelaunayStep(const StepEvent& event, bool started, const TriMesh&
                         "them one at a time.");
   const auto* s = std::get_if<InsertionStep>(&event);
   if (!s) return {};
-  const QString at = point(s->position);
+  const QString at = pointText(s->position);
   using Reason = InsertionStep::Reason;
   switch (s->reason) {
     case Reason::InputVertex:
@@ -74,7 +74,7 @@ QString explainDelaunayStep(const StepEvent& event, bool started, const TriMesh&
     case Reason::RejectedCentre:
       return tr("The circumcentre %1 of triangle %2 would encroach on segment piece %3, so the "
                 "piece was split instead, at %4%5.")
-          .arg(point(s->centre))
+          .arg(pointText(s->centre))
           .arg(vertices(s->badTriangle, idBase))
           .arg(piece(s->segment[0], s->segment[1], idBase))
           .arg(at)

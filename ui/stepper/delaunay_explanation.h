@@ -15,4 +15,7 @@ namespace fm::ui {
 QString explainDelaunayStep(const StepEvent& event, bool started, const TriMesh& mesh,
                             double minAngle, int idBase);
 
+// "(x, y)" with six significant digits, as the step texts show points.
+QString pointText(const Vec2& p);
+
 }  // namespace fm::ui

@@ -13,10 +13,6 @@ QString tr(const char* text) {
   return QCoreApplication::translate("HybridExplanation", text);
 }
 
-QString point(const Vec2& p) {
-  return QStringLiteral("(%1, %2)").arg(p.x(), 0, 'g', 6).arg(p.y(), 0, 'g', 6);
-}
-
 // What the phase does, in seed 002's terms.
 QString phaseText(HybridMesher::Phase phase) {
   switch (phase) {
@@ -87,7 +83,7 @@ QString explainHybridStep(const StepEvent& event, const HybridMesher& hybrid, bo
                   "corners' size.")
                    .arg(hybrid.round())
                    .arg(insertion->vertex + idBase)
-                   .arg(point(insertion->position));
+                   .arg(pointText(insertion->position));
       break;
     case HybridMesher::Phase::Smooth:
       if (const auto* move = std::get_if<VertexMove>(&event))
@@ -95,7 +91,7 @@ QString explainHybridStep(const StepEvent& event, const HybridMesher& hybrid, bo
                    .arg(hybrid.round())
                    .arg(hybrid.sweep())
                    .arg(move->vertex + idBase)
-                   .arg(point(move->from), point(move->to));
+                   .arg(pointText(move->from), pointText(move->to));
       else
         what = tr("Round %1, sweep %2: no node moved.").arg(hybrid.round()).arg(hybrid.sweep());
       break;
