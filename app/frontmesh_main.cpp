@@ -1,6 +1,7 @@
 // frontmesh: the interactive editor.
 //   frontmesh [FILE] [--mesh] [--steps N|end] [--algorithm af|dc] [--leaf-size N]
 //             [--colour-by MODE] [--export OUT] [--screenshot PNG] [--size WxH] [--recover]
+//             [--projection equirect|utm|utm:ZONE]
 //   frontmesh FILE --compare A,B [--view-box X0,Y0,X1,Y1] [--screenshot PNG] [--size WxH]
 // With --export or --screenshot it runs without a user: it does what was asked, prints any
 // error to stderr and exits (0 ok, 1 failed, 2 usage).
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "core/geometry/bbox.h"
+#include "core/io/geojson_format.h"
 #include "core/pipeline/mesh_options.h"
 #include "ui/compare/compare_side.h"
 #include "ui/compare/compare_window.h"
@@ -163,9 +165,14 @@ int main(int argc, char** argv) {
   const QCommandLineOption viewBoxOption(
       "view-box", "With --compare: the world box both views show, e.g. -0.1,-0.3,1.1,0.3.",
       "X0,Y0,X1,Y1");
+  const QCommandLineOption projectionOption(
+      "projection",
+      "How a .geojson FILE's lon/lat become km, without asking: equirect (about the centroid), "
+      "utm (the centroid's zone) or utm:ZONE (as utm:33N).",
+      "NAME");
   parser.addOptions({meshOption, stepsOption, exportOption, screenshotOption, sizeOption,
                      algorithmOption, leafSizeOption, colourOption, recoverOption, compareOption,
-                     viewBoxOption});
+                     viewBoxOption, projectionOption});
   parser.process(app);
 
   const QStringList files = parser.positionalArguments();
@@ -244,9 +251,19 @@ int main(int argc, char** argv) {
         return usage(QString("--compare and --%1 cannot be combined").arg(other->names().front()));
   }
 
+  std::optional<fm::GeoJsonOptions> projection;
+  if (parser.isSet(projectionOption)) {
+    fm::GeoJsonOptions options;
+    std::string error;
+    if (!fm::parseGeoProjection(parser.value(projectionOption).toStdString(), options, &error))
+      return usage(QString("--projection: ") + QString::fromStdString(error));
+    projection = options;
+  }
+
   // Figures are made with the default layout, whatever the user's saved one is.
   fm::ui::MainWindow window(!parser.isSet(screenshotOption));
   window.setInteractive(!headless);
+  if (projection) window.setGeoJsonProjection(*projection);
   if (size.isValid()) window.resize(size);
   window.show();
   settle(window);

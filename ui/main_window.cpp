@@ -61,6 +61,7 @@
 #include "ui/panels/mesher_panel.h"
 #include "ui/panels/panel_dock.h"
 #include "ui/panels/problems_panel.h"
+#include "ui/panels/projection_dialog.h"
 #include "ui/panels/quality_panel.h"
 #include "ui/stepper/improve_display.h"
 #include "ui/stepper/improve_panel.h"
@@ -863,8 +864,15 @@ void MainWindow::openDialog() {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  ReadOptions read;
+  if (QFileInfo(path).suffix().toLower() == "geojson") {
+    if (geoProjection_)
+      read.geojson = *geoProjection_;
+    else if (interactive_ && !askGeoJsonProjection(this, QFileInfo(path).fileName(), read.geojson))
+      return false;
+  }
   QApplication::setOverrideCursor(Qt::WaitCursor);
-  LoadResult result = loadFile(path);
+  LoadResult result = loadFile(path, read);
   QApplication::restoreOverrideCursor();
   if (!result.file) {
     reportError(tr("Cannot open file"),

@@ -7,6 +7,7 @@
 
 #include "core/domain/domain_issue.h"
 #include "core/domain/repair.h"
+#include "core/io/geojson_format.h"
 #include "ui/layers/mesh_layer.h"
 #include "ui/stepper/stepper.h"
 
@@ -67,7 +68,13 @@ class MainWindow : public QMainWindow {
   // Without a GUI user (the command line, tests) failures are printed, not shown in dialogs.
   void setInteractive(bool interactive) { interactive_ = interactive; }
 
+  // How a .geojson opened from now on is projected, without asking (the command line's
+  // --projection); otherwise an interactive open asks, and one without a user takes the default.
+  void setGeoJsonProjection(const GeoJsonOptions& options) { geoProjection_ = options; }
+
   // Each returns false and reports (dialog or stderr) on failure; the document is untouched.
+  // Opening a .geojson asks how to project it (unless setGeoJsonProjection said); cancelling
+  // that leaves the document as it was.
   bool openFile(const QString& path);
   bool saveTo(const QString& path);
   bool exportTo(const QString& path);
@@ -192,6 +199,7 @@ class MainWindow : public QMainWindow {
   // The status line's text when it names the domain's errors (empty otherwise).
   QString problemMessage_;
   bool interactive_ = true;
+  std::optional<GeoJsonOptions> geoProjection_;
   bool modalWasActive_ = false;       // the focus was last in a modal dialog
   bool fittedBeforeSession_ = false;  // the view was fitted when the stepping session began
   bool restoreSettings_ = true;

@@ -10,20 +10,9 @@ OptionSpec projectionOption() {
 
 ReadOptions readOptions(const Arguments& args) {
   ReadOptions options;
-  const std::string projection = args.value("--projection", "equirect");
-  if (projection == "utm" || projection.rfind("utm:", 0) == 0) {
-    options.geojson.projection = GeoProjection::Utm;
-    if (projection.size() > 4) {
-      options.geojson.utmZone = parseUtmZone(projection.substr(4));
-      if (!options.geojson.utmZone)
-        throw UsageError(
-            "--projection utm:ZONE needs a zone 1 to 60 with N or S, as utm:33N, "
-            "not '" +
-            projection + "'");
-    }
-  } else if (projection != "equirect") {
-    throw UsageError("--projection must be equirect, utm or utm:ZONE, not '" + projection + "'");
-  }
+  std::string error;
+  if (!parseGeoProjection(args.value("--projection", "equirect"), options.geojson, &error))
+    throw UsageError("--projection: " + error);
   return options;
 }
 

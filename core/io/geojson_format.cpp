@@ -189,6 +189,29 @@ class GeoJsonReader {
 
 }  // namespace
 
+bool parseGeoProjection(const std::string& text, GeoJsonOptions& options, std::string* error) {
+  auto fail = [&](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  if (text == "equirect") {
+    options.projection = GeoProjection::Equirectangular;
+    options.utmZone.reset();
+    return true;
+  }
+  if (text != "utm" && text.rfind("utm:", 0) != 0)
+    return fail("the projection must be equirect, utm or utm:ZONE, not '" + text + "'");
+  std::optional<UtmZone> zone;
+  if (text.size() > 4) {
+    zone = parseUtmZone(text.substr(4));
+    if (!zone)
+      return fail("utm:ZONE needs a zone 1 to 60 with N or S, as utm:33N, not '" + text + "'");
+  }
+  options.projection = GeoProjection::Utm;
+  options.utmZone = zone;
+  return true;
+}
+
 GeoJsonContents readGeoJson(const std::string& path, const GeoJsonOptions& options) {
   return GeoJsonReader(path, options).read();
 }

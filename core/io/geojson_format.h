@@ -20,6 +20,10 @@ struct GeoJsonOptions {
   std::optional<UtmZone> utmZone;  // Utm: the zone; none: the zone of the vertices' centroid
 };
 
+// The projection a command line or a dialog names: "equirect", "utm" (the centroid's zone) or
+// "utm:ZONE" (as utm:33N). Returns false, with what is wrong in *error, when text names none.
+bool parseGeoProjection(const std::string& text, GeoJsonOptions& options, std::string* error);
+
 // A loop of the domain read, named from its feature's properties.
 struct GeoJsonLoop {
   std::string name;     // the feature's "name" property (or "NAME", "id"), else "feature K"

@@ -228,6 +228,26 @@ class TestIoGeoJson : public QObject {
     QVERIFY(std::abs(utm.point(0).x() - 500.0) < 1e-9);
   }
 
+  void projectionNames() {
+    GeoJsonOptions o;
+    std::string error;
+    QVERIFY(parseGeoProjection("utm:19S", o, &error));
+    QCOMPARE(o.projection, GeoProjection::Utm);
+    QVERIFY(o.utmZone && o.utmZone->number == 19 && o.utmZone->south);
+    QVERIFY(parseGeoProjection("utm", o, &error));
+    QCOMPARE(o.projection, GeoProjection::Utm);
+    QVERIFY(!o.utmZone);
+    QVERIFY(parseGeoProjection("equirect", o, &error));
+    QCOMPARE(o.projection, GeoProjection::Equirectangular);
+    QVERIFY(!parseGeoProjection("utm:0N", o, &error));
+    QCOMPARE(error, std::string("utm:ZONE needs a zone 1 to 60 with N or S, as utm:33N, not "
+                                "'utm:0N'"));
+    QVERIFY(!parseGeoProjection("mercator", o, &error));
+    QCOMPARE(error,
+             std::string("the projection must be equirect, utm or utm:ZONE, not 'mercator'"));
+    QCOMPARE(o.projection, GeoProjection::Equirectangular);  // unchanged by a refusal
+  }
+
   void commandLineConvertsAndMeshes() {
     const QString in = writeText("fm_geo_cli.geojson", kCollection);
     const QString poly = QDir::tempPath() + "/fm_geo_cli.poly";

@@ -166,6 +166,23 @@ class TestCommandLine : public QObject {
     QVERIFY(!QFileInfo::exists(dir.filePath("out.msh")));
   }
 
+  // --projection opens a GeoJSON outline in UTM without asking: the core's coordinates.
+  void geoJsonProjectionFromTheCommandLine() {
+    QTemporaryDir dir;
+    const QString file = FRONTMESH_TEST_DATA "/real/italy_110m.geojson";
+    const QString out = dir.filePath("italy.poly");
+    const Run run = frontmesh({file, "--projection", "utm:33N", "--export", out});
+    QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    fm::ReadOptions utm33;
+    utm33.geojson.projection = fm::GeoProjection::Utm;
+    utm33.geojson.utmZone = fm::UtmZone{33, false};
+    const fm::Domain expected = fm::readFile(file.toStdString(), utm33).domain;
+    const fm::Domain written = fm::readFile(out.toStdString()).domain;
+    QCOMPARE(written.vertices.size(), expected.vertices.size());
+    for (size_t v = 0; v < expected.vertices.size(); ++v)
+      QCOMPARE(written.vertices[v].position, expected.vertices[v].position);
+  }
+
   void failuresExitWithAMessage_data() {
     QTest::addColumn<QStringList>("arguments");
     QTest::addColumn<int>("exitCode");
@@ -194,6 +211,10 @@ class TestCommandLine : public QObject {
     QTest::newRow("compare: angle out of range")
         << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,ruppert@40"} << 2
         << "the minimum angle must be a number of degrees";
+    QTest::newRow("bad projection")
+        << QStringList{FRONTMESH_TEST_DATA "/real/italy_110m.geojson", "--projection", "utm:61N",
+                       "--export", "/tmp/fm_x.poly"}
+        << 2 << "--projection: utm:ZONE needs a zone 1 to 60";
     QTest::newRow("compare with mesh")
         << QStringList{FRONTMESH_SAMPLES "/e_shape.poly", "--compare", "af,cdt", "--mesh"} << 2
         << "--compare and --mesh cannot be combined";

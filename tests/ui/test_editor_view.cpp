@@ -3,15 +3,18 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include "core/io/file_io.h"
@@ -22,6 +25,7 @@
 #include "ui/main_window.h"
 #include "ui/panels/mesher_panel.h"
 #include "ui/panels/problems_panel.h"
+#include "ui/panels/projection_dialog.h"
 #include "ui/panels/quality_panel.h"
 #include "ui/view/vtk_view.h"
 
@@ -402,6 +406,66 @@ class TestEditorView : public QObject {
     QCOMPARE(QFileInfo(doc().filePath()).fileName(), QFileInfo(file).fileName());
     QVERIFY(!window_->openFile(bad));
     QCOMPARE(doc().domain().vertices.size(), vertices);
+  }
+
+  // Opening a GeoJSON outline asks how to project it: a bad zone is refused in the dialog,
+  // UTM 32N gives the core's UTM coordinates, and Cancel leaves the document as it was.
+  void geoJsonAsksForItsProjection() {
+    const QString file = FRONTMESH_TEST_DATA "/real/italy_110m.geojson";
+    fm::ReadOptions utm32;
+    utm32.geojson.projection = fm::GeoProjection::Utm;
+    utm32.geojson.utmZone = fm::UtmZone{32, false};
+    const fm::Domain expected = fm::readFile(file.toStdString(), utm32).domain;
+    window_->setInteractive(true);
+    QObject scope;  // stops the timer when the test ends
+    int shown = 0;
+    bool refusedBadZone = false;
+    // Answers the dialog once it is up: 99X first (refused, the dialog stays), then `zone`, or
+    // Cancel when zone is empty.
+    auto answer = [&](const QString& zone) {
+      auto* timer = new QTimer(&scope);
+      connect(timer, &QTimer::timeout, &scope, [&, timer, zone] {
+        auto* dialog = qobject_cast<ProjectionDialog*>(QApplication::activeModalWidget());
+        if (!dialog) return;
+        timer->stop();
+        ++shown;
+        if (zone.isEmpty()) {
+          dialog->reject();
+          return;
+        }
+        auto* edit = dialog->findChild<QLineEdit*>("utmZoneEdit");
+        dialog->findChild<QRadioButton*>("utmZoneButton")->setChecked(true);
+        edit->setText("99X");
+        dialog->accept();
+        refusedBadZone =
+            dialog->isVisible() && !dialog->findChild<QLabel*>("projectionProblem")->isHidden();
+        edit->setText(zone);
+        dialog->accept();
+      });
+      timer->start(20);
+    };
+    answer("32N");
+    QVERIFY(window_->openFile(file));
+    QCOMPARE(shown, 1);
+    QVERIFY(refusedBadZone);
+    QCOMPARE(doc().domain().vertices.size(), expected.vertices.size());
+    for (size_t v = 0; v < expected.vertices.size(); ++v)
+      QCOMPARE(doc().domain().vertices[v].position, expected.vertices[v].position);
+    // Cancelled: nothing opens.
+    answer(QString());
+    QVERIFY(!window_->openFile(FRONTMESH_TEST_DATA "/real/greece_110m.geojson"));
+    QCOMPARE(shown, 2);
+    QCOMPARE(QFileInfo(doc().filePath()).fileName(), QString("italy_110m.geojson"));
+    // The command line's --projection: no question.
+    fm::GeoJsonOptions equirect;
+    window_->setGeoJsonProjection(equirect);
+    QVERIFY(window_->openFile(file));
+    QCOMPARE(shown, 2);
+    QCOMPARE(doc().domain().vertices.size(),
+             fm::readFile(file.toStdString()).domain.vertices.size());
+    QCOMPARE(doc().domain().vertices[0].position,
+             fm::readFile(file.toStdString()).domain.vertices[0].position);
+    window_->setInteractive(false);
   }
 
   void settingsSurviveARestart() {

@@ -90,14 +90,14 @@ QString exportFilter() {
       "FrontMesh project (*.fmproj)");
 }
 
-LoadResult loadFile(const QString& path) {
+LoadResult loadFile(const QString& path, const ReadOptions& options) {
   LoadResult result;
   if (!QFileInfo::exists(path)) {
     result.error = tr("%1: no such file").arg(path);
     return result;
   }
   try {
-    Project project = readFile(path.toStdString());
+    Project project = readFile(path.toStdString(), options);
     LoadedFile file;
     file.domain = std::move(project.domain);
     if (project.mesh) {

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/domain/domain.h"
+#include "core/io/file_io.h"
 #include "core/mesh/tri_mesh.h"
 #include "core/pipeline/mesh_options.h"
 
@@ -26,7 +27,8 @@ struct LoadResult {
   QString error;  // set when file is empty
 };
 
-LoadResult loadFile(const QString& path);
+// `options` say how a .geojson's lon/lat become kilometres.
+LoadResult loadFile(const QString& path, const ReadOptions& options = {});
 
 // What a project file holds, taken from a document cheaply (the mesh is shared, not copied), so
 // that another thread can write it while the document goes on changing.
