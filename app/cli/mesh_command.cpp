@@ -230,7 +230,7 @@ int runMesh(const Arguments& args) {
   }
   if (result.error && result.error->kind == OperationError::Kind::TooLarge) {
     std::cerr << input << ": " << result.error->message
-              << "; --force meshes it anyway, --size sets a larger size\n";
+              << "; --force meshes it anyway, a larger --size or --max-area makes fewer\n";
     return kExitBadInput;
   }
   if (result.status != MeshResult::Status::Ok) {

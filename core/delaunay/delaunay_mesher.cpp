@@ -84,14 +84,8 @@ DelaunayMesher::DelaunayMesher(std::shared_ptr<const Domain> domain,
     budget_ = options_.steinerBudget;
     if (budget_ <= 0) {
       // Generous for any input Ruppert's bound reaches, small enough to stop in seconds.
-      double expected = 1e6 + 100.0 * inputCount_;
-      for (int f = 1; f < topology_->numFaces(); ++f) {
-        if (!topology_->faceMeshed[static_cast<size_t>(f)]) continue;
-        double bound = options_.maxArea;
-        const double region = topology_->faceMaxArea[static_cast<size_t>(f)];
-        if (region > 0 && (bound <= 0 || region < bound)) bound = region;
-        if (bound > 0) expected += 8.0 * topology_->faceArea[static_cast<size_t>(f)] / bound;
-      }
+      const double expected =
+          1e6 + 100.0 * inputCount_ + 8.0 * areaBoundTriangles(*topology_, options_.maxArea);
       budget_ = static_cast<std::int64_t>(std::min(expected, 2e9));
     }
   }

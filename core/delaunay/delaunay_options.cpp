@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/domain/domain_topology.h"
 #include "core/operation/number_text.h"
 
 namespace fm {
@@ -23,6 +24,18 @@ std::vector<DelaunayOptionProblem> delaunayOptionProblems(const DelaunayOptions&
                         "positive, not " +
                             std::to_string(options.steinerBudget)});
   return problems;
+}
+
+double areaBoundTriangles(const DomainTopology& topology, double maxArea) {
+  double triangles = 0.0;
+  for (int f = 1; f < topology.numFaces(); ++f) {
+    if (!topology.faceMeshed[static_cast<size_t>(f)]) continue;
+    double bound = maxArea;
+    const double region = topology.faceMaxArea[static_cast<size_t>(f)];
+    if (region > 0 && (bound <= 0 || region < bound)) bound = region;
+    if (bound > 0) triangles += topology.faceArea[static_cast<size_t>(f)] / bound;
+  }
+  return triangles;
 }
 
 }  // namespace fm

@@ -21,6 +21,12 @@ struct DelaunayOptions {
 
 inline constexpr double kMaxRefinementAngle = 34.0;
 
+struct DomainTopology;
+
+// The fewest triangles the area bounds allow: each meshed face's area over its bound (maxArea,
+// or the face's region bound where smaller); 0 without a bound.
+double areaBoundTriangles(const DomainTopology& topology, double maxArea);
+
 // One problem of the options: the field ("min_angle", "max_area", "steiner_budget") and why.
 struct DelaunayOptionProblem {
   std::string field;

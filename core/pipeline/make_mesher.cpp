@@ -120,6 +120,10 @@ MeshPlan planMesh(const Domain& domain, const MeshOptions& options) {
   }
   plan.expectedTriangles =
       estimateTriangles(*setup.size, setup.domain->bounds(), setup.topology->meshedArea);
+  // An area bound asks for at least area / bound triangles, whatever the sizes say.
+  if (options.algorithm == Algorithm::Ruppert || options.minAngleGuarantee)
+    plan.expectedTriangles = std::max(
+        plan.expectedTriangles, areaBoundTriangles(*setup.topology, options.delaunay.maxArea));
   plan.sizingSeconds = secondsSince(start);
   plan.setup = std::move(setup);
   return plan;

@@ -60,9 +60,10 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
   if (options.maxTriangles > 0 && plan.expectedTriangles > options.maxTriangles) {
     result.status = MeshResult::Status::Failed;
     char text[160];
-    std::snprintf(text, sizeof text,
-                  "the sizes would make about %.3g triangles, more than the limit of %.3g",
-                  plan.expectedTriangles, options.maxTriangles);
+    std::snprintf(
+        text, sizeof text,
+        "the sizes or area bounds would make about %.3g triangles, more than the limit of %.3g",
+        plan.expectedTriangles, options.maxTriangles);
     result.error = operationError(OperationError::Kind::TooLarge, text, Vec2(0, 0));
     return result;
   }

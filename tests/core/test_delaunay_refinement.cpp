@@ -170,6 +170,30 @@ class TestDelaunayRefinement : public QObject {
              qPrintable(refinementProblem(result, drawn.domain, 20.0)));
   }
 
+  void anAreaBoundPastTheTriangleLimitIsRefused() {
+    // A region bound of 3 on a triangle 2e108 wide asks for 1e108 triangles: refused before it
+    // starts, as too large a size is (a fuzzed file; the refinement ran for hours).
+    Domain d;
+    d.addLoop({Vec2(0, 0), Vec2(2e108, 0), Vec2(0, 4)});
+    d.regions.push_back({Vec2(0.5, 0.5), 0, 3.0});
+    MeshOptions options;
+    options.algorithm = Algorithm::Ruppert;
+    const MeshResult result = meshDomain(d, options);
+    QVERIFY(!result.ok() && result.error);
+    QCOMPARE(result.error->kind, OperationError::Kind::TooLarge);
+    // The same from --max-area: 1e-4 on the unit square asks for 10,000 triangles at least.
+    Domain square;
+    square.addLoop({Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)});
+    options.delaunay.maxArea = 1e-4;
+    options.maxTriangles = 9999;
+    const MeshResult refused = meshDomain(square, options);
+    QVERIFY(refused.error && refused.error->kind == OperationError::Kind::TooLarge);
+    options.maxTriangles = 0;
+    const MeshResult forced = meshDomain(square, options);
+    QVERIFY(forced.ok());
+    QVERIFY(forced.mesh.numTriangles() >= 10000);
+  }
+
   void theBudgetStopsARunWithAClearError() {
     const Project project = readFile(FRONTMESH_SAMPLES "/naca0012.poly");
     const MeshResult result = ruppert(project.domain, 33.0, 0.0, 100);
