@@ -3,10 +3,9 @@
 // or a wrong mesh is written out as a .poly reproducer, with the reason in failures.txt.
 //
 // What fails the suite: a wrong mesh handed on as a result (the pipeline's own check is meant to
-// make that impossible; this one is independent of it), and any failed run on the regular
-// families. On the near-degenerate ones (nearly-linear, ulp-apart, graded) a run may fail with
-// a clear error (the mesher cannot make a triangle there, or the pipeline refused the wrong mesh
-// it made): those are counted, written out and listed, not fatal.
+// make that impossible; this one is independent of it), and any failed run, on every family,
+// the near-degenerate ones (nearly-linear, ulp-apart, graded) included: a --long run of 10,003
+// domains per algorithm passes them all.
 //
 //   stress_mesh [--long] [--count N] [--seed S] [--triangles T] [--out DIR]
 //
@@ -77,11 +76,6 @@ MeshOptions optionsFor(Algorithm algorithm) {
   return options;
 }
 
-bool nearDegenerate(DomainFamily family) {
-  return family == DomainFamily::NearlyLinear || family == DomainFamily::UlpApart ||
-         family == DomainFamily::Graded;
-}
-
 // Empty when the run made a right mesh; else why not. `wrong`: a result handed on that is wrong.
 std::string problemOf(const MeshResult& result, const Domain& domain, bool& wrong) {
   wrong = false;
@@ -145,16 +139,13 @@ int main(int argc, char** argv) {
         ++tally.meshed;
         if (problem.empty()) continue;
         ++(wrong ? tally.wrong : tally.failed);
-        const bool fatal = wrong || refused || !nearDegenerate(family);
-        if (fatal) ++failedCases;
+        ++failedCases;
         const std::string file =
             args.out + "/" + name + "-" + std::string(algorithmName(algorithm)) + ".poly";
         writePoly(file, drawn.domain);
-        failures << (fatal ? "FAIL " : "near-degenerate, failed clearly: ") << file << ": "
-                 << drawn.description << ": " << problem << "\n";
-        if (fatal)
-          std::fprintf(stderr, "FAIL %s (%s): %s\n", file.c_str(), drawn.description.c_str(),
-                       problem.c_str());
+        failures << "FAIL " << file << ": " << drawn.description << ": " << problem << "\n";
+        std::fprintf(stderr, "FAIL %s (%s): %s\n", file.c_str(), drawn.description.c_str(),
+                     problem.c_str());
       }
     }
 
@@ -179,7 +170,7 @@ int main(int argc, char** argv) {
                 std::string(algorithmName(algorithm)).c_str(), "all", total.meshed, total.failed,
                 total.wrong, total.refused, static_cast<long long>(total.triangles), total.seconds);
   }
-  std::printf("%d fatal failures; reproducers of every failure in %s (failures.txt says why)\n",
+  std::printf("%d failures; reproducers of every failure in %s (failures.txt says why)\n",
               failedCases, args.out.c_str());
   return failedCases == 0 ? 0 : 1;
 }
