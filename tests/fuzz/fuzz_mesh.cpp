@@ -1,7 +1,7 @@
-// Fuzz target: a .poly domain from arbitrary bytes, validated; when valid, meshed by every
-// algorithm (runs limited to 20,000 triangles so that an input is quick), and every mesh must
-// pass verifyTopology. A crash, a hang, an exception other than FormatError or a wrong mesh
-// (abort) is a finding.
+// Fuzz target: a .poly domain from arbitrary bytes, validated (and repaired when refused); when
+// valid, meshed by every algorithm (runs limited to 20,000 triangles so that an input is quick),
+// and every mesh must pass verifyTopology. A crash, a hang, an exception other than FormatError
+// or a wrong mesh (abort) is a finding.
 #include <unistd.h>
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/domain/repair.h"
 #include "core/domain/validate.h"
 #include "core/io/file_io.h"
 #include "core/io/format_error.h"
@@ -28,7 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
   } catch (const fm::FormatError&) {
     return 0;
   }
-  if (domain.vertices.size() > 2000 || fm::hasErrors(fm::validate(domain))) return 0;
+  if (domain.vertices.size() > 2000) return 0;
+  if (fm::hasErrors(fm::validate(domain))) {
+    // What validate refuses goes through the repair; a repaired domain it reports valid must be
+    // valid, and is meshed as any other.
+    fm::RepairResult repaired = fm::repairDomain(domain);
+    if (fm::hasErrors(repaired.remaining)) return 0;
+    if (fm::hasErrors(fm::validate(repaired.domain))) {
+      std::fprintf(stderr, "repair: reported valid, but validate refuses the result\n");
+      std::abort();
+    }
+    domain = std::move(repaired.domain);
+  }
   for (fm::Algorithm algorithm : fm::allAlgorithms()) {
     fm::MeshOptions options;
     options.algorithm = algorithm;
