@@ -45,6 +45,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, size_t size) {
     fm::MeshOptions options;
     options.algorithm = algorithm;
     options.maxTriangles = 20000;
+    // Ruppert at an input angle of 1e-5 degrees may spend its whole automatic budget (a million
+    // points, 2 s in a release build) before it says so: a fuzzed input stays quick with less.
+    options.delaunay.steinerBudget = 100000;
     options.threads = 1;
     const fm::MeshResult result = fm::meshDomain(domain, options);
     if (!result.ok()) continue;  // a refused or failed run says why; it is not a wrong mesh
