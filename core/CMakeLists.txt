@@ -33,7 +33,7 @@ endfunction()
 
 frontmesh_core_layer(geometry PUBLIC Eigen3::Eigen)
 frontmesh_core_layer(domain DEPENDS geometry)
-frontmesh_core_layer(mesh DEPENDS domain)
+frontmesh_core_layer(mesh DEPENDS domain PRIVATE TBB::tbb)
 frontmesh_core_layer(operation DEPENDS mesh)
 frontmesh_core_layer(sizing DEPENDS domain)
 frontmesh_core_layer(quality DEPENDS mesh PRIVATE TBB::tbb)

@@ -28,7 +28,7 @@ function(frontmesh_add_tests dir)
   endforeach()
 endfunction()
 
-frontmesh_add_tests(core LIBS frontmesh_core PkgConfig::GMPXX)
+frontmesh_add_tests(core LIBS frontmesh_core PkgConfig::GMPXX TBB::tbb)
 if(FRONTMESH_BUILD_GUI)
   frontmesh_add_tests(ui LIBS frontmesh_ui)
 endif()

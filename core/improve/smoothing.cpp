@@ -166,6 +166,13 @@ double Smoothing::worstQuality(int v, const Vec2& at) const {
   return worst;
 }
 
+bool Smoothing::worstAtLeast(int v, const Vec2& at, double bound) const {
+  // The same answer as the minimum's: a NaN value is never below the bound, as std::min skips it.
+  for (const VertexStars::Corner& c : plan_->stars.star(v))
+    if (radiusRatio(at, mesh_.point(c.next), mesh_.point(c.prev)) < bound) return false;
+  return true;
+}
+
 bool Smoothing::keepsOrientation(int v, const Vec2& at) const {
   const Vec2& from = mesh_.point(v);
   for (const VertexStars::Corner& c : plan_->stars.star(v)) {
@@ -305,7 +312,7 @@ StepEvent Smoothing::step() {
       const double before = worstQuality(v, from);
       for (double fraction : {1.0, 0.5, 0.25}) {
         const Vec2 trial = from + fraction * (target - from);
-        if (worstQuality(v, trial) >= before && keepsOrientation(v, trial)) {
+        if (worstAtLeast(v, trial, before) && keepsOrientation(v, trial)) {
           to = trial;
           accepted = true;
           break;
@@ -325,7 +332,7 @@ StepEvent Smoothing::step() {
       to = place(springTarget(v));
       const double before = worstQuality(v, from);
       accepted = keepsOrientation(v, to) &&
-                 worstQuality(v, to) >= std::min(before, options_.spring.qualityFloor);
+                 worstAtLeast(v, to, std::min(before, options_.spring.qualityFloor));
       if (!accepted) velocity_[static_cast<size_t>(v)] = Vec2::Zero();
       break;
     }

@@ -92,6 +92,8 @@ class Smoothing : public ImproveOperation {
   Vec2 springTarget(int v);
   Vec2 optimizedPosition(int v) const;
   double worstQuality(int v, const Vec2& at) const;
+  // worstQuality(v, at) >= bound, stopping at the first triangle below it.
+  bool worstAtLeast(int v, const Vec2& at, double bound) const;
   bool keepsOrientation(int v, const Vec2& at) const;
   void finishSweep();
   const std::vector<int>& order() const { return focused_ ? focusOrder_ : plan_->order; }

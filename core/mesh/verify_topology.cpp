@@ -1,14 +1,16 @@
 #include "core/mesh/verify_topology.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <optional>
+#include <span>
 
 #include "core/domain/domain_issue.h"
 #include "core/domain/domain_topology.h"
 #include "core/geometry/predicates.h"
-#include "core/mesh/half_edge_buckets.h"
 
 namespace fm {
 
@@ -42,6 +44,17 @@ class Sum {
   double sum_ = 0, compensation_ = 0;
 };
 
+// The passes over every triangle, vertex or corner run in chunks of this many on the run's
+// threads; each writes only its own slots, and what they find is reported afterwards in index
+// order, so the report is the same for any number of threads.
+constexpr int kChunk = 1 << 13;
+
+template <class F>
+void forEachChunk(int n, F&& f) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, kChunk),
+                    [&](const tbb::blocked_range<int>& r) { f(r.begin(), r.end()); });
+}
+
 class Verifier {
  public:
   Verifier(const TriMesh& mesh, const Domain& domain) : mesh_(mesh), domain_(domain) {}
@@ -49,6 +62,7 @@ class Verifier {
   TopologyReport run() {
     checkPoints();
     checkTriangles();
+    buildCorners();
     findDuplicatePoints();
     buildEdges();
     checkFans();
@@ -79,10 +93,12 @@ class Verifier {
   }
 
   void checkPoints() {
-    pointOk_.assign(static_cast<size_t>(numPoints()), true);
+    pointOk_.resize(static_cast<size_t>(numPoints()));
+    forEachChunk(numPoints(), [&](int begin, int end) {
+      for (int v = begin; v < end; ++v) pointOk_[static_cast<size_t>(v)] = finite(point(v));
+    });
     for (int v = 0; v < numPoints(); ++v) {
-      if (finite(point(v))) continue;
-      pointOk_[static_cast<size_t>(v)] = false;
+      if (pointOk_[static_cast<size_t>(v)]) continue;
       add(Kind::InvalidPoint,
           "mesh vertex " + std::to_string(v) + " is not finite " + formatPoint(point(v)), point(v),
           {}, {v});
@@ -90,101 +106,39 @@ class Verifier {
   }
 
   void checkTriangles() {
-    valid_.assign(static_cast<size_t>(numTriangles()), false);
-    ccw_.assign(static_cast<size_t>(numTriangles()), false);
+    valid_.resize(static_cast<size_t>(numTriangles()));
+    ccw_.resize(static_cast<size_t>(numTriangles()));
+    forEachChunk(numTriangles(), [&](int begin, int end) {
+      for (int t = begin; t < end; ++t) {
+        const Triangle& tri = triangle(t);
+        bool ok = tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2];
+        for (int v : tri) ok = ok && v >= 0 && v < numPoints() && pointOk_[static_cast<size_t>(v)];
+        valid_[static_cast<size_t>(t)] = ok;
+        ccw_[static_cast<size_t>(t)] =
+            ok && orient2d(point(tri[0]), point(tri[1]), point(tri[2])) > 0;
+      }
+    });
     for (int t = 0; t < numTriangles(); ++t) {
+      if (ccw_[static_cast<size_t>(t)]) continue;
       const Triangle& tri = triangle(t);
-      bool ok = tri[0] != tri[1] && tri[1] != tri[2] && tri[0] != tri[2];
-      for (int v : tri) ok = ok && v >= 0 && v < numPoints() && pointOk_[static_cast<size_t>(v)];
-      if (!ok) {
+      if (!valid_[static_cast<size_t>(t)]) {
+        allValid_ = false;
         add(Kind::InvalidTriangle,
             triangleName(t, tri) + " names a missing, non-finite or repeated vertex", {0, 0}, {t});
         continue;
       }
-      valid_[static_cast<size_t>(t)] = true;
       const Vec2 &a = point(tri[0]), &b = point(tri[1]), &c = point(tri[2]);
-      if (orient2d(a, b, c) > 0) {
-        ccw_[static_cast<size_t>(t)] = true;
-        continue;
-      }
       const bool flat = orient2d(a, b, c) == 0;
       add(Kind::NotCounterClockwise,
           triangleName(t, tri) + (flat ? " is degenerate" : " is clockwise") + " at " +
               formatPoint((a + b + c) / 3),
           (a + b + c) / 3, {t}, {tri[0], tri[1], tri[2]});
     }
-    allValid_ = std::all_of(valid_.begin(), valid_.end(), [](bool v) { return v; });
   }
 
-  void findDuplicatePoints() {
-    std::vector<bool> used(static_cast<size_t>(numPoints()), false);
-    for (int t = 0; t < numTriangles(); ++t)
-      if (valid_[static_cast<size_t>(t)])
-        for (int v : triangle(t)) used[static_cast<size_t>(v)] = true;
-    for (int v = 0; v < numPoints(); ++v)
-      if (used[static_cast<size_t>(v)]) byPosition_.push_back({point(v), v});
-    // Sorting copies of the coordinates, not ids, keeps the sort cache-friendly on big meshes.
-    std::sort(byPosition_.begin(), byPosition_.end(), [](const Placed& p, const Placed& q) {
-      return lexLess(p.position, q.position) || (p.position == q.position && p.vertex < q.vertex);
-    });
-    for (size_t i = 0; i < byPosition_.size();) {
-      size_t j = i + 1;
-      while (j < byPosition_.size() && byPosition_[j].position == byPosition_[i].position) ++j;
-      if (j - i > 1) {
-        std::vector<int> group;
-        for (size_t k = i; k < j; ++k) group.push_back(byPosition_[k].vertex);
-        add(Kind::DuplicatePoint,
-            "mesh vertices " + std::to_string(group[0]) + " and " + std::to_string(group[1]) +
-                (group.size() > 2 ? " (and " + std::to_string(group.size() - 2) + " more)" : "") +
-                " coincide at " + formatPoint(point(group[0])),
-            point(group[0]), {}, group);
-      }
-      i = j;
-    }
-  }
-
-  // The used mesh vertex at exactly p, or -1.
-  int vertexAt(const Vec2& p) const {
-    auto it =
-        std::lower_bound(byPosition_.begin(), byPosition_.end(), p,
-                         [](const Placed& v, const Vec2& q) { return lexLess(v.position, q); });
-    return it != byPosition_.end() && it->position == p ? it->vertex : -1;
-  }
-
-  // Half-edge h = 3t + i runs along edge i of triangle t (HalfEdgeBuckets).
-  void buildEdges() {
-    const size_t numHalfEdges = 3 * static_cast<size_t>(numTriangles());
-    twin_.assign(numHalfEdges, -1);
-    nonManifold_.assign(numHalfEdges, false);
-    edges_.emplace(mesh_.triangles, numPoints(), &valid_);
-    edges_->forEachEdge([&](std::span<const int> edge) {
-      const size_t count = edge.size();
-      if (count == 1) {
-        boundary_.push_back(edge[0]);
-      } else if (count == 2 && from(edge[0]) == to(edge[1])) {
-        twin_[static_cast<size_t>(edge[0])] = edge[1];
-        twin_[static_cast<size_t>(edge[1])] = edge[0];
-      } else {
-        std::vector<int> triangles;
-        for (int h : edge) {
-          nonManifold_[static_cast<size_t>(h)] = true;
-          triangles.push_back(h / 3);
-        }
-        const int a = edges_->lower(edge[0]), b = edges_->upper(edge[0]);
-        add(Kind::NonManifoldEdge,
-            "edge " + std::to_string(a) + "-" + std::to_string(b) + " has " +
-                std::to_string(count) + " triangles" + (count == 2 ? " running the same way" : "") +
-                " at " + formatPoint(0.5 * (point(a) + point(b))),
-            0.5 * (point(a) + point(b)), triangles, {a, b});
-      }
-    });
-  }
-
-  // Around each vertex, the triangles linked through shared edges form fans. A closed fan must
-  // wind exactly once; open fans must each turn less than a full circle and not overlap one
-  // another. Windings are counted exactly: a counter-clockwise step of less than 180 degrees
-  // crosses the +x axis exactly when it goes from the lower half-plane to the upper one.
-  void checkFans() {
+  // The corners of the valid triangles, by vertex: corner k = 3t + c of vertex v is in
+  // corners_[cornerStart_[v], cornerStart_[v + 1]), in increasing k.
+  void buildCorners() {
     cornerStart_.assign(static_cast<size_t>(numPoints()) + 1, 0);
     for (int t = 0; t < numTriangles(); ++t)
       if (valid_[static_cast<size_t>(t)])
@@ -197,93 +151,300 @@ class Verifier {
         for (int c = 0; c < 3; ++c)
           corners_[static_cast<size_t>(
               fill[static_cast<size_t>(triangle(t)[static_cast<size_t>(c)])]++)] = 3 * t + c;
+  }
+  bool used(int v) const {
+    return cornerStart_[static_cast<size_t>(v)] < cornerStart_[static_cast<size_t>(v) + 1];
+  }
+  std::span<const int> cornersOf(int v) const {
+    const size_t begin = static_cast<size_t>(cornerStart_[static_cast<size_t>(v)]);
+    const size_t end = static_cast<size_t>(cornerStart_[static_cast<size_t>(v) + 1]);
+    return {corners_.data() + begin, end - begin};
+  }
 
-    std::vector<std::uint8_t> visited(3 * static_cast<size_t>(numTriangles()), 0);
-    struct Fan {
-      int first, last;  // the vertices the fan's first and last edges run to
-      int wraps;
-      bool closed;
+  // The used vertices are bucketed by a grid over their bounding box, about two to a cell, in
+  // linear time; points at the same coordinates fall in the same cell. Each cell is compared
+  // within itself, and the groups are reported in the lexicographic order of their position.
+  void findDuplicatePoints() {
+    BBox box;
+    int usedCount = 0;
+    for (int v = 0; v < numPoints(); ++v)
+      if (used(v)) box.extend(point(v)), ++usedCount;
+    if (usedCount == 0) return;
+    gridMin_ = box.min;
+    const Vec2 extent = box.max - box.min;
+    const double cells = std::max(1.0, 0.5 * usedCount);
+    // Cells about square: nx / ny follows the box's aspect, each at least 1.
+    const double aspect = extent.y() > 0 && extent.x() > 0 ? extent.x() / extent.y() : 1.0;
+    auto count = [](double c) {
+      return static_cast<int>(std::clamp(std::ceil(c), 1.0, double{1 << 20}));
     };
-    std::vector<Fan> fans;
-    for (int v = 0; v < numPoints(); ++v) {
-      const int begin = cornerStart_[static_cast<size_t>(v)];
-      const int end = cornerStart_[static_cast<size_t>(v) + 1];
-      bool checkable = begin < end;
-      for (int i = begin; i < end && checkable; ++i) {
-        const int k = corners_[static_cast<size_t>(i)], t = k / 3;
-        checkable = ccw_[static_cast<size_t>(t)];
-        for (int e = 0; e < 3; ++e)
-          checkable = checkable && !nonManifold_[static_cast<size_t>(3 * t + e)];
-      }
-      if (!checkable) continue;
-      const Vec2& o = point(v);
-      fans.clear();
-      auto walk = [&](int startCorner) {
-        Fan fan{apexNext(startCorner), -1, 0, false};
-        int k = startCorner;
-        while (true) {
-          visited[static_cast<size_t>(k)] = 1;
-          const int a = apexNext(k), b = apexPrev(k);
-          if (!upperHalf(o, point(a)) && upperHalf(o, point(b))) ++fan.wraps;
-          fan.last = b;
-          const int next = nextAround(k);
-          if (next < 0) break;
-          if (next == startCorner) {
-            fan.closed = true;
-            break;
-          }
-          if (visited[static_cast<size_t>(next)]) break;
-          k = next;
-        }
-        fans.push_back(fan);
-      };
-      for (int i = begin; i < end; ++i) {
-        const int k = corners_[static_cast<size_t>(i)];
-        if (!visited[static_cast<size_t>(k)] && previousAround(k) < 0) walk(k);
-      }
-      for (int i = begin; i < end; ++i) {
-        const int k = corners_[static_cast<size_t>(i)];
-        if (!visited[static_cast<size_t>(k)]) walk(k);
-      }
-      std::string problem;
-      if (fans.size() > 1) {
-        for (const Fan& f : fans)
-          if (f.closed) problem = "a closed fan shares the vertex with others";
-      }
-      for (const Fan& f : fans) {
-        if (!problem.empty()) break;
-        if (f.closed && f.wraps != 1)
-          problem = "they wind " + std::to_string(f.wraps) + " times around it";
-        if (!f.closed &&
-            !(f.wraps == 0 || (f.wraps == 1 && directionBefore(o, point(f.last), point(f.first)))))
-          problem = "they turn a full circle or more around it";
-      }
-      if (problem.empty() && fans.size() > 1) {
-        std::sort(fans.begin(), fans.end(), [&](const Fan& x, const Fan& y) {
-          return directionBefore(o, point(x.first), point(y.first));
-        });
-        for (size_t i = 0; i < fans.size() && problem.empty(); ++i) {
-          const Fan& f = fans[i];
-          const bool wraps = f.wraps == 1;
-          if (i + 1 < fans.size()) {
-            const Fan& g = fans[i + 1];
-            // g must start strictly after f ends; a fan that passes +x covers every later start.
-            if (wraps || !directionBefore(o, point(f.first), point(g.first)) ||
-                !directionBefore(o, point(f.last), point(g.first)))
-              problem = "fans of triangles overlap";
-          } else if (wraps && !directionBefore(o, point(f.last), point(fans[0].first))) {
-            problem = "fans of triangles overlap";
-          }
-        }
-      }
-      if (problem.empty()) continue;
-      std::vector<int> triangles;
-      for (int i = begin; i < end; ++i) triangles.push_back(corners_[static_cast<size_t>(i)] / 3);
-      add(Kind::OverlappingFan,
-          "the triangles around mesh vertex " + std::to_string(v) + " at " + formatPoint(o) +
-              " overlap: " + problem,
-          o, triangles, {v});
+    gridX_ = extent.x() > 0 ? count(extent.y() > 0 ? std::sqrt(cells * aspect) : cells) : 1;
+    gridY_ = extent.y() > 0 ? count(cells / gridX_) : 1;
+    gridScale_ = Vec2(extent.x() > 0 ? gridX_ / extent.x() : 0.0,
+                      extent.y() > 0 ? gridY_ / extent.y() : 0.0);
+    if (!std::isfinite(gridScale_.x())) gridScale_.x() = 0;
+    if (!std::isfinite(gridScale_.y())) gridScale_.y() = 0;
+
+    const size_t numCells = static_cast<size_t>(gridX_) * static_cast<size_t>(gridY_);
+    std::vector<int> cellOfVertex(static_cast<size_t>(numPoints()), -1);
+    forEachChunk(numPoints(), [&](int begin, int end) {
+      for (int v = begin; v < end; ++v)
+        if (used(v)) cellOfVertex[static_cast<size_t>(v)] = cellOf(point(v));
+    });
+    cellStart_.assign(numCells + 1, 0);
+    for (int c : cellOfVertex)
+      if (c >= 0) ++cellStart_[static_cast<size_t>(c) + 1];
+    std::partial_sum(cellStart_.begin(), cellStart_.end(), cellStart_.begin());
+    cellVertices_.resize(static_cast<size_t>(usedCount));
+    {
+      std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+      for (int v = 0; v < numPoints(); ++v)
+        if (const int c = cellOfVertex[static_cast<size_t>(v)]; c >= 0)
+          cellVertices_[static_cast<size_t>(fill[static_cast<size_t>(c)]++)] = v;
     }
+
+    // Each cell's vertices are in increasing id; a group lists its vertices in that order.
+    std::vector<std::vector<int>> groups;
+    std::vector<int> cell;
+    for (size_t c = 0; c < numCells; ++c) {
+      const int begin = cellStart_[c], end = cellStart_[c + 1];
+      if (end - begin < 2) continue;
+      cell.assign(cellVertices_.begin() + begin, cellVertices_.begin() + end);
+      std::stable_sort(cell.begin(), cell.end(),
+                       [&](int p, int q) { return lexLess(point(p), point(q)); });
+      for (size_t i = 0; i < cell.size();) {
+        size_t j = i + 1;
+        while (j < cell.size() && point(cell[j]) == point(cell[i])) ++j;
+        if (j - i > 1)
+          groups.emplace_back(cell.begin() + static_cast<long>(i),
+                              cell.begin() + static_cast<long>(j));
+        i = j;
+      }
+    }
+    std::sort(groups.begin(), groups.end(),
+              [&](const auto& g, const auto& h) { return lexLess(point(g[0]), point(h[0])); });
+    for (const std::vector<int>& group : groups)
+      add(Kind::DuplicatePoint,
+          "mesh vertices " + std::to_string(group[0]) + " and " + std::to_string(group[1]) +
+              (group.size() > 2 ? " (and " + std::to_string(group.size() - 2) + " more)" : "") +
+              " coincide at " + formatPoint(point(group[0])),
+          point(group[0]), {}, group);
+  }
+
+  // The grid cell of a point inside the used vertices' box (clamped: rounding at the far edge).
+  int cellOf(const Vec2& p) const {
+    auto index = [](double f, int n) {
+      return f >= 0 ? (f < n ? static_cast<int>(f) : n - 1) : 0;  // NaN: 0
+    };
+    const int cx = index((p.x() - gridMin_.x()) * gridScale_.x(), gridX_);
+    const int cy = index((p.y() - gridMin_.y()) * gridScale_.y(), gridY_);
+    return cy * gridX_ + cx;
+  }
+
+  // The used mesh vertex at exactly p (the lowest id, if several), or -1.
+  int vertexAt(const Vec2& p) const {
+    if (cellVertices_.empty() || !finite(p)) return -1;
+    if (p.x() < gridMin_.x() || p.y() < gridMin_.y()) return -1;
+    const size_t c = static_cast<size_t>(cellOf(p));
+    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
+      if (point(cellVertices_[static_cast<size_t>(i)]) == p)
+        return cellVertices_[static_cast<size_t>(i)];
+    return -1;
+  }
+
+  // Half-edge h = 3t + i runs along edge i of triangle t, from corner i + 1 to corner i + 2.
+  // The half-edges of the edge from v to a larger w, in increasing h, from v's corners: corner
+  // 3t + c starts half-edge 3t + (c + 2) % 3 (to apexNext) and ends 3t + (c + 1) % 3 (from
+  // apexPrev).
+  struct Incident {
+    int other, halfEdge;
+    bool operator<(const Incident& o) const {
+      return other < o.other || (other == o.other && halfEdge < o.halfEdge);
+    }
+  };
+  void incidentEdges(int v, bool larger, std::vector<Incident>& out) const {
+    out.clear();
+    for (int k : cornersOf(v)) {
+      const int t = k / 3, c = k % 3;
+      if (const int w = apexNext(k); !larger || w > v) out.push_back({w, 3 * t + (c + 2) % 3});
+      if (const int w = apexPrev(k); !larger || w > v) out.push_back({w, 3 * t + (c + 1) % 3});
+    }
+    std::sort(out.begin(), out.end());
+  }
+  // The half-edges of the edge u-v, by triangle; empty when u-v is no edge.
+  std::vector<int> halfEdgesOf(int u, int v) const {
+    std::vector<Incident> incident;
+    incidentEdges(u, false, incident);
+    std::vector<int> found;
+    for (const Incident& i : incident)
+      if (i.other == v) found.push_back(i.halfEdge);
+    return found;
+  }
+
+  // Every edge of the valid triangles, in the order of (smaller vertex, larger vertex), each
+  // read from its smaller vertex's corners: in linear time, in parallel by vertex.
+  void buildEdges() {
+    const size_t numHalfEdges = 3 * static_cast<size_t>(numTriangles());
+    twin_.assign(numHalfEdges, -1);
+    nonManifold_.assign(numHalfEdges, 0);
+    struct Found {
+      std::vector<int> boundary;
+      std::vector<std::vector<int>> nonManifold;  // the half-edges of each such edge
+    };
+    const int numChunks = (numPoints() + kChunk - 1) / kChunk;
+    std::vector<Found> found(static_cast<size_t>(numChunks));
+    tbb::parallel_for(0, numChunks, [&](int chunk) {
+      Found& out = found[static_cast<size_t>(chunk)];
+      std::vector<Incident> incident;
+      const int end = std::min(numPoints(), (chunk + 1) * kChunk);
+      for (int v = chunk * kChunk; v < end; ++v) {
+        incidentEdges(v, true, incident);
+        for (size_t i = 0; i < incident.size();) {
+          size_t j = i + 1;
+          while (j < incident.size() && incident[j].other == incident[i].other) ++j;
+          const int h0 = incident[i].halfEdge;
+          if (j - i == 1) {
+            out.boundary.push_back(h0);
+          } else if (const int h1 = incident[i + 1].halfEdge; j - i == 2 && from(h0) == to(h1)) {
+            twin_[static_cast<size_t>(h0)] = h1;
+            twin_[static_cast<size_t>(h1)] = h0;
+          } else {
+            std::vector<int> edge;
+            for (size_t k = i; k < j; ++k) {
+              nonManifold_[static_cast<size_t>(incident[k].halfEdge)] = 1;
+              edge.push_back(incident[k].halfEdge);
+            }
+            out.nonManifold.push_back(std::move(edge));
+          }
+          i = j;
+        }
+      }
+    });
+    // Reported in the edges' order; within a chunk the boundary edges and the non-manifold ones
+    // are two lists, each in that order, and only the latter are issues.
+    for (Found& f : found) {
+      boundary_.insert(boundary_.end(), f.boundary.begin(), f.boundary.end());
+      for (const std::vector<int>& edge : f.nonManifold) {
+        const size_t count = edge.size();
+        std::vector<int> triangles;
+        for (int h : edge) triangles.push_back(h / 3);
+        const int a = std::min(from(edge[0]), to(edge[0])),
+                  b = std::max(from(edge[0]), to(edge[0]));
+        add(Kind::NonManifoldEdge,
+            "edge " + std::to_string(a) + "-" + std::to_string(b) + " has " +
+                std::to_string(count) + " triangles" + (count == 2 ? " running the same way" : "") +
+                " at " + formatPoint(0.5 * (point(a) + point(b))),
+            0.5 * (point(a) + point(b)), triangles, {a, b});
+      }
+    }
+  }
+
+  // Around each vertex, the triangles linked through shared edges form fans. A closed fan must
+  // wind exactly once; open fans must each turn less than a full circle and not overlap one
+  // another. Windings are counted exactly: a counter-clockwise step of less than 180 degrees
+  // crosses the +x axis exactly when it goes from the lower half-plane to the upper one.
+  void checkFans() {
+    // A vertex's walks visit its own corners only, so the vertices are checked in parallel.
+    std::vector<std::uint8_t> visited(3 * static_cast<size_t>(numTriangles()), 0);
+    const int numChunks = (numPoints() + kChunk - 1) / kChunk;
+    std::vector<std::vector<std::pair<int, std::string>>> found(static_cast<size_t>(numChunks));
+    tbb::parallel_for(0, numChunks, [&](int chunk) {
+      std::vector<Fan> fans;
+      const int end = std::min(numPoints(), (chunk + 1) * kChunk);
+      for (int v = chunk * kChunk; v < end; ++v)
+        if (std::string problem = fanProblem(v, visited, fans); !problem.empty())
+          found[static_cast<size_t>(chunk)].emplace_back(v, std::move(problem));
+    });
+    for (const auto& chunk : found)
+      for (const auto& [v, problem] : chunk) {
+        std::vector<int> triangles;
+        for (int k : cornersOf(v)) triangles.push_back(k / 3);
+        add(Kind::OverlappingFan,
+            "the triangles around mesh vertex " + std::to_string(v) + " at " +
+                formatPoint(point(v)) + " overlap: " + problem,
+            point(v), triangles, {v});
+      }
+  }
+
+  struct Fan {
+    int first, last;  // the vertices the fan's first and last edges run to
+    int wraps;
+    bool closed;
+  };
+
+  // What is wrong with the fans around v, or nothing.
+  std::string fanProblem(int v, std::vector<std::uint8_t>& visited, std::vector<Fan>& fans) const {
+    const int begin = cornerStart_[static_cast<size_t>(v)];
+    const int end = cornerStart_[static_cast<size_t>(v) + 1];
+    bool checkable = begin < end;
+    for (int i = begin; i < end && checkable; ++i) {
+      const int k = corners_[static_cast<size_t>(i)], t = k / 3;
+      checkable = ccw_[static_cast<size_t>(t)];
+      for (int e = 0; e < 3; ++e)
+        checkable = checkable && !nonManifold_[static_cast<size_t>(3 * t + e)];
+    }
+    if (!checkable) return {};
+    const Vec2& o = point(v);
+    fans.clear();
+    auto walk = [&](int startCorner) {
+      Fan fan{apexNext(startCorner), -1, 0, false};
+      int k = startCorner;
+      while (true) {
+        visited[static_cast<size_t>(k)] = 1;
+        const int a = apexNext(k), b = apexPrev(k);
+        if (!upperHalf(o, point(a)) && upperHalf(o, point(b))) ++fan.wraps;
+        fan.last = b;
+        const int next = nextAround(k);
+        if (next < 0) break;
+        if (next == startCorner) {
+          fan.closed = true;
+          break;
+        }
+        if (visited[static_cast<size_t>(next)]) break;
+        k = next;
+      }
+      fans.push_back(fan);
+    };
+    for (int i = begin; i < end; ++i) {
+      const int k = corners_[static_cast<size_t>(i)];
+      if (!visited[static_cast<size_t>(k)] && previousAround(k) < 0) walk(k);
+    }
+    for (int i = begin; i < end; ++i) {
+      const int k = corners_[static_cast<size_t>(i)];
+      if (!visited[static_cast<size_t>(k)]) walk(k);
+    }
+    std::string problem;
+    if (fans.size() > 1) {
+      for (const Fan& f : fans)
+        if (f.closed) problem = "a closed fan shares the vertex with others";
+    }
+    for (const Fan& f : fans) {
+      if (!problem.empty()) break;
+      if (f.closed && f.wraps != 1)
+        problem = "they wind " + std::to_string(f.wraps) + " times around it";
+      if (!f.closed &&
+          !(f.wraps == 0 || (f.wraps == 1 && directionBefore(o, point(f.last), point(f.first)))))
+        problem = "they turn a full circle or more around it";
+    }
+    if (problem.empty() && fans.size() > 1) {
+      std::sort(fans.begin(), fans.end(), [&](const Fan& x, const Fan& y) {
+        return directionBefore(o, point(x.first), point(y.first));
+      });
+      for (size_t i = 0; i < fans.size() && problem.empty(); ++i) {
+        const Fan& f = fans[i];
+        const bool wraps = f.wraps == 1;
+        if (i + 1 < fans.size()) {
+          const Fan& g = fans[i + 1];
+          // g must start strictly after f ends; a fan that passes +x covers every later start.
+          if (wraps || !directionBefore(o, point(f.first), point(g.first)) ||
+              !directionBefore(o, point(f.last), point(g.first)))
+            problem = "fans of triangles overlap";
+        } else if (wraps && !directionBefore(o, point(f.last), point(fans[0].first))) {
+          problem = "fans of triangles overlap";
+        }
+      }
+    }
+    return problem;
   }
 
   // Corner k = 3t + c is vertex v at corner c of t; t turns from apexNext(k) to apexPrev(k).
@@ -393,9 +554,19 @@ class Verifier {
     }
 
     if (!allValid_) return;  // the area of a mesh with broken triangles means nothing
+    // Summed by fixed chunks, in parallel, then the chunks in order: the same for any threads.
+    const int numChunks = (numTriangles() + kChunk - 1) / kChunk;
+    std::vector<Sum> parts(static_cast<size_t>(numChunks));
+    tbb::parallel_for(0, numChunks, [&](int chunk) {
+      const int end = std::min(numTriangles(), (chunk + 1) * kChunk);
+      for (int t = chunk * kChunk; t < end; ++t) {
+        const Triangle& tri = triangle(t);
+        parts[static_cast<size_t>(chunk)].add(0.5 *
+                                              cross(point(tri[0]), point(tri[1]), point(tri[2])));
+      }
+    });
     Sum area;
-    for (const Triangle& tri : mesh_.triangles)
-      area.add(0.5 * cross(point(tri[0]), point(tri[1]), point(tri[2])));
+    for (const Sum& part : parts) area.add(part.value());
     const double expected = topo.meshedArea;
     if (std::abs(area.value() - expected) > 1e-9 * std::max(std::abs(expected), 1e-300))
       add(Kind::AreaMismatch,
@@ -445,7 +616,7 @@ class Verifier {
             point(at), {}, {at}, s);
         return;
       }
-      for (int h : edges_->edge(at, best)) onSegment_.emplace_back(h, s);
+      for (int h : halfEdgesOf(at, best)) onSegment_.emplace_back(h, s);
       at = best;
     }
   }
@@ -453,16 +624,15 @@ class Verifier {
   const TriMesh& mesh_;
   const Domain& domain_;
   TopologyReport report_;
-  std::vector<bool> pointOk_, valid_, ccw_, nonManifold_;
+  // Bytes, not std::vector<bool>: the parallel passes write neighbouring flags.
+  std::vector<std::uint8_t> pointOk_, valid_, ccw_, nonManifold_;
   bool allValid_ = true;
-  struct Placed {
-    Vec2 position;
-    int vertex;
-  };
-  std::vector<Placed> byPosition_;  // used mesh vertices sorted by position
+  // The used mesh vertices by grid cell (findDuplicatePoints).
+  Vec2 gridMin_{0, 0}, gridScale_{0, 0};
+  int gridX_ = 1, gridY_ = 1;
+  std::vector<int> cellStart_, cellVertices_;
   std::vector<int> twin_, boundary_;
   std::vector<std::pair<int, int>> onSegment_;  // (half-edge, domain segment it lies on)
-  std::optional<HalfEdgeBuckets> edges_;        // of the valid triangles
   std::vector<int> cornerStart_, corners_;
 };
 

@@ -100,8 +100,11 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
     return result;
   }
 
+  // The passes after the mesher run on the run's threads (the same results for any count).
+  tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
   if (options.verify) {
-    const TopologyReport report = verifyTopology(result.mesh, *plan.setup->domain);
+    TopologyReport report;
+    arena.execute([&] { report = verifyTopology(result.mesh, *plan.setup->domain); });
     result.seconds.verify = clock.lap();
     if (!report.ok()) {
       const TopologyIssue& first = report.issues.front();
@@ -123,8 +126,6 @@ MeshResult meshDomain(MeshPlan plan, const CancelToken& cancel, const ProgressSi
   if (options.cleanup && frontMesher && !result.delaunay) {
     LightCleanupOptions cleanup;
     cleanup.pinned = plan.setup->topology->isolatedVertices;  // the mesh keeps them exactly
-    // Its measurements run on the run's threads (the same numbers for any count).
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] { result.cleanupReport = lightCleanup(result.mesh, cleanup, cancel); });
     result.seconds.cleanup = clock.lap();
     // The mesh is whole after a cancelled cleanup, only not as smooth.

@@ -39,11 +39,16 @@ std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
 }
 
 std::vector<char> trianglesBelow(const TriMesh& mesh, double threshold) {
-  std::vector<char> below(mesh.triangles.size(), 0);
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    below[t] = radiusRatio(mesh.point(tri[0]), mesh.point(tri[1]), mesh.point(tri[2])) < threshold;
-  }
+  std::vector<char> below(mesh.triangles.size());
+  // Each flag on its own: the same on any number of threads.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, below.size(), 1 << 14),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t t = r.begin(); t < r.end(); ++t) {
+                        const Triangle& tri = mesh.triangles[t];
+                        below[t] = radiusRatio(mesh.point(tri[0]), mesh.point(tri[1]),
+                                               mesh.point(tri[2])) < threshold;
+                      }
+                    });
   return below;
 }
 

@@ -27,20 +27,6 @@ double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r) {
   return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
 }
 
-double signedArea(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return 0.5 * cross(a, b, c);
-}
-
-double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double l0 = (b - c).norm(), l1 = (c - a).norm(), l2 = (a - b).norm();
-  const double denominator = l0 * l1 * l2 * (l0 + l1 + l2);
-  if (denominator <= 0) return 0.0;
-  const double area = signedArea(a, b, c);
-  // Rounding can push a near-equilateral triangle a few ulps past the bound of 1.
-  const double rho = std::min(16.0 * area * area / denominator, 1.0);
-  return area < 0 ? -rho : rho;
-}
-
 double minAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c) {
   const auto t = angles(a, b, c);
   // The smallest of three angles summing to 180 is at most 60, whatever the rounding.

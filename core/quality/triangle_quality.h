@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <optional>
 #include <string_view>
 
@@ -9,11 +10,22 @@
 namespace fm {
 
 // Signed area: positive for counter-clockwise corners.
-double signedArea(const Vec2& a, const Vec2& b, const Vec2& c);
+inline double signedArea(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return 0.5 * cross(a, b, c);
+}
 
 // Radius ratio rho = 2 r_in / R_circ = 16 A^2 / (l0 l1 l2 (l0 + l1 + l2)): 1 for an equilateral
 // triangle, 0 for a degenerate one; negative (same magnitude) for a clockwise triangle.
-double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c);
+// Inline: smoothing trials, flips and the whole-mesh measurements call it millions of times.
+inline double radiusRatio(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double l0 = (b - c).norm(), l1 = (c - a).norm(), l2 = (a - b).norm();
+  const double denominator = l0 * l1 * l2 * (l0 + l1 + l2);
+  if (denominator <= 0) return 0.0;
+  const double area = signedArea(a, b, c);
+  // Rounding can push a near-equilateral triangle a few ulps past the bound of 1.
+  const double rho = std::min(16.0 * area * area / denominator, 1.0);
+  return area < 0 ? -rho : rho;
+}
 
 // The angle at corner p of the triangle (p, q, r), in radians, either orientation; atan2 keeps
 // tiny and obtuse angles accurate.

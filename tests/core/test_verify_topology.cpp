@@ -1,3 +1,5 @@
+#include <tbb/task_arena.h>
+
 #include <QTest>
 #include <cmath>
 #include <limits>
@@ -436,6 +438,41 @@ class TestVerifyTopology : public QObject {
     const TopologyReport report = verifyTopology(mesh, rectangleDomain(40, 40));
     QVERIFY(report.totalIssues >= 3200);
     QCOMPARE(report.issues.size(), TopologyReport::kMaxKept);
+  }
+
+  void sameReportOnAnyThreadCount() {
+    // A grid of several chunks with damage all over it: clockwise triangles, copies of points
+    // (in an order that is not their positions'), a folded vertex, an edge of three triangles.
+    TriMesh mesh = gridMesh(150, 120);
+    for (int t : {40000, 17, 9001, 30000}) std::swap(mesh.triangles[t][1], mesh.triangles[t][2]);
+    for (int t : {35001, 5003, 20005}) {
+      const int copy = mesh.addPoint(mesh.point(mesh.triangles[t][0]));
+      mesh.triangles[t][0] = copy;
+    }
+    mesh.points[12345] += Vec2(1.6, 0.3);
+    mesh.addTriangle(mesh.triangles[22222][0], mesh.triangles[22222][1], 7000);
+    const Domain domain = rectangleDomain(150, 120);
+    auto reportOn = [&](int threads) {
+      TopologyReport report;
+      tbb::task_arena(threads).execute([&] { report = verifyTopology(mesh, domain); });
+      return report;
+    };
+    const TopologyReport one = reportOn(1), two = reportOn(2);
+    QVERIFY(one.has(Kind::NotCounterClockwise) && one.has(Kind::DuplicatePoint) &&
+            one.has(Kind::OverlappingFan) && one.has(Kind::NonManifoldEdge));
+    QCOMPARE(two.totalIssues, one.totalIssues);
+    QCOMPARE(two.issues.size(), one.issues.size());
+    for (size_t i = 0; i < one.issues.size(); ++i) {
+      QCOMPARE(two.issues[i].kind, one.issues[i].kind);
+      QCOMPARE(two.issues[i].message, one.issues[i].message);
+      QCOMPARE(two.issues[i].triangles, one.issues[i].triangles);
+    }
+    // The copies are reported by position, lexicographically.
+    std::vector<Vec2> duplicates;
+    for (const TopologyIssue& issue : one.issues)
+      if (issue.kind == Kind::DuplicatePoint) duplicates.push_back(issue.point);
+    QCOMPARE(duplicates.size(), size_t{3});
+    QVERIFY(std::is_sorted(duplicates.begin(), duplicates.end(), lexLess));
   }
 
   void largeGrid() {
