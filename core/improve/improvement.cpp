@@ -141,6 +141,21 @@ StepEvent Improvement::step() {
   return event;
 }
 
+std::int64_t Improvement::stepMany(std::int64_t limit) {
+  auto* smoothing = std::get_if<Smoothing>(&current_);
+  if (!smoothing || recording_ || limit <= 1) {
+    step();
+    return 1;
+  }
+  const std::int64_t steps = smoothing->stepMany(limit);
+  steps_ += steps;
+  if (smoothing->done()) {
+    finishStage();
+    startNextStage();
+  }
+  return steps;
+}
+
 double Improvement::progress() const {
   const ImproveOperation* running = stage();
   if (!running || options_.stages.empty()) return 1.0;
@@ -177,7 +192,14 @@ ImproveReport improveMesh(TriMesh& mesh, const ImproveOptions& options, const Ca
                           const ProgressSink& progress) {
   const auto start = std::chrono::steady_clock::now();
   Improvement improvement(std::move(mesh), options);
-  runToEnd(improvement, cancel, progress);
+  // As runToEnd, in batches: a smoothing makes each colour's moves on the run's threads.
+  constexpr std::int64_t kBatch = 1 << 14;
+  while (!improvement.done() && !cancel.cancelled()) {
+    if (progress) progress(improvement.progress());
+    for (std::int64_t left = kBatch; left > 0 && !improvement.done();)
+      left -= improvement.stepMany(left);
+  }
+  if (progress && improvement.done()) progress(1.0);
   ImproveReport report = improvement.report();
   mesh = improvement.releaseMesh();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

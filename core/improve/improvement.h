@@ -40,6 +40,9 @@ class Improvement : public Operation {
   Improvement(TriMesh mesh, ImproveOptions options);
 
   StepEvent step() override;
+  // Up to `limit` steps at once (a smoothing's colour on the run's threads), the same as as many
+  // step() calls; one step while recording. Returns how many.
+  std::int64_t stepMany(std::int64_t limit);
   bool done() const override { return !stage() || stage()->done(); }
   double progress() const override;
   const TriMesh& mesh() const override;

@@ -1,5 +1,8 @@
 #include "core/improve/smoothing.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -97,6 +100,36 @@ std::optional<SmoothingMethod> parseSmoothingMethod(std::string_view name) {
 
 namespace {
 
+// Reorders a sweep's vertices (given in increasing id) so that a move never depends on one
+// after it in the same level: the level of a vertex is one more than the highest level of its
+// listed neighbours of lower id (0 without any). Stepping the new order visits each vertex
+// with the same neighbours moved as the id order does, so it moves each one the same way; within
+// a level no two are neighbours. Returns the level of each position; vertices becomes sorted by
+// (level, id).
+std::vector<int> levelsOf(const VertexStars& stars, std::vector<int>& vertices) {
+  std::vector<int> level(static_cast<size_t>(stars.numVertices()), -1);
+  int levels = 0;
+  for (int v : vertices) {
+    int l = 0;
+    for (const VertexStars::Corner& c : stars.star(v))
+      for (int w : {c.next, c.prev})
+        if (w < v) l = std::max(l, level[static_cast<size_t>(w)] + 1);
+    level[static_cast<size_t>(v)] = l;
+    levels = std::max(levels, l + 1);
+  }
+  std::vector<int> start(static_cast<size_t>(levels) + 1, 0);
+  for (int v : vertices) ++start[static_cast<size_t>(level[static_cast<size_t>(v)]) + 1];
+  for (size_t l = 0; l < static_cast<size_t>(levels); ++l) start[l + 1] += start[l];
+  std::vector<int> sorted(vertices.size()), levelAt(vertices.size());
+  for (int v : vertices) {
+    const size_t l = static_cast<size_t>(level[static_cast<size_t>(v)]);
+    levelAt[static_cast<size_t>(start[l])] = static_cast<int>(l);
+    sorted[static_cast<size_t>(start[l]++)] = v;
+  }
+  vertices = std::move(sorted);
+  return levelAt;
+}
+
 TriMesh withAdjacency(TriMesh mesh) {
   if (!mesh.hasAdjacency()) mesh.buildAdjacency();
   return mesh;
@@ -107,8 +140,9 @@ TriMesh withAdjacency(TriMesh mesh) {
 Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
     : mesh_(withAdjacency(std::move(mesh))), options_(options) {
   auto plan = std::make_shared<Plan>(
-      Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}, {}});
-  plan->canMove.assign(static_cast<size_t>(mesh_.numPoints()), 0);
+      Plan{VertexStars(mesh_), VertexMobility(mesh_, options.boundary), {}, {}, {}, {}});
+  const size_t n = static_cast<size_t>(mesh_.numPoints());
+  plan->canMove.assign(n, 0);
   for (int v = 0; v < mesh_.numPoints(); ++v)
     plan->canMove[static_cast<size_t>(v)] = plan->mobility.movable(v) ? 1 : 0;
   for (int v : options.pinned)
@@ -116,17 +150,21 @@ Smoothing::Smoothing(TriMesh mesh, const SmoothingOptions& options)
   focused_ = options_.focusBelow > 0;
   if (focused_) {
     const std::vector<char> poor = trianglesBelow(mesh_, options_.focusBelow);
-    std::vector<char> listed(static_cast<size_t>(mesh_.numPoints()), 0);
+    std::vector<char> listed(n, 0);
     for (size_t t = 0; t < poor.size(); ++t)
       if (poor[t])
         for (int v : mesh_.triangles[t]) listed[static_cast<size_t>(v)] = 1;
     for (int v = 0; v < mesh_.numPoints(); ++v)
       if (listed[static_cast<size_t>(v)] && plan->canMove[static_cast<size_t>(v)])
         plan->order.push_back(v);
-    focusOrder_ = plan->order;
   } else {
     for (int v = 0; v < mesh_.numPoints(); ++v)
       if (plan->canMove[static_cast<size_t>(v)]) plan->order.push_back(v);
+  }
+  plan->levels = levelsOf(plan->stars, plan->order);
+  if (focused_) {
+    focusOrder_ = plan->order;
+    focusLevels_ = plan->levels;
   }
   done_ = plan->order.empty() || options_.iterations <= 0;
 
@@ -292,72 +330,127 @@ Vec2 Smoothing::optimizedPosition(int v) const {
   return x;
 }
 
-StepEvent Smoothing::step() {
-  const int v = order()[cursor_];
-  const Vec2 from = mesh_.point(v);
+bool Smoothing::parallelSafe() const {
+  return options_.method == SmoothingMethod::Laplace || options_.method == SmoothingMethod::Smart ||
+         options_.method == SmoothingMethod::Weighted;
+}
+
+double Smoothing::relativeMove2(int v, const Vec2& to) const {
+  const Vec2& from = mesh_.point(v);
+  double meanSquaredEdge = 0;
+  const auto star = plan_->stars.star(v);
+  for (const VertexStars::Corner& c : star)
+    meanSquaredEdge += (mesh_.point(c.next) - from).squaredNorm();
+  meanSquaredEdge /= static_cast<double>(star.size());
+  return meanSquaredEdge > 0 ? (to - from).squaredNorm() / meanSquaredEdge : 0.0;
+}
+
+Smoothing::Trial Smoothing::trialReadOnly(int v) const {
+  const Vec2& from = mesh_.point(v);
   const bool sliding = plan_->mobility.kind(v) == VertexMobility::Kind::Sliding;
   auto place = [&](const Vec2& p) {
     return sliding ? plan_->mobility.projectOntoLine(v, p, mesh_.points) : p;
   };
-
-  Vec2 to = from;
-  bool accepted = false;
+  Trial t{from, false, 0.0};
   switch (options_.method) {
     case SmoothingMethod::Laplace:
-      to = place(laplaceTarget(v));
-      accepted = true;
+      t.to = place(laplaceTarget(v));
+      t.accepted = true;
       break;
     case SmoothingMethod::Smart: {
       const Vec2 target = place(laplaceTarget(v));
       const double before = worstQuality(v, from);
       for (double fraction : {1.0, 0.5, 0.25}) {
-        const Vec2 trial = from + fraction * (target - from);
-        if (worstAtLeast(v, trial, before) && keepsOrientation(v, trial)) {
-          to = trial;
-          accepted = true;
+        const Vec2 at = from + fraction * (target - from);
+        if (worstAtLeast(v, at, before) && keepsOrientation(v, at)) {
+          t.to = at;
+          t.accepted = true;
           break;
         }
       }
       break;
     }
     case SmoothingMethod::Weighted:
-      to = place(weightedTarget(v));
-      accepted = keepsOrientation(v, to);
+      t.to = place(weightedTarget(v));
+      t.accepted = keepsOrientation(v, t.to);
       break;
     case SmoothingMethod::Optimize:
-      to = optimizedPosition(v);
-      accepted = keepsOrientation(v, to);
-      break;
-    case SmoothingMethod::Spring: {
-      to = place(springTarget(v));
-      const double before = worstQuality(v, from);
-      accepted = keepsOrientation(v, to) &&
-                 worstAtLeast(v, to, std::min(before, options_.spring.qualityFloor));
-      if (!accepted) velocity_[static_cast<size_t>(v)] = Vec2::Zero();
-      break;
-    }
+    case SmoothingMethod::Spring:
+      break;  // trial() makes these
   }
+  if (t.accepted && t.to != from) t.relativeMove2 = relativeMove2(v, t.to);
+  return t;
+}
 
-  VertexMove move{v, from, from, false};
-  if (accepted && to != from) {
-    double meanSquaredEdge = 0;
-    const auto star = plan_->stars.star(v);
-    for (const VertexStars::Corner& c : star)
-      meanSquaredEdge += (mesh_.point(c.next) - from).squaredNorm();
-    meanSquaredEdge /= static_cast<double>(star.size());
-    if (meanSquaredEdge > 0)
-      sweepMaxMove_ = std::max(sweepMaxMove_, (to - from).squaredNorm() / meanSquaredEdge);
-    mesh_.points[static_cast<size_t>(v)] = to;
-    move.to = to;
-    move.accepted = true;
+Smoothing::Trial Smoothing::trial(int v) {
+  if (parallelSafe()) return trialReadOnly(v);
+  const Vec2 from = mesh_.point(v);
+  const bool sliding = plan_->mobility.kind(v) == VertexMobility::Kind::Sliding;
+  Trial t{from, false, 0.0};
+  if (options_.method == SmoothingMethod::Optimize) {
+    t.to = optimizedPosition(v);
+    t.accepted = keepsOrientation(v, t.to);
+  } else {  // Spring
+    const Vec2 target = springTarget(v);
+    t.to = sliding ? plan_->mobility.projectOntoLine(v, target, mesh_.points) : target;
+    const double before = worstQuality(v, from);
+    t.accepted = keepsOrientation(v, t.to) &&
+                 worstAtLeast(v, t.to, std::min(before, options_.spring.qualityFloor));
+    if (!t.accepted) velocity_[static_cast<size_t>(v)] = Vec2::Zero();
+  }
+  if (t.accepted && t.to != from) t.relativeMove2 = relativeMove2(v, t.to);
+  return t;
+}
+
+void Smoothing::apply(int v, const Trial& t) {
+  if (t.accepted && t.to != mesh_.point(v)) {
+    sweepMaxMove_ = std::max(sweepMaxMove_, t.relativeMove2);
+    mesh_.points[static_cast<size_t>(v)] = t.to;
     ++counts_.moves;
     if (focused_) movedInSweep_.push_back(v);
-  } else if (!accepted) {
+  } else if (!t.accepted) {
     ++counts_.rejectedMoves;
   }
+}
 
+StepEvent Smoothing::step() {
+  const int v = order()[cursor_];
+  const Vec2 from = mesh_.point(v);
+  const Trial t = trial(v);
+  apply(v, t);
+  const bool moved = t.accepted && t.to != from;
+  VertexMove move{v, from, moved ? t.to : from, moved};
   if (++cursor_ == order().size()) finishSweep();
   return move;
+}
+
+std::int64_t Smoothing::stepMany(std::int64_t limit) {
+  if (done_ || limit <= 0) return 0;
+  const std::vector<int>& list = order();
+  const std::vector<int>& levels = focused_ ? focusLevels_ : plan_->levels;
+  const size_t begin = cursor_;
+  size_t end = begin;
+  while (end < list.size() && static_cast<std::int64_t>(end - begin) < limit &&
+         levels[end] == levels[begin])
+    ++end;
+  const size_t count = end - begin;
+  constexpr size_t kParallelMin = 128;
+  if (!parallelSafe() || count < kParallelMin) {
+    for (size_t i = 0; i < count; ++i) step();
+    return static_cast<std::int64_t>(count);
+  }
+  // No two vertices of a level are neighbours: each trial reads positions no other one of the
+  // level changes, so they are made at once and applied in order, as steps would.
+  std::vector<Trial> trials(count);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, count, 64),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i < r.end(); ++i)
+                        trials[i] = trialReadOnly(list[begin + i]);
+                    });
+  for (size_t i = 0; i < count; ++i) apply(list[begin + i], trials[i]);
+  cursor_ = end;
+  if (cursor_ == list.size()) finishSweep();
+  return static_cast<std::int64_t>(count);
 }
 
 void Smoothing::finishSweep() {
@@ -377,6 +470,7 @@ void Smoothing::finishSweep() {
             if (plan_->canMove[static_cast<size_t>(w)]) next.push_back(w);
     std::sort(next.begin(), next.end());
     next.erase(std::unique(next.begin(), next.end()), next.end());
+    focusLevels_ = levelsOf(plan_->stars, next);
     focusOrder_ = std::move(next);
     done_ = focusOrder_.empty();
   }

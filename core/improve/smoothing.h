@@ -59,15 +59,22 @@ struct SmoothingOptions {
   SpringOptions spring;
 };
 
-// Moves one vertex per step, sweeping the movable vertices in index order. It owns the mesh it
-// smooths. The connectivity does not change, so the vertex stars, the mobility and the sweep order
-// are built once at construction and shared by every copy (clone() copies the mesh and the state
-// that steps change).
+// Moves one vertex per step. A sweep moves the movable vertices as a Gauss-Seidel sweep in
+// index order does (each sees its neighbours of lower id moved, the others not), visiting them
+// level by level: a vertex's level is one more than the highest of its neighbours of lower id.
+// No two vertices of a level are neighbours, so stepMany() makes a level's moves on the run's
+// threads with the same result as stepping them, for any thread count. It owns the mesh it
+// smooths. The connectivity does not change, so the vertex stars, the mobility and the sweep
+// order are built once at construction and shared by every copy (clone() copies the mesh and
+// the state that steps change).
 class Smoothing : public ImproveOperation {
  public:
   explicit Smoothing(TriMesh mesh, const SmoothingOptions& options = {});
 
   StepEvent step() override;  // a VertexMove
+  // Steps the rest of the current level, or `limit` steps if fewer, and returns how many: in
+  // parallel for the Laplace, smart and weighted methods (the others step one by one).
+  std::int64_t stepMany(std::int64_t limit);
   bool done() const override { return done_; }
   double progress() const override;
   const TriMesh& mesh() const override { return mesh_; }
@@ -82,7 +89,8 @@ class Smoothing : public ImproveOperation {
   struct Plan {
     VertexStars stars;
     VertexMobility mobility;
-    std::vector<int> order;          // the movable vertices (all of them, or the first focus)
+    std::vector<int> order;          // the movable vertices (all, or the first focus), by level
+    std::vector<int> levels;         // the level of each position of order
     std::vector<char> canMove;       // per vertex: movable and not pinned
     std::vector<double> targetSize;  // Spring: per vertex
   };
@@ -95,6 +103,19 @@ class Smoothing : public ImproveOperation {
   // worstQuality(v, at) >= bound, stopping at the first triangle below it.
   bool worstAtLeast(int v, const Vec2& at, double bound) const;
   bool keepsOrientation(int v, const Vec2& at) const;
+  // Where v goes: the position, whether the move is accepted and how far it goes relative to the
+  // mean edge length around v, squared. Reads only v's neighbours (the methods stepMany runs in
+  // parallel; Spring and Optimize change state of their own and step one by one).
+  struct Trial {
+    Vec2 to;
+    bool accepted = false;
+    double relativeMove2 = 0.0;
+  };
+  Trial trial(int v);
+  Trial trialReadOnly(int v) const;
+  double relativeMove2(int v, const Vec2& to) const;
+  void apply(int v, const Trial& t);
+  bool parallelSafe() const;
   void finishSweep();
   const std::vector<int>& order() const { return focused_ ? focusOrder_ : plan_->order; }
 
@@ -106,7 +127,8 @@ class Smoothing : public ImproveOperation {
   double sweepMaxMove_ = 0.0;  // largest move of this sweep relative to the local edge length
   bool done_ = false;
   bool focused_ = false;           // options_.focusBelow > 0
-  std::vector<int> focusOrder_;    // focused: this sweep's vertices
+  std::vector<int> focusOrder_;    // focused: this sweep's vertices, by level
+  std::vector<int> focusLevels_;   // focused: the level of each position of focusOrder_
   std::vector<int> movedInSweep_;  // focused: the vertices this sweep moved
   ImproveCounts counts_;
   std::vector<Vec2> velocity_;  // Spring

@@ -1,3 +1,5 @@
+#include <tbb/task_arena.h>
+
 #include <QTest>
 #include <set>
 
@@ -376,6 +378,57 @@ class TestSmoothing : public QObject {
     Smoothing smoothing(mesh, options);
     runToEnd(smoothing);
     QVERIFY(smoothing.counts().sweeps < 50);
+  }
+
+  void stepManyMatchesSteppingOneByOne() {
+    // Levels of more than a hundred vertices (a grid's levels are its anti-diagonals), so the
+    // batch runs them on both threads; sliding boundary vertices and a focused run included.
+    const TriMesh start = jittered(test::structuredRectangle(150, 150), 9);
+    for (SmoothingMethod method :
+         {SmoothingMethod::Smart, SmoothingMethod::Laplace, SmoothingMethod::Weighted}) {
+      for (double focus : {0.0, 0.95}) {
+        SmoothingOptions options;
+        options.method = method;
+        options.boundary = BoundaryMode::Slide;
+        options.focusBelow = focus;
+        Smoothing stepped(start, options), batched(start, options);
+        std::int64_t steps = 0, batchSteps = 0;
+        while (!stepped.done()) stepped.step(), ++steps;
+        tbb::task_arena(2).execute([&] {
+          while (!batched.done()) batchSteps += batched.stepMany(1 << 20);
+        });
+        const std::string name(smoothingMethodName(method));
+        QVERIFY2(stepped.mesh().points == batched.mesh().points, name.c_str());
+        QCOMPARE(batchSteps, steps);
+        QCOMPARE(batched.counts().moves, stepped.counts().moves);
+        QCOMPARE(batched.counts().rejectedMoves, stepped.counts().rejectedMoves);
+        QVERIFY(stepped.counts().moves > 0);
+      }
+    }
+  }
+
+  void sweepsMoveAsInIndexOrder() {
+    // Laplace by hand, Gauss-Seidel in vertex order, neighbours summed in the order of their
+    // triangles: the level order must give the same positions, bit for bit.
+    TriMesh mesh = jittered(test::structuredRectangle(40, 30), 4);
+    const std::vector<bool> interior = test::interiorVertices(mesh);
+    std::vector<Vec2> expected = mesh.points;
+    for (int sweep = 0; sweep < 3; ++sweep)
+      for (int v = 0; v < mesh.numPoints(); ++v) {
+        if (!interior[static_cast<size_t>(v)]) continue;
+        Vec2 sum = Vec2::Zero();
+        int count = 0;
+        for (const Triangle& t : mesh.triangles)
+          for (int k = 0; k < 3; ++k)
+            if (t[k] == v) sum += expected[static_cast<size_t>(t[(k + 1) % 3])], ++count;
+        expected[static_cast<size_t>(v)] = sum / count;
+      }
+    SmoothingOptions options;
+    options.method = SmoothingMethod::Laplace;
+    options.tolerance = 0;
+    Smoothing smoothing(mesh, options);
+    runToEnd(smoothing);
+    QVERIFY(smoothing.mesh().points == expected);
   }
 
   void methodNamesRoundTrip() {
