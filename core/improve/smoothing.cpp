@@ -359,6 +359,12 @@ Smoothing::Trial Smoothing::trialReadOnly(int v) const {
       break;
     case SmoothingMethod::Smart: {
       const Vec2 target = place(laplaceTarget(v));
+      // A vertex at its target already (most of a settled mesh is, to the last bit) would try
+      // `from` itself, which keeps its worst quality and its orientation: no move, accepted.
+      if (target == from) {
+        t.accepted = true;
+        break;
+      }
       const double before = worstQuality(v, from);
       for (double fraction : {1.0, 0.5, 0.25}) {
         const Vec2 at = from + fraction * (target - from);

@@ -33,4 +33,16 @@ void adviseHugePages(const std::vector<T>& array) {
   adviseHugePages(array.data(), array.capacity() * sizeof(T));
 }
 
+// array = n copies of value, its storage advised first when it has to grow: for the big
+// scratch arrays a whole-mesh pass fills once.
+template <class T>
+void assignWithHugePages(std::vector<T>& array, std::size_t n, const T& value) {
+  if (array.capacity() < n) {
+    std::vector<T>().swap(array);
+    array.reserve(n);
+    adviseHugePages(array);
+  }
+  array.assign(n, value);
+}
+
 }  // namespace fm

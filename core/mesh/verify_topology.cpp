@@ -11,6 +11,7 @@
 #include "core/domain/domain_issue.h"
 #include "core/domain/domain_topology.h"
 #include "core/geometry/predicates.h"
+#include "core/mesh/huge_pages.h"
 
 namespace fm {
 
@@ -93,7 +94,7 @@ class Verifier {
   }
 
   void checkPoints() {
-    pointOk_.resize(static_cast<size_t>(numPoints()));
+    assignWithHugePages(pointOk_, static_cast<size_t>(numPoints()), std::uint8_t{0});
     forEachChunk(numPoints(), [&](int begin, int end) {
       for (int v = begin; v < end; ++v) pointOk_[static_cast<size_t>(v)] = finite(point(v));
     });
@@ -106,8 +107,8 @@ class Verifier {
   }
 
   void checkTriangles() {
-    valid_.resize(static_cast<size_t>(numTriangles()));
-    ccw_.resize(static_cast<size_t>(numTriangles()));
+    assignWithHugePages(valid_, static_cast<size_t>(numTriangles()), std::uint8_t{0});
+    assignWithHugePages(ccw_, static_cast<size_t>(numTriangles()), std::uint8_t{0});
     forEachChunk(numTriangles(), [&](int begin, int end) {
       for (int t = begin; t < end; ++t) {
         const Triangle& tri = triangle(t);
@@ -139,12 +140,12 @@ class Verifier {
   // The corners of the valid triangles, by vertex: corner k = 3t + c of vertex v is in
   // corners_[cornerStart_[v], cornerStart_[v + 1]), in increasing k.
   void buildCorners() {
-    cornerStart_.assign(static_cast<size_t>(numPoints()) + 1, 0);
+    assignWithHugePages(cornerStart_, static_cast<size_t>(numPoints()) + 1, 0);
     for (int t = 0; t < numTriangles(); ++t)
       if (valid_[static_cast<size_t>(t)])
         for (int v : triangle(t)) ++cornerStart_[static_cast<size_t>(v) + 1];
     std::partial_sum(cornerStart_.begin(), cornerStart_.end(), cornerStart_.begin());
-    corners_.resize(static_cast<size_t>(cornerStart_.back()));
+    assignWithHugePages(corners_, static_cast<size_t>(cornerStart_.back()), 0);
     std::vector<int> fill(cornerStart_.begin(), cornerStart_.end() - 1);
     for (int t = 0; t < numTriangles(); ++t)
       if (valid_[static_cast<size_t>(t)])
@@ -186,7 +187,8 @@ class Verifier {
     if (!std::isfinite(gridScale_.y())) gridScale_.y() = 0;
 
     const size_t numCells = static_cast<size_t>(gridX_) * static_cast<size_t>(gridY_);
-    std::vector<int> cellOfVertex(static_cast<size_t>(numPoints()), -1);
+    std::vector<int> cellOfVertex;
+    assignWithHugePages(cellOfVertex, static_cast<size_t>(numPoints()), -1);
     forEachChunk(numPoints(), [&](int begin, int end) {
       for (int v = begin; v < end; ++v)
         if (used(v)) cellOfVertex[static_cast<size_t>(v)] = cellOf(point(v));
@@ -285,8 +287,8 @@ class Verifier {
   // read from its smaller vertex's corners: in linear time, in parallel by vertex.
   void buildEdges() {
     const size_t numHalfEdges = 3 * static_cast<size_t>(numTriangles());
-    twin_.assign(numHalfEdges, -1);
-    nonManifold_.assign(numHalfEdges, 0);
+    assignWithHugePages(twin_, numHalfEdges, -1);
+    assignWithHugePages(nonManifold_, numHalfEdges, std::uint8_t{0});
     struct Found {
       std::vector<int> boundary;
       std::vector<std::vector<int>> nonManifold;  // the half-edges of each such edge
@@ -345,7 +347,8 @@ class Verifier {
   // crosses the +x axis exactly when it goes from the lower half-plane to the upper one.
   void checkFans() {
     // A vertex's walks visit its own corners only, so the vertices are checked in parallel.
-    std::vector<std::uint8_t> visited(3 * static_cast<size_t>(numTriangles()), 0);
+    std::vector<std::uint8_t> visited;
+    assignWithHugePages(visited, 3 * static_cast<size_t>(numTriangles()), std::uint8_t{0});
     const int numChunks = (numPoints() + kChunk - 1) / kChunk;
     std::vector<std::vector<std::pair<int, std::string>>> found(static_cast<size_t>(numChunks));
     tbb::parallel_for(0, numChunks, [&](int chunk) {

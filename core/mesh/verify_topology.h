@@ -59,7 +59,8 @@ struct TopologyReport {
 //   side, and no segment bounding the meshed region has triangles on both sides;
 // - isolated domain vertices inside the meshed region are mesh vertices;
 // - the mesh's area equals the domain's meshed area (relative 1e-9).
-// O(n log n) in the mesh size. Expects a domain that validate() accepts.
+// Linear in the mesh size; its passes run on the calling arena's threads, and the report is
+// the same for any number of them. Expects a domain that validate() accepts.
 TopologyReport verifyTopology(const TriMesh& mesh, const Domain& domain);
 
 }  // namespace fm
