@@ -2,13 +2,49 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace fm {
+
+namespace {
+
+// Ascending, in linear time: a least-significant-digit radix sort on keys that order as the
+// values do (no NaN; -0 is taken as 0), eleven bits a pass, skipping the digits every value
+// shares (the sign and most of the exponent, for values of one range).
+void sortValues(std::vector<double>& values) {
+  const size_t n = values.size();
+  if (n < (1 << 12)) {
+    std::sort(values.begin(), values.end());
+    return;
+  }
+  constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+  std::vector<std::uint64_t> keys(n), buffer(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto bits = std::bit_cast<std::uint64_t>(values[i] == 0 ? 0.0 : values[i]);
+    keys[i] = bits & kSign ? ~bits : bits | kSign;
+  }
+  constexpr int kBits = 11;
+  constexpr size_t kDigits = size_t{1} << kBits;
+  std::vector<size_t> count(kDigits);
+  for (int shift = 0; shift < 64; shift += kBits) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::uint64_t k : keys) ++count[(k >> shift) & (kDigits - 1)];
+    if (count[(keys[0] >> shift) & (kDigits - 1)] == n) continue;  // one digit for all
+    size_t sum = 0;
+    for (size_t& c : count) sum += std::exchange(c, sum);
+    for (std::uint64_t k : keys) buffer[count[(k >> shift) & (kDigits - 1)]++] = k;
+    keys.swap(buffer);
+  }
+  for (size_t i = 0; i < n; ++i)
+    values[i] = std::bit_cast<double>(keys[i] & kSign ? keys[i] & ~kSign : ~keys[i]);
+}
+
+}  // namespace
 
 std::vector<double> qualityValues(const TriMesh& mesh, Metric metric,
                                   const TargetSizeAt& targetAt) {
@@ -151,7 +187,7 @@ QualitySummary summarizeQuality(const std::vector<double>& values, double thresh
   }
   s.count = static_cast<int>(sorted.size());
   if (sorted.empty()) return s;
-  tbb::parallel_sort(sorted.begin(), sorted.end());  // sorted is sorted: the same on any threads
+  sortValues(sorted);
   double sum = 0;
   for (double v : sorted) sum += v;
   s.min = sorted.front();

@@ -10,14 +10,38 @@ namespace fm {
 
 namespace {
 
-// Interior angles in radians, from the law of cosines on the squared lengths.
-std::array<double, 3> angles(const Vec2& a, const Vec2& b, const Vec2& c) {
+// Angle between u and v via atan2 of cross and dot: accurate for tiny and obtuse angles.
+double angleBetween(const Vec2& u, const Vec2& v) {
+  return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+}
+
+// The smallest (smallest = true) or largest interior angle in radians, as the least or greatest
+// of the three atan2 angles. The smallest angle faces the shortest edge and the largest the
+// longest: only the corners whose opposite edge is within a relative 1e-6 of that one (in
+// squared length) can hold it once rounded, unless the triangle is so flat (twice its area
+// below 1e-3 of its longest edge squared) that rounding in the cross products may reorder
+// them, where all three are measured. So most triangles need one atan2, not three, for the
+// same value.
+double extremeAngle(const Vec2& a, const Vec2& b, const Vec2& c, bool smallest) {
   const Vec2 ab = b - a, bc = c - b, ca = a - c;
-  auto angleBetween = [](const Vec2& u, const Vec2& v) {
-    // Angle between u and v via atan2 of cross and dot: accurate for tiny and obtuse angles.
-    return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
-  };
-  return {angleBetween(ab, Vec2(-ca)), angleBetween(bc, Vec2(-ab)), angleBetween(ca, Vec2(-bc))};
+  const double facing[3] = {bc.squaredNorm(), ca.squaredNorm(), ab.squaredNorm()};
+  const double longest = std::max({facing[0], facing[1], facing[2]});
+  const double target = smallest ? std::min({facing[0], facing[1], facing[2]}) : longest;
+  if (!(std::abs(cross(a, b, c)) >= 1e-3 * longest)) {  // flat, or not finite
+    const double t[3] = {angleBetween(ab, Vec2(-ca)), angleBetween(bc, Vec2(-ab)),
+                         angleBetween(ca, Vec2(-bc))};
+    return smallest ? std::min({t[0], t[1], t[2]}) : std::max({t[0], t[1], t[2]});
+  }
+  double best =
+      smallest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    if (smallest ? facing[k] > target * (1 + 1e-6) : facing[k] < target * (1 - 1e-6)) continue;
+    const double angle = k == 0   ? angleBetween(ab, Vec2(-ca))
+                         : k == 1 ? angleBetween(bc, Vec2(-ab))
+                                  : angleBetween(ca, Vec2(-bc));
+    best = smallest ? std::min(best, angle) : std::max(best, angle);
+  }
+  return best;
 }
 
 }  // namespace
@@ -28,14 +52,12 @@ double cornerAngle(const Vec2& p, const Vec2& q, const Vec2& r) {
 }
 
 double minAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const auto t = angles(a, b, c);
   // The smallest of three angles summing to 180 is at most 60, whatever the rounding.
-  return std::min(std::min({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi, 60.0);
+  return std::min(extremeAngle(a, b, c, true) * 180.0 / std::numbers::pi, 60.0);
 }
 
 double maxAngleDegrees(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const auto t = angles(a, b, c);
-  return std::clamp(std::max({t[0], t[1], t[2]}) * 180.0 / std::numbers::pi, 60.0, 180.0);
+  return std::clamp(extremeAngle(a, b, c, false) * 180.0 / std::numbers::pi, 60.0, 180.0);
 }
 
 double aspectRatio(const Vec2& a, const Vec2& b, const Vec2& c) {

@@ -1,8 +1,11 @@
 #include <QTest>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <random>
 
 #include "core/quality/quality_stats.h"
 #include "core/quality/triangle_quality.h"
@@ -205,6 +208,50 @@ class TestQuality : public QObject {
     QCOMPARE(percentile({1, 2, 3, 4}, 50), 2.5);
     QCOMPARE(percentile({1, 2, 3, 4}, 5), 1.15);
     QCOMPARE(percentile({7}, 95), 7.0);
+  }
+
+  void extremeAnglesAreTheLeastAndGreatestOfTheThree() {
+    // Most triangles measure one corner: the result must be the three atan2 angles' own extreme,
+    // to the last bit, for near-isosceles and flat triangles too.
+    auto angles = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+      return std::array<double, 3>{cornerAngle(a, b, c), cornerAngle(b, c, a),
+                                   cornerAngle(c, a, b)};
+    };
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int i = 0; i < 30000; ++i) {
+      const Vec2 a(u(rng), u(rng));
+      const double s = 1 + u(rng), e = std::pow(10.0, -16 * std::abs(u(rng))) * u(rng);
+      const Vec2 b = i % 3 == 0 ? Vec2(u(rng), u(rng)) : a + Vec2(s, 0);
+      const Vec2 c = i % 3 == 0   ? Vec2(u(rng), u(rng))
+                     : i % 3 == 1 ? a + Vec2(0.5 * s + e, s * std::sqrt(3.0) / 2)
+                                  : a + Vec2(0.5 * s + e, s * std::abs(e));
+      const auto t = angles(a, b, c);
+      // Exactly (QCOMPARE of doubles is fuzzy).
+      const double least = *std::min_element(t.begin(), t.end());
+      const double greatest = *std::max_element(t.begin(), t.end());
+      QVERIFY(minAngleDegrees(a, b, c) == std::min(least * 180.0 / std::numbers::pi, 60.0));
+      QVERIFY(maxAngleDegrees(a, b, c) ==
+              std::clamp(greatest * 180.0 / std::numbers::pi, 60.0, 180.0));
+    }
+  }
+
+  void summaryOfManyValuesMatchesASort() {
+    // Past a few thousand values the summary sorts by radix: the same order as std::sort.
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<double> values(50000);
+    for (size_t i = 0; i < values.size(); ++i)
+      values[i] = i % 7 == 0 ? 0.0 : i % 11 == 0 ? 1e300 * u(rng) : u(rng) * std::abs(u(rng));
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    double sum = 0;
+    for (double v : sorted) sum += v;
+    const QualitySummary q = summarizeQuality(values, 0.25);
+    QVERIFY(q.min == sorted.front() && q.max == sorted.back());  // exactly
+    QVERIFY(q.mean == sum / static_cast<double>(sorted.size()));
+    QVERIFY(q.p1 == percentile(sorted, 1) && q.p5 == percentile(sorted, 5));
+    QVERIFY(q.p50 == percentile(sorted, 50) && q.p95 == percentile(sorted, 95));
   }
 
   void summary() {
