@@ -205,15 +205,17 @@ class Verifier {
           cellVertices_[static_cast<size_t>(fill[static_cast<size_t>(c)]++)] = v;
     }
 
-    // Each cell's vertices are in increasing id; a group lists its vertices in that order.
+    // The fill leaves each cell's vertices in increasing id; a group lists its vertices so.
     std::vector<std::vector<int>> groups;
     std::vector<int> cell;
+    // Each cell ends sorted by (position, id), which vertexAt searches: a graded mesh may crowd
+    // many vertices into one cell.
     for (size_t c = 0; c < numCells; ++c) {
       const int begin = cellStart_[c], end = cellStart_[c + 1];
       if (end - begin < 2) continue;
-      cell.assign(cellVertices_.begin() + begin, cellVertices_.begin() + end);
-      std::stable_sort(cell.begin(), cell.end(),
+      std::stable_sort(cellVertices_.begin() + begin, cellVertices_.begin() + end,
                        [&](int p, int q) { return lexLess(point(p), point(q)); });
+      cell.assign(cellVertices_.begin() + begin, cellVertices_.begin() + end);
       for (size_t i = 0; i < cell.size();) {
         size_t j = i + 1;
         while (j < cell.size() && point(cell[j]) == point(cell[i])) ++j;
@@ -248,10 +250,11 @@ class Verifier {
     if (cellVertices_.empty() || !finite(p)) return -1;
     if (p.x() < gridMin_.x() || p.y() < gridMin_.y()) return -1;
     const size_t c = static_cast<size_t>(cellOf(p));
-    for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
-      if (point(cellVertices_[static_cast<size_t>(i)]) == p)
-        return cellVertices_[static_cast<size_t>(i)];
-    return -1;
+    const auto first = cellVertices_.begin() + cellStart_[c];
+    const auto last = cellVertices_.begin() + cellStart_[c + 1];
+    const auto it = std::lower_bound(first, last, p,
+                                     [&](int v, const Vec2& q) { return lexLess(point(v), q); });
+    return it != last && point(*it) == p ? *it : -1;
   }
 
   // Half-edge h = 3t + i runs along edge i of triangle t, from corner i + 1 to corner i + 2.
