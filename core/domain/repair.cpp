@@ -314,23 +314,32 @@ class Repairer {
   // inverted lobe of the data, not a region: it is removed, and the loop runs through the
   // crossing. (A bowtie's two lobes are alike in size, and both stay.)
   void removeLobes() {
+    while (removeLobe()) {
+    }
+  }
+  // Removes one lobe, if there is one (the degrees change with it).
+  bool removeLobe() {
     constexpr double kLobeFraction = 1e-4;
     const std::vector<int> degree = degrees();
     std::vector<std::vector<int>> outgoing(vertices_.size());
     for (int i = 0; i < static_cast<int>(segments_.size()); ++i)
       if (usable(segments_[static_cast<size_t>(i)]))
         outgoing[static_cast<size_t>(segments_[static_cast<size_t>(i)].a)].push_back(i);
-    // The cycle from x along segment first, following each vertex's one way on; empty when it
-    // meets another branching vertex first.
+    // The cycle from x along segment first, following each vertex's one way on; through another
+    // crossing, along the piece of the same input segment (the loop as the input ran it). Empty
+    // when the way on is not clear.
     auto cycleFrom = [&](int x, int first) {
       std::vector<int> cycle{first};
       for (int v = segments_[static_cast<size_t>(first)].b; v != x;) {
         const auto& next = outgoing[static_cast<size_t>(v)];
-        if (degree[static_cast<size_t>(v)] != 2 || next.size() != 1 ||
-            cycle.size() > segments_.size())
-          return std::vector<int>{};
-        cycle.push_back(next[0]);
-        v = segments_[static_cast<size_t>(next[0])].b;
+        const int origin = segments_[static_cast<size_t>(cycle.back())].origin;
+        int on = next.size() == 1 && degree[static_cast<size_t>(v)] == 2 ? next[0] : -1;
+        if (next.size() == 2 && degree[static_cast<size_t>(v)] == 4 && origin >= 0)
+          for (int i : next)
+            if (segments_[static_cast<size_t>(i)].origin == origin) on = i;
+        if (on < 0 || cycle.size() > segments_.size()) return std::vector<int>{};
+        cycle.push_back(on);
+        v = segments_[static_cast<size_t>(on)].b;
       }
       return cycle;
     };
@@ -368,8 +377,9 @@ class Repairer {
       report(K::RemovedLobe, point(x), inside, removed,
              "its area was " + formatNumber(std::abs(lobe)) + ", " +
                  formatNumber(std::abs(lobe / rest)) + " of the rest of its loop");
-      return;  // the degrees changed: the next round looks again
+      return true;
     }
+    return false;
   }
 
   // Loose ends closer than the tolerance, nearest pairs first, joined by a segment.

@@ -120,6 +120,27 @@ class TestRepair : public QObject {
     requireMeshable(r.domain);
   }
 
+  // The same twist on the top and, mirrored, on the bottom: both lobes go, each cycle followed
+  // straight through the other crossing.
+  void twoTwistedSliverLobes() {
+    const Domain d = fromLoopPoints({{0, 0},
+                                     {7, 0},
+                                     {5, -0.0002},
+                                     {5.1, 0.0001},
+                                     {10, 0},
+                                     {10, 10},
+                                     {3, 10},
+                                     {5, 10.0002},
+                                     {4.9, 9.9999},
+                                     {0, 10}});
+    const RepairResult r = repairDomain(d);
+    QVERIFY2(!hasErrors(r.remaining), qPrintable(describe(r)));
+    QCOMPARE(count(r, K::SplitCrossing), 2);
+    QCOMPARE(count(r, K::RemovedLobe), 2);
+    QCOMPARE(r.domain.segments.size(), size_t(8));
+    requireMeshable(r.domain);
+  }
+
   // A loop dips 1e-13 below its own bottom side: the two crossings lie a rounding error from
   // the dipping vertex, which becomes the split point (a pinch), instead of two new vertices
   // 1e-13 from it that no mesher can separate (Natural Earth's Norway at 1:10m has one).
